@@ -1,0 +1,54 @@
+# The harness library, one folder per stage of the data flow:
+#   case/ -> scene/ (+ mesh/) -> gl/ (render) | reference/ (CPU) -> compare/ -> report/
+# shader/ is glslang's validation; run/ is the executor that drives a case
+# through both paths; cli/ is the glint executable.
+add_library(glint_core STATIC
+  util/atomic_file.cpp
+  case/case_file.cpp
+  scene/task.cpp
+  scene/scene.cpp
+  scene/value.cpp
+  scene/semantics.cpp
+  scene/binding.cpp
+  mesh/procedural.cpp
+  mesh/obj_loader.cpp
+  mesh/mesh_spec.cpp
+  shader/shader_source.cpp
+  shader/glslang_validator.cpp
+  gl/egl_context.cpp
+  gl/gl_program.cpp
+  gl/gl_renderer.cpp
+  reference/rasteriser.cpp
+  reference/lighting_terms.cpp
+  reference/lighting_model.cpp
+  reference/reference_renderer.cpp
+  compare/shown_image.cpp
+  compare/image_compare.cpp
+  report/png_io.cpp
+  report/run_report.cpp
+  report/text_report.cpp
+  report/json_report.cpp
+  report/image_report.cpp
+  run/shader_under_test.cpp
+  run/case_runner.cpp
+  run/reference_images.cpp
+  run/suite_runner.cpp
+)
+target_include_directories(glint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_core PUBLIC
+  glm::glm
+  fmt::fmt
+  nlohmann_json::nlohmann_json
+  tomlplusplus::tomlplusplus
+  tinyobjloader::tinyobjloader
+  glslang::glslang
+  glslang::glslang-default-resource-limits
+  PkgConfig::EPOXY
+  PkgConfig::EGL
+  PNG::PNG
+)
+target_compile_definitions(glint_core PUBLIC GLM_FORCE_CTOR_INIT)
+
+add_executable(glint cli/main.cpp cli/paths.cpp)
+target_compile_definitions(glint PRIVATE GLINT_DATA_DIR="${GLINT_DATA_DIR}")
+target_link_libraries(glint PRIVATE glint_core CLI11::CLI11)

@@ -1,0 +1,33 @@
+#pragma once
+// Case files (TOML): one scene, the task it checks and its tolerance. A case
+// states only what its scene needs; documented defaults (docs/case-format.md)
+// fill the rest, and parameters the task's model does not read are rejected.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "compare/tolerance.hpp"
+#include "mesh/mesh_spec.hpp"
+#include "scene/scene.hpp"
+
+namespace glint {
+
+struct CaseFile {
+    std::filesystem::path path;
+    std::string name;          // "lambert/sphere-point": path below cases/ without .toml
+    std::string description;
+    Task task = Task::lambert;
+    MeshSpec mesh;
+    Scene scene;               // everything but the mesh geometry, which needs the mesh directory
+    Tolerance tolerance;
+};
+
+// Throws InputError "FILE:LINE: message" on a malformed file. `cases_root`
+// names the case; a file outside it is named by its stem.
+CaseFile parse_case_file(const std::filesystem::path& path, const std::filesystem::path& cases_root);
+
+// Every *.toml below `dir`, sorted, parsed.
+std::vector<CaseFile> load_cases(const std::filesystem::path& dir);
+
+}  // namespace glint

@@ -1,0 +1,50 @@
+#pragma once
+// Student image against the CPU reference, pixel by pixel and coverage-aware:
+// a fully covered pixel must match the reference's value; a partially covered
+// one may match any value its candidates allow (another primitive, or the
+// background); an uncovered one must be background.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "compare/shown_image.hpp"
+#include "compare/tolerance.hpp"
+#include "reference/reference_renderer.hpp"
+#include "util/image.hpp"
+
+namespace glint {
+
+struct PixelReport {
+    int x = 0, y = 0;            // image coordinates, y down from the top (as in the PNGs)
+    glm::dvec3 expected{0.0};    // reference, 0..255
+    glm::dvec3 actual{0.0};      // student's shown value, 0..255
+    double error = 0.0;          // LSB
+    std::string coverage;        // "full", "partial", "none"
+};
+
+struct CompareMetrics {
+    size_t pixels = 0;
+    double max_error = 0.0;      // LSB, best candidate per pixel
+    double rmse = 0.0;           // LSB over all colour channels
+    double p99_error = 0.0;      // LSB, 99th percentile of per-pixel error
+    size_t failing = 0;          // beyond tolerance
+    double failing_fraction = 0.0;
+    size_t nan_inf = 0;          // NaN or Inf in the raw output where the reference is defined
+    size_t full = 0, partial = 0, none = 0;
+    size_t full_failing = 0;
+    size_t partial_exact_differs = 0;  // partial pixels whose exact-coverage value differs but a candidate matches
+    std::vector<PixelReport> first_failures;  // up to 8
+    bool passed = false;
+};
+
+struct CompareResult {
+    CompareMetrics metrics;
+    Image<double> error_map;  // per-pixel error in LSB (best candidate), NaN where the raw output was NaN/Inf
+};
+
+CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
+                             const Tolerance& tolerance);
+
+}  // namespace glint

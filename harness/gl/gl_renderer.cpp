@@ -1,0 +1,155 @@
+#include "gl/gl_renderer.hpp"
+
+#include <stdexcept>
+
+#include <epoxy/gl.h>
+#include <fmt/format.h>
+
+namespace glint {
+namespace {
+
+void check_gl(const char* what) {
+    if (GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} in {}", e, what));
+}
+
+template <typename Vec, int N>
+GLuint make_buffer(const std::vector<Vec>& data) {
+    std::vector<float> floats;
+    floats.reserve(data.size() * N);
+    for (const auto& v : data)
+        for (int i = 0; i < N; ++i) floats.push_back(static_cast<float>(v[i]));
+    GLuint buffer = 0;
+    glGenBuffers(1, &buffer);
+    glBindBuffer(GL_ARRAY_BUFFER, buffer);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(floats.size() * sizeof(float)), floats.data(), GL_STATIC_DRAW);
+    return buffer;
+}
+
+void upload_uniform(GLint location, const Value& v) {
+    std::vector<float> f(v.data.begin(), v.data.end());
+    std::vector<GLint> i(v.data.begin(), v.data.end());
+    switch (v.type) {
+        case GlslType::float_: glUniform1fv(location, 1, f.data()); break;
+        case GlslType::vec2: glUniform2fv(location, 1, f.data()); break;
+        case GlslType::vec3: glUniform3fv(location, 1, f.data()); break;
+        case GlslType::vec4: glUniform4fv(location, 1, f.data()); break;
+        case GlslType::int_: case GlslType::bool_: glUniform1iv(location, 1, i.data()); break;
+        case GlslType::ivec2: case GlslType::bvec2: glUniform2iv(location, 1, i.data()); break;
+        case GlslType::ivec3: case GlslType::bvec3: glUniform3iv(location, 1, i.data()); break;
+        case GlslType::ivec4: case GlslType::bvec4: glUniform4iv(location, 1, i.data()); break;
+        case GlslType::uint_: { GLuint u = GLuint(v.data[0]); glUniform1uiv(location, 1, &u); break; }
+        case GlslType::mat2: glUniformMatrix2fv(location, 1, GL_FALSE, f.data()); break;
+        case GlslType::mat3: glUniformMatrix3fv(location, 1, GL_FALSE, f.data()); break;
+        case GlslType::mat4: glUniformMatrix4fv(location, 1, GL_FALSE, f.data()); break;
+        default: break;
+    }
+}
+
+}  // namespace
+
+GlRenderer::~GlRenderer() {
+    for (auto& [key, m] : meshes_) {
+        GLuint buffers[] = {m.position, m.normal, m.uv, m.index};
+        glDeleteBuffers(4, buffers);
+        glDeleteVertexArrays(1, &m.vao);
+    }
+    if (fbo_) glDeleteFramebuffers(1, &fbo_);
+    if (colour_) glDeleteRenderbuffers(1, &colour_);
+    if (depth_) glDeleteRenderbuffers(1, &depth_);
+}
+
+GlRenderer::GpuMesh& GlRenderer::upload(const std::shared_ptr<const Mesh>& mesh) {
+    auto it = meshes_.find(mesh.get());
+    if (it != meshes_.end()) return it->second;
+    GpuMesh g;
+    g.mesh = mesh;
+    glGenVertexArrays(1, &g.vao);
+    glBindVertexArray(g.vao);
+    g.position = make_buffer<glm::dvec3, 3>(mesh->positions);
+    if (mesh->has_normals()) g.normal = make_buffer<glm::dvec3, 3>(mesh->normals);
+    if (mesh->has_uvs()) g.uv = make_buffer<glm::dvec2, 2>(mesh->uvs);
+    glGenBuffers(1, &g.index);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.index);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh->indices.size() * sizeof(uint32_t)), mesh->indices.data(),
+                 GL_STATIC_DRAW);
+    check_gl("mesh upload");
+    return meshes_.emplace(mesh.get(), g).first->second;
+}
+
+void GlRenderer::ensure_target(int width, int height) {
+    if (fbo_ && width == width_ && height == height_) return;
+    if (!fbo_) {
+        glGenFramebuffers(1, &fbo_);
+        glGenRenderbuffers(1, &colour_);
+        glGenRenderbuffers(1, &depth_);
+    }
+    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    if (GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER); s != GL_FRAMEBUFFER_COMPLETE)
+        throw std::runtime_error(fmt::format("RGBA32F + depth24 framebuffer incomplete (0x{:x})", s));
+    width_ = width;
+    height_ = height;
+}
+
+FloatImage GlRenderer::render(const GlProgram& program, const Binding& binding,
+                              const std::vector<UniformValue>& uniforms, const std::shared_ptr<const Mesh>& mesh,
+                              int width, int height) {
+    ensure_target(width, height);
+    GpuMesh& g = upload(mesh);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width, height);
+
+    // ShaderLabWeb's Model pass state (shaderlabweb.md section 6).
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_CULL_FACE);
+    glFrontFace(GL_CCW);
+    glEnable(GL_BLEND);
+    glBlendEquation(GL_FUNC_ADD);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
+    glClearDepthf(1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    glUseProgram(program.id());
+    for (const auto& u : uniforms) {
+        const GLint location = glGetUniformLocation(program.id(), u.name.c_str());
+        if (location >= 0) upload_uniform(location, u.value);  // the driver may drop what glslang kept
+    }
+    glBindVertexArray(g.vao);
+    GLint max_attribs = 0;
+    glGetIntegerv(GL_MAX_VERTEX_ATTRIBS, &max_attribs);
+    for (GLint i = 0; i < max_attribs; ++i) glDisableVertexAttribArray(GLuint(i));
+    for (const auto& a : binding.attributes) {
+        const GLint location = glGetAttribLocation(program.id(), a.name.c_str());
+        if (location < 0) continue;
+        GLuint buffer = a.semantic == AttributeSemantic::position ? g.position
+                        : a.semantic == AttributeSemantic::normal ? g.normal
+                                                                  : g.uv;
+        if (!buffer) {
+            // The mesh lacks it: ShaderLabWeb leaves the array disabled, so the generic value (0,0,0,1) is read.
+            glVertexAttrib4f(GLuint(location), 0.0f, 0.0f, 0.0f, 1.0f);
+            continue;
+        }
+        glBindBuffer(GL_ARRAY_BUFFER, buffer);
+        glEnableVertexAttribArray(GLuint(location));
+        glVertexAttribPointer(GLuint(location), a.semantic == AttributeSemantic::texture_coordinates ? 2 : 3, GL_FLOAT,
+                              GL_FALSE, 0, nullptr);
+    }
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.index);
+    glDrawElements(GL_TRIANGLES, GLsizei(mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
+
+    FloatImage image(width, height);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
+    check_gl("draw and readback");
+    return image;
+}
+
+}  // namespace glint

@@ -1,0 +1,63 @@
+#pragma once
+// A double-precision rasteriser that follows GL's rules closely enough for its
+// pixels to line up with llvmpipe's: homogeneous clipping, 8 sub-pixel bits,
+// a top-left fill rule, pixel centres at half-integers, perspective-correct
+// interpolation, depth LESS with 24-bit depth. Beyond the exact coverage it
+// classifies each pixel as dEQP's rasterisation verifier does: full (one
+// primitive certainly owns the sample), partial (a rasteriser within the
+// coverage margin could give it to another primitive or to the background),
+// none (certainly background). It knows nothing about lighting: varyings in,
+// interpolated varyings per candidate out.
+#include <cstdint>
+#include <vector>
+
+#include <glm/vec4.hpp>
+
+#include "util/image.hpp"
+
+namespace glint {
+
+enum class Coverage : uint8_t { none, full, partial };
+
+struct RasterInput {
+    int width = 0;
+    int height = 0;
+    std::vector<glm::dvec4> clip;      // clip-space position per vertex
+    int varying_count = 0;             // components per vertex
+    std::vector<double> varyings;      // vertex-major, varying_count per vertex
+    std::vector<uint32_t> indices;     // three per triangle
+    // Half-width of the band around each edge, in pixels, inside which coverage
+    // counts as uncertain. 1/16 px is the coarsest sub-pixel grid GL ES permits.
+    double coverage_margin = 1.0 / 16.0;
+};
+
+struct Candidate {
+    uint32_t triangle = 0;      // index into RasterInput::indices / 3
+    double depth = 0.0;         // window-space z in [0,1]
+    uint32_t varyings = 0;      // offset into RasterResult::varyings
+};
+
+struct RasterResult {
+    int width = 0;
+    int height = 0;
+    int varying_count = 0;
+    Image<Coverage> coverage;
+    // Per pixel p: candidates[first[p] .. first[p+1]). When has_winner[p], the
+    // first one is the primitive GL's rules give the sample to.
+    std::vector<uint32_t> first;
+    std::vector<Candidate> candidates;
+    std::vector<uint8_t> has_winner;
+    std::vector<uint8_t> background_possible;  // the sample may also stay uncovered
+    std::vector<double> varyings;
+
+    size_t pixel(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
+    const double* varyings_of(const Candidate& c) const { return varyings.data() + c.varyings; }
+};
+
+RasterResult rasterise(const RasterInput& input);
+
+// GL's exact coverage only (no classification): for each pixel the triangle
+// index that owns its centre, or -1. Used to check the rules against llvmpipe.
+Image<int32_t> exact_coverage(const RasterInput& input);
+
+}  // namespace glint

@@ -1,0 +1,21 @@
+#include "report/run_report.hpp"
+
+#include <algorithm>
+
+namespace glint {
+
+size_t RunReport::count(Verdict v) const {
+    return size_t(std::count_if(cases.begin(), cases.end(), [&](const auto& c) { return c.verdict == v; }));
+}
+
+bool RunReport::any_rejected() const {
+    return std::any_of(shaders.begin(), shaders.end(), [](const auto& s) { return s.rejected; });
+}
+
+int RunReport::exit_code() const {
+    if (any_rejected()) return 2;
+    if (count(Verdict::failed) || count(Verdict::error)) return 1;
+    return 0;
+}
+
+}  // namespace glint

@@ -1,0 +1,77 @@
+#include "report/text_report.hpp"
+
+#include <cstdlib>
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+namespace glint {
+
+bool colour_wanted(int fd) {
+    const char* no_colour = std::getenv("NO_COLOR");
+    return ::isatty(fd) && !(no_colour && *no_colour);
+}
+
+namespace {
+
+std::string paint(bool colour, const char* code, std::string_view text) {
+    return colour ? fmt::format("\033[{}m{}\033[0m", code, text) : std::string(text);
+}
+
+const char* verdict_colour(Verdict v) {
+    switch (v) {
+        case Verdict::passed: return "32";
+        case Verdict::failed: return "31;1";
+        case Verdict::not_applicable: return "2";
+        case Verdict::error: return "35;1";
+    }
+    return "0";
+}
+
+}  // namespace
+
+void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
+    out << fmt::format("glint {}{}  [{} | {}]\n", r.command, r.task.empty() ? "" : " --task " + r.task, r.gl.renderer,
+                       r.gl.version);
+    for (const auto& s : r.shaders) {
+        out << fmt::format("shaders {} + {}: GLSL {}, glslang {:.1f} ms, driver compile+link {:.1f} ms{}\n", s.vertex,
+                           s.fragment, s.version, s.glslang_ms, s.driver_ms,
+                           s.rejected ? paint(colour, "31;1", "  -> shader rejected") : "");
+        for (const auto& d : s.diagnostics) out << "  " << d.format() << "\n";
+        for (const auto& w : s.warnings) out << "  " << paint(colour, "33", "warning: ") << w << "\n";
+    }
+    size_t width = 4;
+    for (const auto& c : r.cases) width = std::max(width, c.name.size());
+    for (const auto& c : r.cases) {
+        const std::string verdict = fmt::format("{:<5}", verdict_name(c.verdict));
+        out << "  " << paint(colour, verdict_colour(c.verdict), verdict) << " " << fmt::format("{:<{}}", c.name, width);
+        if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) {
+            const auto& m = c.metrics;
+            out << fmt::format("  max {:5.2f} rmse {:5.2f} p99 {:5.2f} LSB  failing {} ({:.2f}%)  partial {} ({} differ)",
+                               m.max_error, m.rmse, m.p99_error, m.failing, 100.0 * m.failing_fraction, m.partial,
+                               m.partial_exact_differs);
+            if (m.nan_inf) out << fmt::format("  NaN/Inf {}", m.nan_inf);
+            out << fmt::format("  | gl {:.1f} ref {:.1f} cmp {:.1f} ms", c.times.render_ms, c.times.reference_ms,
+                               c.times.compare_ms);
+        }
+        out << "\n";
+        if (!c.reason.empty()) out << "        " << c.reason << "\n";
+        for (const auto& w : c.warnings) out << "        " << paint(colour, "33", "warning: ") << w << "\n";
+        if (c.verdict == Verdict::failed) {
+            for (const auto& p : c.metrics.first_failures)
+                out << fmt::format("        pixel ({}, {}) {}: expected ({:.1f}, {:.1f}, {:.1f}) got ({:.0f}, {:.0f}, {:.0f}), "
+                                   "error {:.1f} LSB\n",
+                                   p.x, p.y, p.coverage, p.expected.r, p.expected.g, p.expected.b, p.actual.r, p.actual.g,
+                                   p.actual.b, p.error);
+        }
+    }
+    const size_t passed = r.count(Verdict::passed), failed = r.count(Verdict::failed), na = r.count(Verdict::not_applicable),
+                 errors = r.count(Verdict::error);
+    const int code = r.exit_code();
+    const char* word = code == 0 ? "PASS" : code == 2 ? "SHADER REJECTED" : "FAIL";
+    out << fmt::format("{} passed, {} failed", passed, failed + errors);
+    if (na) out << fmt::format(", {} not applicable", na);
+    out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == 0 ? "32;1" : "31;1", word));
+}
+
+}  // namespace glint

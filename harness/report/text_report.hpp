@@ -1,0 +1,13 @@
+#pragma once
+#include <ostream>
+
+#include "report/run_report.hpp"
+
+namespace glint {
+
+// A person's summary: per case the verdict, metrics and timings; diagnostics
+// and warnings; a closing line. Colour only when `colour` (a TTY without NO_COLOR).
+void write_text_report(std::ostream& out, const RunReport& report, bool colour);
+bool colour_wanted(int fd);
+
+}  // namespace glint

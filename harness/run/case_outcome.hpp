@@ -1,0 +1,49 @@
+#pragma once
+// What running one case produced: the verdict, the error metrics beside the
+// stage timings, warnings, and the images a report shows.
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "case/case_file.hpp"
+#include "compare/image_compare.hpp"
+#include "compare/shown_image.hpp"
+#include "reference/rasteriser.hpp"
+#include "util/image.hpp"
+
+namespace glint {
+
+enum class Verdict { passed, failed, not_applicable, error };
+std::string_view verdict_name(Verdict v);
+
+struct StageTimes {
+    double glslang_ms = 0.0;    // per shader pair, shown on every case it ran
+    double driver_ms = 0.0;     // driver compile + link, per shader pair
+    double render_ms = 0.0;     // uniform upload, draw, readback
+    double reference_ms = 0.0;  // CPU reference
+    double compare_ms = 0.0;
+    double total_ms() const { return render_ms + reference_ms + compare_ms; }
+};
+
+struct CaseOutcome {
+    std::string name;
+    std::string description;
+    Task task = Task::lambert;
+    Verdict verdict = Verdict::error;
+    std::string reason;              // why not applicable, or the error
+    std::string variant;             // the accepted variant the image matched
+    Tolerance tolerance;
+    CompareMetrics metrics;
+    RawAnomalies raw;
+    StageTimes times;
+    std::vector<std::string> warnings;
+    std::optional<size_t> reference_drift;  // pixels where the CPU reference no longer reproduces references/
+
+    // For reports (empty when the case did not render).
+    Rgba8Image shown;
+    DoubleImage reference;
+    Image<double> error_map;
+    Image<Coverage> coverage;
+};
+
+}  // namespace glint

@@ -1,0 +1,116 @@
+#include "run/case_runner.hpp"
+
+#include <fmt/format.h>
+
+#include "reference/reference_renderer.hpp"
+#include "report/png_io.hpp"
+#include "run/reference_images.hpp"
+#include "util/error.hpp"
+#include "util/stopwatch.hpp"
+
+namespace glint {
+
+std::string_view verdict_name(Verdict v) {
+    switch (v) {
+        case Verdict::passed: return "pass";
+        case Verdict::failed: return "FAIL";
+        case Verdict::not_applicable: return "n/a";
+        case Verdict::error: return "error";
+    }
+    return "?";
+}
+
+Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir) {
+    Scene scene = c.scene;
+    scene.mesh = build_mesh(c.mesh, mesh_dir);
+    return scene;
+}
+
+namespace {
+
+std::string raw_warning(const RawAnomalies& a) {
+    std::string w;
+    const auto add = [&](size_t n, const char* what) {
+        if (n) w += fmt::format("{}{} px {}", w.empty() ? "" : ", ", n, what);
+    };
+    add(a.negative, "with a negative channel");
+    add(a.above_one, "with a channel above 1");
+    add(a.nan, "NaN");
+    add(a.inf, "Inf");
+    add(a.alpha_not_one, "with alpha != 1");
+    return w.empty() ? w : "raw fragColor: " + w;
+}
+
+}  // namespace
+
+CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
+    CaseOutcome out;
+    out.name = c.name;
+    out.description = c.description;
+    out.task = c.task;
+    out.tolerance = c.tolerance;
+    out.times.glslang_ms = shader.glslang_ms;
+    out.times.driver_ms = shader.driver_ms;
+
+    const LightSupport light = light_support(shader.binding);
+    if (!supports(light, c.scene.light.type)) {
+        out.verdict = Verdict::not_applicable;
+        out.reason = fmt::format("{} light case; the shader takes only a {} light",
+                                 c.scene.light.type == LightType::point ? "point" : "directional",
+                                 light == LightSupport::point ? "point" : "directional");
+        return out;
+    }
+    if (light == LightSupport::hard_coded)
+        out.warnings.push_back("the shader binds neither Light Position nor Light Direction: its light is hard-coded");
+
+    if (c.mesh.kind == MeshKind::obj && options.mesh_dir.empty()) {
+        out.verdict = Verdict::not_applicable;
+        out.reason = fmt::format("needs the OBJ mesh {}: say where it is with --meshes DIR", c.mesh.file);
+        return out;
+    }
+    try {
+        const Scene scene = build_scene(c, options.mesh_dir);
+        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
+
+        Stopwatch render_time;
+        const FloatImage raw = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+        out.times.render_ms = render_time.ms();
+
+        Stopwatch reference_time;
+        const ReferenceImage ref = render_reference(scene, ModelVariant{}, c.tolerance.coverage_margin);
+        out.times.reference_ms = reference_time.ms();
+
+        Stopwatch compare_time;
+        out.raw = scan_raw(raw);
+        const Rgba8Image shown = shown_image(raw);
+        CompareResult cmp = compare_images(raw, shown, ref, c.tolerance);
+        out.times.compare_ms = compare_time.ms();
+
+        out.metrics = cmp.metrics;
+        out.variant = "reference";
+        out.verdict = cmp.metrics.passed ? Verdict::passed : Verdict::failed;
+        if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
+        if (!options.references_dir.empty()) {
+            out.reference_drift = reference_drift(ref.exact, options.references_dir, c.name);
+            if (*out.reference_drift > 0) {
+                out.verdict = Verdict::failed;
+                out.reason = fmt::format("the CPU reference no longer reproduces references/{}.png at {} px "
+                                         "(run glint bless if the change is intended)", c.name, *out.reference_drift);
+            }
+        }
+        if (options.keep_images) {
+            out.shown = shown;
+            out.reference = ref.exact;
+            out.error_map = std::move(cmp.error_map);
+            out.coverage = ref.raster.coverage;
+        }
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        out.verdict = Verdict::error;
+        out.reason = e.what();
+    }
+    return out;
+}
+
+}  // namespace glint

@@ -1,0 +1,24 @@
+#pragma once
+// The executor: one case through both paths (GL render and CPU reference),
+// then the comparison.
+#include <filesystem>
+
+#include "case/case_file.hpp"
+#include "gl/gl_renderer.hpp"
+#include "run/case_outcome.hpp"
+#include "run/shader_under_test.hpp"
+
+namespace glint {
+
+struct RunOptions {
+    std::filesystem::path mesh_dir;         // where OBJ meshes are found
+    std::filesystem::path references_dir;   // when set, also check the reference against its stored image
+    bool keep_images = true;
+};
+
+CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
+
+// The scene with its mesh built: the single place a CaseFile becomes a Scene.
+Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir);
+
+}  // namespace glint

@@ -1,0 +1,130 @@
+#include "scene/semantics.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+
+#include <glm/gtc/type_ptr.hpp>
+#include <glm/matrix.hpp>
+
+namespace glint {
+namespace {
+
+Value of(const glm::dmat4& m) { return {GlslType::mat4, std::vector<double>(glm::value_ptr(m), glm::value_ptr(m) + 16)}; }
+Value of(const glm::dmat3& m) { return {GlslType::mat3, std::vector<double>(glm::value_ptr(m), glm::value_ptr(m) + 9)}; }
+Value of(const glm::dvec3& v) { return {GlslType::vec3, {v.x, v.y, v.z}}; }
+Value of_float(double d) { return {GlslType::float_, {d}}; }
+Value of_bool(bool b) { return {GlslType::bool_, {b ? 1.0 : 0.0}}; }
+std::optional<Value> of_optional(const std::optional<double>& d) {
+    if (!d) return std::nullopt;
+    return of_float(*d);
+}
+
+glm::dmat3 upper3(const glm::dmat4& m) { return glm::dmat3(m); }
+
+using S = Scene;
+constexpr auto U = SemanticKind::uniform;
+constexpr auto A = SemanticKind::attribute;
+
+std::optional<Value> none(const S&) { return std::nullopt; }
+
+// Sorted as ShaderLabWeb's dropdown sorts them, scene parameters after.
+const std::array kSemantics{
+    Semantic{"Camera Position", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.camera_position()); }},
+    Semantic{"Camera Rotation", U, GlslType::mat3, [](const S& s) -> std::optional<Value> { return of(upper3(s.camera.camera_to_world())); }},
+    Semantic{"Camera Target", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.camera.target); }},
+    Semantic{"Canvas Height", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.height); }},
+    Semantic{"Canvas Width", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.width); }},
+    Semantic{"Far Clipping Plane", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.camera.far_plane); }},
+    Semantic{"Inverse Model Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(glm::inverse(s.model_matrix())); }},
+    Semantic{"Inverse Projection Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(glm::inverse(s.projection_matrix())); }},
+    Semantic{"Inverse View Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.camera.camera_to_world()); }},
+    Semantic{"Model Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.model_matrix()); }},
+    Semantic{"Model Position", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.model.position); }},
+    Semantic{"Model Rotation Angle", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.model.rotation_angle_deg); }},
+    Semantic{"Model Rotation Axis", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.model.rotation_axis); }},
+    Semantic{"Model Scale", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.model.scale); }},
+    Semantic{"Model Transform", U, GlslType::mat3, [](const S& s) -> std::optional<Value> { return of(upper3(s.model_matrix())); }},
+    Semantic{"Near Clipping Plane", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.camera.near_plane); }},
+    Semantic{"Normal Matrix", U, GlslType::mat3, [](const S& s) -> std::optional<Value> { return of(s.normal_matrix()); }},
+    Semantic{"Orthographic FOV", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.camera.orthographic_fov); }},
+    Semantic{"Orthographic Projection?", U, GlslType::bool_, [](const S& s) -> std::optional<Value> { return of_bool(s.camera.projection == Projection::orthographic); }},
+    Semantic{"Perspective FOV", U, GlslType::float_, [](const S& s) -> std::optional<Value> { return of_float(s.camera.perspective_fov_deg); }},
+    Semantic{"Perspective Projection?", U, GlslType::bool_, [](const S& s) -> std::optional<Value> { return of_bool(s.camera.projection == Projection::perspective); }},
+    Semantic{"Projection Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.projection_matrix()); }},
+    // Time is pinned: a deterministic harness renders one frame at t = 0.
+    Semantic{"Time in Milliseconds", U, GlslType::int_, [](const S&) -> std::optional<Value> { return Value{GlslType::int_, {0.0}}; }},
+    Semantic{"View Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.view_matrix()); }},
+    // Common outside ShaderLabWeb (LearnOpenGL, three.js).
+    Semantic{"Model View Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.view_matrix() * s.model_matrix()); }},
+    Semantic{"Model View Projection Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.projection_matrix() * s.view_matrix() * s.model_matrix()); }},
+    Semantic{"View Normal Matrix", U, GlslType::mat3, [](const S& s) -> std::optional<Value> { return of(glm::transpose(glm::inverse(upper3(s.view_matrix() * s.model_matrix())))); }},
+    // The scene's light and material.
+    Semantic{"Light Position", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
+        if (s.light.type != LightType::point) return std::nullopt;
+        return of(s.light.position); }},
+    Semantic{"Light Direction", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
+        if (s.light.type != LightType::directional) return std::nullopt;
+        return of(s.light.direction); }},
+    Semantic{"Directional Light?", U, GlslType::bool_, [](const S& s) -> std::optional<Value> { return of_bool(s.light.type == LightType::directional); }},
+    Semantic{"Light Color", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
+        if (!s.light.color) return std::nullopt;
+        return of(*s.light.color); }},
+    Semantic{"Object Color", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.material.object_color); }},
+    Semantic{"Ambient", U, GlslType::float_, [](const S& s) { return of_optional(s.material.ka); }},
+    Semantic{"Diffuse", U, GlslType::float_, [](const S& s) { return of_optional(s.material.kd); }},
+    Semantic{"Specular", U, GlslType::float_, [](const S& s) { return of_optional(s.material.ks); }},
+    Semantic{"Shininess", U, GlslType::float_, [](const S& s) { return of_optional(s.material.shininess); }},
+    // Vertex attributes.
+    Semantic{"Vertex Position", A, GlslType::vec3, none, AttributeSemantic::position},
+    Semantic{"Vertex Normal", A, GlslType::vec3, none, AttributeSemantic::normal},
+    Semantic{"Vertex Texture Coordinates", A, GlslType::vec2, none, AttributeSemantic::texture_coordinates},
+};
+
+bool iequals(std::string_view a, std::string_view b) {
+    return a.size() == b.size() && std::equal(a.begin(), a.end(), b.begin(), [](char x, char y) {
+               return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+           });
+}
+
+struct DefaultName {
+    std::string_view variable;
+    std::string_view semantic;
+};
+
+constexpr std::array kContract{
+    DefaultName{"mMatrix", "Model Matrix"},
+    DefaultName{"vMatrix", "View Matrix"},
+    DefaultName{"pMatrix", "Projection Matrix"},
+    DefaultName{"cameraPosition", "Camera Position"},
+    DefaultName{"lightPosition", "Light Position"},
+    DefaultName{"lightDirection", "Light Direction"},
+    DefaultName{"directionalLight", "Directional Light?"},
+    DefaultName{"lightColor", "Light Color"},
+    DefaultName{"objectColor", "Object Color"},
+    DefaultName{"ka", "Ambient"},
+    DefaultName{"kd", "Diffuse"},
+    DefaultName{"ks", "Specular"},
+    DefaultName{"shininess", "Shininess"},
+    DefaultName{"vertexPosition", "Vertex Position"},
+    DefaultName{"vertexNormal", "Vertex Normal"},
+    DefaultName{"vertexTextureCoordinates", "Vertex Texture Coordinates"},
+};
+
+}  // namespace
+
+std::span<const Semantic> all_semantics() { return kSemantics; }
+
+const Semantic* find_semantic(std::string_view name) {
+    for (const auto& s : kSemantics)
+        if (iequals(s.name, name)) return &s;
+    return nullptr;
+}
+
+const Semantic* default_semantic_for(std::string_view variable_name) {
+    for (const auto& d : kContract)
+        if (d.variable == variable_name) return find_semantic(d.semantic);
+    return nullptr;
+}
+
+}  // namespace glint

@@ -1,0 +1,50 @@
+#pragma once
+// Shader sources, their GLSL version, and diagnostics that point at the user's
+// own file and line.
+#include <string>
+#include <vector>
+
+namespace glint {
+
+enum class Stage { vertex, fragment };
+
+struct ShaderFile {
+    std::string name;  // what messages call it: the path the user gave
+    std::string text;
+};
+
+struct ShaderPair {
+    ShaderFile vertex;
+    ShaderFile fragment;
+    const ShaderFile& operator[](Stage s) const { return s == Stage::vertex ? vertex : fragment; }
+};
+
+struct GlslVersion {
+    int number = 100;
+    bool es = true;
+    // ES 1.00 and 3.00 run on a GLES 3 context; desktop 330+ on a 4.5 core context.
+    bool needs_desktop_gl() const { return !es; }
+    std::string str() const;
+};
+
+// Reads the #version directive (after comments and blank lines); 100 when absent, as GLSL ES says.
+GlslVersion detect_version(const std::string& text);
+
+struct Diagnostic {
+    std::string origin;    // "glslang" or "driver"
+    std::string file;      // empty when the message names no file (e.g. a link error)
+    int line = 0;
+    std::string severity;  // "error" or "warning"
+    std::string message;
+    std::string quoted;    // the offending source line, when known
+
+    std::string format() const;  // FILE:LINE: severity: message (origin)\n    | quoted
+};
+
+// Turns a compiler info log into diagnostics. `file` names the stage's file;
+// glslang's "ERROR: 0:12: ..." and Mesa's "0:12(5): error: ..." forms are both understood.
+std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile* file, const std::string& origin);
+
+ShaderFile read_shader_file(const std::string& path);
+
+}  // namespace glint

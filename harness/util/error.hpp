@@ -1,0 +1,13 @@
+#pragma once
+// The error kinds that decide glint's exit code. Anything a user can get wrong
+// (a case file, a flag, a file that is missing) is an InputError: exit 3.
+#include <stdexcept>
+#include <string>
+
+namespace glint {
+
+struct InputError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+}  // namespace glint

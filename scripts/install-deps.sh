@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs everything glint needs from Debian 12's archive. Idempotent: packages
+# already present are skipped, so a second run costs one dpkg query.
+set -euo pipefail
+
+packages=(
+  build-essential cmake ninja-build pkg-config
+  libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libepoxy-dev
+  glslang-dev glslang-tools  # glslang-tools: the CMake package config insists on glslangValidator
+  libglm-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
+  libpng-dev libtinyobjloader-dev
+  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  gnuplot-nox
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+sudo=""
+if [ "$(id -u)" -ne 0 ]; then sudo="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$sudo apt-get update -qq
+$sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
