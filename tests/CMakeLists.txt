@@ -1,9 +1,14 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Unit tests of the library's pieces (no GL unless a test says so).
-add_subdirectory(unit)
-# The CPU rasteriser's coverage against llvmpipe's on awkward triangles.
-add_subdirectory(raster)
+# GLINT_DATA_TESTS_ONLY skips the compiled test programs (a quick loop over
+# cases and corpora while editing them).
+option(GLINT_DATA_TESTS_ONLY "Register only the case, corpus and CLI tests" OFF)
+if(NOT GLINT_DATA_TESTS_ONLY)
+  # Unit tests of the library's pieces.
+  add_subdirectory(unit)
+  # The CPU rasteriser's coverage against llvmpipe's on awkward triangles.
+  add_subdirectory(raster)
+endif()
 # Every case file as its own test, the shader corpora, the CLI's exit codes.
 include(cases.cmake)

@@ -87,10 +87,14 @@ std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile*
             if (d.message.find("compilation errors.") != std::string::npos ||
                 d.message.find("compilation error.") != std::string::npos)
                 continue;
-            if (!m[2].matched && d.message.rfind("Linking ", 0) == 0) d.message = d.message.substr(0);
+            // glslang writes "'token' : message"; say "token: message", or just the message.
+            static const std::regex token_re(R"(^'([^']*)' :\s+(.*)$)");
+            std::smatch t;
+            if (std::regex_match(d.message, t, token_re))
+                d.message = t[1].length() ? t[1].str() + ": " + t[2].str() : t[2].str();
         } else if (line.find("error") != std::string::npos || line.find("ERROR") != std::string::npos) {
             d.severity = "error";
-            d.message = line;
+            d.message = line.rfind("error: ", 0) == 0 ? line.substr(7) : line;
         } else {
             continue;  // informational chatter
         }

@@ -1,1 +1,18 @@
-# filled by the unit-test work
+# Unit tests of glint_core's pieces: pure CPU, no GL context, no GPU.
+add_executable(glint_unit_tests
+  lighting_terms_test.cpp
+  lighting_model_test.cpp
+  scene_test.cpp
+  mesh_test.cpp
+  value_and_semantics_test.cpp
+  case_file_test.cpp
+  compare_test.cpp
+  png_io_test.cpp
+)
+target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glint_unit_tests PRIVATE glint_core GTest::gtest_main)
+gtest_discover_tests(glint_unit_tests
+  WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  PROPERTIES LABELS unit
+  DISCOVERY_TIMEOUT 30
+)
