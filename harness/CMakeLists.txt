@@ -21,7 +21,10 @@ add_library(glint_core STATIC
   reference/rasteriser.cpp
   reference/lighting_terms.cpp
   reference/lighting_model.cpp
+  reference/formulation.cpp
   reference/reference_renderer.cpp
+  diagnose/judge.cpp
+  diagnose/diagnosis.cpp
   compare/shown_image.cpp
   compare/image_compare.cpp
   report/png_io.cpp

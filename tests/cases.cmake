@@ -46,8 +46,17 @@ foreach(dir IN LISTS glint_corpus_dirs)
   if(EXISTS "${dir}/args.txt")
     file(STRINGS "${dir}/args.txt" extra)
   endif()
+  # buggy/<name>/diagnosis.txt: the mistake glint must name (where it is unambiguous).
+  set(diagnosis_args)
+  if(EXISTS "${dir}/diagnosis.txt")
+    file(STRINGS "${dir}/diagnosis.txt" mistake LIMIT_COUNT 1)
+    string(REPLACE "/" "_" json_name "${rel}")
+    set(json "${CMAKE_CURRENT_BINARY_DIR}/corpus-reports/${json_name}.json")
+    set(diagnosis_args "-DJSON=${json}" "-DDIAGNOSIS=${mistake}")
+    list(APPEND extra --json "${json}")
+  endif()
   add_test(NAME "corpus/${rel}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} ${diagnosis_args} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
                    $<TARGET_FILE:glint> check --task ${task} "${dir}/shader.vert" "${dir}/shader.frag"
                    ${extra} ${glint_root_args} ${glint_mesh_args})
 endforeach()

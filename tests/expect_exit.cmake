@@ -1,5 +1,7 @@
-# Runs a command and checks its exit code (and optionally its output).
-#   cmake -DEXPECT=<code> [-DMATCH=<regex>] -P expect_exit.cmake -- <command> <args>...
+# Runs a command and checks its exit code (and optionally its output, and the
+# diagnosis glint wrote to a JSON report).
+#   cmake -DEXPECT=<code> [-DMATCH=<regex>] [-DJSON=<file> -DDIAGNOSIS=<mistake>]
+#         -P expect_exit.cmake -- <command> <args>...
 # ctest's WILL_FAIL accepts any non-zero exit; glint's exit codes mean
 # different things (1 fails a case, 2 rejects a shader, 3 bad input), so the
 # test pins the exact one.
@@ -22,4 +24,11 @@ if(NOT "${rc}" STREQUAL "${EXPECT}")
 endif()
 if(DEFINED MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
   message(FATAL_ERROR "output does not match: ${MATCH}")
+endif()
+if(DEFINED DIAGNOSIS)
+  file(READ "${JSON}" report)
+  string(JSON got ERROR_VARIABLE json_error GET "${report}" diagnosis mistake)
+  if(json_error OR NOT "${got}" STREQUAL "${DIAGNOSIS}")
+    message(FATAL_ERROR "expected the diagnosis ${DIAGNOSIS}, got '${got}' ${json_error}")
+  endif()
 endif()

@@ -113,7 +113,7 @@ int bless(const CommonOptions& o, const std::vector<std::string>& files) {
             continue;
         }
         const Scene scene = build_scene(c, paths.meshes);
-        const ReferenceImage ref = render_reference(scene, ModelVariant{}, c.tolerance.coverage_margin);
+        const ReferenceImage ref = render_reference(scene, Formulation{}, c.tolerance.coverage_margin);
         bless_reference(ref.exact, paths.references(), c.name);
         std::cout << fmt::format("blessed {}\n", reference_path(paths.references(), c.name).string());
         ++written;

@@ -7,19 +7,21 @@
 namespace glint {
 namespace {
 
+// A reference channel as the canvas would show it, 0..255 unquantised; a NaN
+// (a mistaken formulation's pow of a negative base) shows as 0, as UNORM conversion gives.
+double on_screen(double v) { return std::isnan(v) ? 0.0 : 255.0 * std::clamp(v, 0.0, 1.0); }
+
+glm::dvec3 to255(const glm::dvec4& v) { return {on_screen(v.r), on_screen(v.g), on_screen(v.b)}; }
+
 // Largest per-channel distance, in LSB, between a shown RGBA8 pixel and a reference colour.
 double channel_error(const Rgba8& shown, const glm::dvec4& ref) {
+    const glm::dvec3 expected = to255(ref);
     double e = 0.0;
-    for (int c = 0; c < 3; ++c) {
-        const double expected = 255.0 * std::clamp(ref[c], 0.0, 1.0);
-        e = std::max(e, std::abs(double(shown[c]) - expected));
-    }
+    for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(double(shown[c]) - expected[c]));
     return e;
 }
 
-glm::dvec3 to255(const glm::dvec4& v) {
-    return {255.0 * std::clamp(v.r, 0.0, 1.0), 255.0 * std::clamp(v.g, 0.0, 1.0), 255.0 * std::clamp(v.b, 0.0, 1.0)};
-}
+bool defined(const glm::dvec4& v) { return std::isfinite(v.r) && std::isfinite(v.g) && std::isfinite(v.b); }
 
 const char* coverage_name(Coverage c) {
     switch (c) {
@@ -34,7 +36,7 @@ const char* coverage_name(Coverage c) {
 
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
                              const Tolerance& tolerance) {
-    const RasterResult& r = reference.raster;
+    const RasterResult& r = *reference.raster;
     const int W = reference.width(), H = reference.height();
     CompareResult out;
     out.error_map = Image<double>(W, H, 0.0);
@@ -68,7 +70,9 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
                 }
                 if (best <= tolerance.lsb && exact_error > tolerance.lsb) ++m.partial_exact_differs;
             }
-            const bool non_finite = !std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b);
+            // A NaN or Inf in the output fails only where the reference itself is defined.
+            const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
+                                    defined(best_ref);
             const bool fails = best > tolerance.lsb || non_finite;
             if (non_finite) ++m.nan_inf;
             out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;

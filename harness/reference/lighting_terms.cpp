@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <glm/geometric.hpp>
 
@@ -35,6 +36,15 @@ double phong_specular_term(double ks, const glm::dvec3& r, const glm::dvec3& v, 
 
 double blinn_specular_term(double ks, const glm::dvec3& n, const glm::dvec3& h, double shininess) {
     return ks * std::pow(clamped_dot(n, h), shininess);
+}
+
+}  // namespace glint
+
+namespace glint {
+
+double glsl_pow(double x, double y) {
+    if (x < 0.0) return std::numeric_limits<double>::quiet_NaN();
+    return std::pow(x, y);
 }
 
 }  // namespace glint

@@ -32,3 +32,11 @@ double phong_specular_term(double ks, const glm::dvec3& r, const glm::dvec3& v, 
 double blinn_specular_term(double ks, const glm::dvec3& n, const glm::dvec3& h, double shininess);
 
 }  // namespace glint
+
+namespace glint {
+
+// GLSL's pow(x, y): undefined for x < 0, and NaN on the drivers glint knows
+// (exp2(y * log2(x))); C's pow would give a real answer for integer y.
+double glsl_pow(double x, double y);
+
+}  // namespace glint

@@ -36,8 +36,10 @@ const std::array<PlaneFn, 6> kPlanes{
     [](const glm::dvec4& c, double g) { return g * c.w - c.y; },
 };
 
+// Clipped vertices carry their barycentric coordinates in the source triangle,
+// so every later stage can interpolate any per-vertex quantity it likes.
 struct Clipper {
-    int k;
+    static constexpr int k = 3;
     double guard;
     std::vector<double> arena;
     uint64_t next_id;
@@ -82,7 +84,7 @@ struct ScreenTriangle {
     std::array<int64_t, 3> fx, fy;      // snapped to the sub-pixel grid, counter-clockwise
     std::array<bool, 3> top_left;       // edge i runs from vertex i to vertex i+1
     std::array<double, 3> edge_length;  // in sub-pixel units
-    uint32_t var;                       // 3 * k varyings in the screen arena
+    uint32_t var;                       // 3 x 3 source barycentrics in the screen arena
 };
 
 int64_t edge_value(const ScreenTriangle& t, int e, int64_t px, int64_t py) {
@@ -108,8 +110,8 @@ struct Setup {
 
 Setup set_up(const RasterInput& in) {
     Setup s;
-    const int k = in.varying_count;
-    Clipper clipper{k, double(1 << 20) / std::max(in.width, in.height), {}, 0};
+    constexpr int k = Clipper::k;
+    Clipper clipper{double(1 << 20) / std::max(in.width, in.height), {}, 0};
     clipper.next_id = in.clip.size();
     const size_t triangles = in.indices.size() / 3;
     for (size_t t = 0; t < triangles; ++t) {
@@ -119,8 +121,7 @@ Setup set_up(const RasterInput& in) {
         for (int c = 0; c < 3; ++c) {
             const uint32_t v = in.indices[3 * t + c];
             poly.push_back({in.clip[v], uint32_t(clipper.arena.size()), v});
-            clipper.arena.insert(clipper.arena.end(), in.varyings.begin() + size_t(v) * k,
-                                 in.varyings.begin() + size_t(v + 1) * k);
+            for (int e = 0; e < 3; ++e) clipper.arena.push_back(e == c ? 1.0 : 0.0);
             for (PlaneFn p : kPlanes) inside = inside && p(in.clip[v], clipper.guard) >= 0;
         }
         if (!inside) poly = clipper.clip(std::move(poly));
@@ -217,7 +218,8 @@ bool covers(const Setup& s, const std::vector<const Fragment*>& set) {
 
 RasterResult rasterise(const RasterInput& in) {
     const Setup s = set_up(in);
-    const int W = in.width, H = in.height, k = in.varying_count;
+    const int W = in.width, H = in.height;
+    constexpr int k = Clipper::k;
     const double margin = in.coverage_margin * kSubpixelScale;  // in sub-pixel units
 
     std::vector<Fragment> frags;
@@ -263,7 +265,6 @@ RasterResult rasterise(const RasterInput& in) {
     RasterResult r;
     r.width = W;
     r.height = H;
-    r.varying_count = k;
     r.coverage = Image<Coverage>(W, H, Coverage::none);
     r.first.assign(size_t(W) * H + 1, 0);
     r.has_winner.assign(size_t(W) * H, 0);
@@ -294,10 +295,9 @@ RasterResult rasterise(const RasterInput& in) {
         for (const Fragment* f : set) {
             const ScreenTriangle& t = s.tris[f->tri];
             const auto w = perspective_weights(t, x + 0.5, y + 0.5, nullptr);
-            Candidate c{t.source, f->depth, uint32_t(r.varyings.size())};
+            Candidate c{t.source, f->depth, {}};
             for (int v = 0; v < k; ++v)
-                r.varyings.push_back(w[0] * s.vars[t.var + v] + w[1] * s.vars[t.var + k + v] +
-                                     w[2] * s.vars[t.var + 2 * k + v]);
+                c.weights[v] = w[0] * s.vars[t.var + v] + w[1] * s.vars[t.var + k + v] + w[2] * s.vars[t.var + 2 * k + v];
             r.candidates.push_back(c);
         }
         r.coverage.at(x, y) = set.size() == 1 && !r.background_possible[p] ? Coverage::full : Coverage::partial;

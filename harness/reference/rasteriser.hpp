@@ -6,11 +6,13 @@
 // classifies each pixel as dEQP's rasterisation verifier does: full (one
 // primitive certainly owns the sample), partial (a rasteriser within the
 // coverage margin could give it to another primitive or to the background),
-// none (certainly background). It knows nothing about lighting: varyings in,
-// interpolated varyings per candidate out.
+// none (certainly background). It knows nothing about lighting: clip positions
+// in, per candidate the perspective-correct barycentric weights of the source
+// triangle's vertices out, so a shading stage can interpolate anything.
 #include <cstdint>
 #include <vector>
 
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "util/image.hpp"
@@ -23,8 +25,6 @@ struct RasterInput {
     int width = 0;
     int height = 0;
     std::vector<glm::dvec4> clip;      // clip-space position per vertex
-    int varying_count = 0;             // components per vertex
-    std::vector<double> varyings;      // vertex-major, varying_count per vertex
     std::vector<uint32_t> indices;     // three per triangle
     // Half-width of the band around each edge, in pixels, inside which coverage
     // counts as uncertain. 1/16 px is the coarsest sub-pixel grid GL ES permits.
@@ -34,13 +34,12 @@ struct RasterInput {
 struct Candidate {
     uint32_t triangle = 0;      // index into RasterInput::indices / 3
     double depth = 0.0;         // window-space z in [0,1]
-    uint32_t varyings = 0;      // offset into RasterResult::varyings
+    glm::dvec3 weights{0.0};    // perspective-correct weights of the triangle's three vertices
 };
 
 struct RasterResult {
     int width = 0;
     int height = 0;
-    int varying_count = 0;
     Image<Coverage> coverage;
     // Per pixel p: candidates[first[p] .. first[p+1]). When has_winner[p], the
     // first one is the primitive GL's rules give the sample to.
@@ -48,10 +47,8 @@ struct RasterResult {
     std::vector<Candidate> candidates;
     std::vector<uint8_t> has_winner;
     std::vector<uint8_t> background_possible;  // the sample may also stay uncovered
-    std::vector<double> varyings;
 
     size_t pixel(int x, int y) const { return size_t(y) * size_t(width) + size_t(x); }
-    const double* varyings_of(const Candidate& c) const { return varyings.data() + c.varyings; }
 };
 
 RasterResult rasterise(const RasterInput& input);

@@ -1,27 +1,35 @@
 #pragma once
-// The CPU reference image of a scene: the vertex stage in double precision, the
-// rasteriser's coverage classes and candidates, and the lighting model
-// evaluated for every candidate, so a partial pixel knows every value it may take.
+// The CPU reference image of a scene. Rasterisation (coverage classes and
+// candidates) depends only on the geometry, so it runs once per case; shading
+// runs once per formulation on top of it (reference, accepted variants,
+// diagnosed mistakes), so a partial pixel knows every value it may take.
+#include <memory>
 #include <vector>
 
-#include "reference/lighting_model.hpp"
+#include "reference/formulation.hpp"
 #include "reference/rasteriser.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
 
 namespace glint {
 
+inline constexpr glm::dvec4 kBackground{0.0, 0.0, 0.0, 1.0};
+
 struct ReferenceImage {
-    RasterResult raster;
-    std::vector<glm::dvec4> candidate_colour;  // parallel to raster.candidates
-    DoubleImage exact;                         // GL's exact coverage: winner's colour or the background
+    std::shared_ptr<const RasterResult> raster;
+    std::vector<glm::dvec4> candidate_colour;  // parallel to raster->candidates
+    DoubleImage exact;                         // GL's exact coverage: the winner's colour or the background
 
     int width() const { return exact.width; }
     int height() const { return exact.height; }
 };
 
-inline constexpr glm::dvec4 kBackground{0.0, 0.0, 0.0, 1.0};
+// The scene's geometry through the vertex transform and the rasteriser.
+std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double coverage_margin);
 
-ReferenceImage render_reference(const Scene& scene, const ModelVariant& variant = {}, double coverage_margin = 1.0 / 16.0);
+// One formulation's colours for every candidate of `raster`.
+ReferenceImage shade_reference(const Scene& scene, std::shared_ptr<const RasterResult> raster, const Formulation& f);
+
+ReferenceImage render_reference(const Scene& scene, const Formulation& f = {}, double coverage_margin = 1.0 / 16.0);
 
 }  // namespace glint

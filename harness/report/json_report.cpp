@@ -21,6 +21,7 @@ nlohmann::json case_json(const CaseOutcome& c) {
                        {"render_readback", c.times.render_ms},
                        {"reference", c.times.reference_ms},
                        {"compare", c.times.compare_ms},
+                       {"diagnose", c.times.diagnose_ms},
                        {"total", c.times.total_ms()}}}};
     if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) {
         const auto& m = c.metrics;
@@ -30,6 +31,12 @@ nlohmann::json case_json(const CaseOutcome& c) {
                                 {"expected", {p.expected.r, p.expected.g, p.expected.b}},
                                 {"actual", {p.actual.r, p.actual.g, p.actual.b}}});
         j["variant"] = c.variant;
+        j["closest_variant_rmse_lsb"] = c.closest_variant_rmse;
+        nlohmann::json explaining = nlohmann::json::array();
+        for (const auto& m : c.explaining)
+            explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"rmse_lsb", m.rmse},
+                                  {"failing_fraction", m.failing_fraction}});
+        j["explained_by"] = explaining;
         j["tolerance"] = {{"lsb", c.tolerance.lsb}, {"max_failing_pixels", c.tolerance.max_failing_pixels},
                           {"coverage_margin_px", c.tolerance.coverage_margin}};
         j["metrics"] = {{"pixels", m.pixels},
@@ -63,12 +70,20 @@ nlohmann::json to_json(const RunReport& r) {
     }
     nlohmann::json cases = nlohmann::json::array();
     for (const auto& c : r.cases) cases.push_back(case_json(c));
+    nlohmann::json diagnosis = nullptr;
+    if (r.diagnosis)
+        diagnosis = {{"mistake", r.diagnosis->name.empty() ? nlohmann::json() : nlohmann::json(r.diagnosis->name)},
+                     {"description", r.diagnosis->description},
+                     {"rmse_lsb", r.diagnosis->rmse},
+                     {"closest_variant_rmse_lsb", r.diagnosis->closest_variant_rmse},
+                     {"also_possible", r.diagnosis->also_possible}};
     return {{"tool", "glint"},
             {"command", r.command},
             {"task", r.task},
             {"gl", {{"vendor", r.gl.vendor}, {"renderer", r.gl.renderer}, {"version", r.gl.version}, {"platform", r.gl.platform}}},
             {"shaders", shaders},
             {"cases", cases},
+            {"diagnosis", diagnosis},
             {"summary",
              {{"passed", r.count(Verdict::passed)},
               {"failed", r.count(Verdict::failed)},

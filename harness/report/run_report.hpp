@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "gl/egl_context.hpp"
+#include "diagnose/diagnosis.hpp"
 #include "run/case_outcome.hpp"
 #include "shader/shader_source.hpp"
 
@@ -25,6 +26,7 @@ struct RunReport {
     GlInfo gl;
     std::vector<ShaderReport> shaders;
     std::vector<CaseOutcome> cases;
+    std::optional<Diagnosis> diagnosis;
     double wall_ms = 0.0;
 
     size_t count(Verdict v) const;

@@ -3,6 +3,7 @@
 #include <cstdlib>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <unistd.h>
 
 namespace glint {
@@ -53,8 +54,17 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
             if (m.nan_inf) out << fmt::format("  NaN/Inf {}", m.nan_inf);
             out << fmt::format("  | gl {:.1f} ref {:.1f} cmp {:.1f} ms", c.times.render_ms, c.times.reference_ms,
                                c.times.compare_ms);
+            if (c.times.diagnose_ms > 0.0) out << fmt::format(" diag {:.1f} ms", c.times.diagnose_ms);
         }
         out << "\n";
+        if (c.verdict == Verdict::passed && c.variant != "reference")
+            out << "        matched accepted variant: " << c.variant << "\n";
+        if (c.verdict == Verdict::failed) {
+            out << fmt::format("        closest accepted formulation: {} (RMSE {:.2f} LSB)\n", c.variant,
+                               c.closest_variant_rmse);
+            for (const auto& m : c.explaining)
+                out << fmt::format("        explained by: {} (RMSE {:.2f} LSB)\n", m.description, m.rmse);
+        }
         if (!c.reason.empty()) out << "        " << c.reason << "\n";
         for (const auto& w : c.warnings) out << "        " << paint(colour, "33", "warning: ") << w << "\n";
         if (c.verdict == Verdict::failed) {
@@ -64,6 +74,18 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
                                    p.x, p.y, p.coverage, p.expected.r, p.expected.g, p.expected.b, p.actual.r, p.actual.g,
                                    p.actual.b, p.error);
         }
+    }
+    if (r.diagnosis) {
+        const Diagnosis& d = *r.diagnosis;
+        if (!d.name.empty())
+            out << paint(colour, "33;1", "diagnosis: ") << d.description
+                << fmt::format("  (RMSE {:.2f} LSB against this mistake, {:.2f} LSB against the closest accepted formulation)\n",
+                               d.rmse, d.closest_variant_rmse);
+        else
+            out << "no single diagnosis; each of these mistakes explains the failing cases: "
+                << fmt::format("{}", fmt::join(d.also_possible, ", ")) << "\n";
+    } else if (r.count(Verdict::failed)) {
+        out << "no known mistake explains the failing images clearly\n";
     }
     const size_t passed = r.count(Verdict::passed), failed = r.count(Verdict::failed), na = r.count(Verdict::not_applicable),
                  errors = r.count(Verdict::error);

@@ -8,6 +8,7 @@
 #include "case/case_file.hpp"
 #include "compare/image_compare.hpp"
 #include "compare/shown_image.hpp"
+#include "diagnose/judge.hpp"
 #include "reference/rasteriser.hpp"
 #include "util/image.hpp"
 
@@ -22,7 +23,8 @@ struct StageTimes {
     double render_ms = 0.0;     // uniform upload, draw, readback
     double reference_ms = 0.0;  // CPU reference
     double compare_ms = 0.0;
-    double total_ms() const { return render_ms + reference_ms + compare_ms; }
+    double diagnose_ms = 0.0;   // the mistake catalogue, failing cases only
+    double total_ms() const { return render_ms + reference_ms + compare_ms + diagnose_ms; }
 };
 
 struct CaseOutcome {
@@ -31,7 +33,9 @@ struct CaseOutcome {
     Task task = Task::lambert;
     Verdict verdict = Verdict::error;
     std::string reason;              // why not applicable, or the error
-    std::string variant;             // the accepted variant the image matched
+    std::string variant;             // the accepted variant matched (or, on failure, the closest one)
+    double closest_variant_rmse = 0.0;
+    std::vector<MistakeMatch> explaining;  // known mistakes that explain a failing image
     Tolerance tolerance;
     CompareMetrics metrics;
     RawAnomalies raw;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "diagnose/judge.hpp"
 #include "reference/reference_renderer.hpp"
 #include "report/png_io.hpp"
 #include "run/reference_images.hpp"
@@ -76,19 +77,20 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         const FloatImage raw = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
         out.times.render_ms = render_time.ms();
 
-        Stopwatch reference_time;
-        const ReferenceImage ref = render_reference(scene, ModelVariant{}, c.tolerance.coverage_margin);
-        out.times.reference_ms = reference_time.ms();
-
-        Stopwatch compare_time;
         out.raw = scan_raw(raw);
         const Rgba8Image shown = shown_image(raw);
-        CompareResult cmp = compare_images(raw, shown, ref, c.tolerance);
-        out.times.compare_ms = compare_time.ms();
+        Judgement j = judge(scene, raw, shown, c.tolerance, options.diagnose);
+        out.times.reference_ms = j.reference_ms;
+        out.times.compare_ms = j.compare_ms;
+        out.times.diagnose_ms = j.diagnose_ms;
+        const ReferenceImage& ref = j.reference;
+        CompareResult& cmp = j.result;
 
         out.metrics = cmp.metrics;
-        out.variant = "reference";
-        out.verdict = cmp.metrics.passed ? Verdict::passed : Verdict::failed;
+        out.variant = j.variant;
+        out.closest_variant_rmse = j.closest_variant_rmse;
+        out.explaining = j.explaining;
+        out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
         if (!options.references_dir.empty()) {
             out.reference_drift = reference_drift(ref.exact, options.references_dir, c.name);
@@ -102,7 +104,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
             out.shown = shown;
             out.reference = ref.exact;
             out.error_map = std::move(cmp.error_map);
-            out.coverage = ref.raster.coverage;
+            out.coverage = ref.raster->coverage;
         }
     } catch (const InputError&) {
         throw;

@@ -14,6 +14,7 @@ struct RunOptions {
     std::filesystem::path mesh_dir;         // where OBJ meshes are found
     std::filesystem::path references_dir;   // when set, also check the reference against its stored image
     bool keep_images = true;
+    bool diagnose = true;                   // evaluate the mistake catalogue on failing cases
 };
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);

@@ -32,6 +32,7 @@ RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& opt
         GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
         for (const CaseFile* c : g.cases) report.cases.push_back(run_case(*shader, *c, renderer, options));
     }
+    report.diagnosis = combined_diagnosis(report.cases);
     report.wall_ms = wall.ms();
     return report;
 }

@@ -418,10 +418,45 @@ TEST_F(RasterVsLlvmpipe, TriangleCrossingFarPlane) {
 
 // Larger than the viewport on every side: the x/y clip (or guard band) is used.
 TEST_F(RasterVsLlvmpipe, TrianglesBeyondTheViewport) {
+    {
+        Case c;
+        c.tris.push_back({at(c, -40.25, -3.5), at(c, 70.5, 12.75), at(c, 10.125, 90.0)});
+        expect_identical(c, 300);
+    }
+    {
+        Case c;
+        c.tris.push_back({at(c, 31.0, -2.0), at(c, 40.0, 40.0), at(c, 25.5, 33.0)});
+        expect_identical(c, 10);
+    }
+    {
+        Case c;  // far outside any guard band
+        c.tris.push_back({at(c, -30000.0, 3.25), at(c, 20.5, -50000.0), at(c, 29.75, 30.5)});
+        expect_identical(c, 10);
+    }
+}
+
+TEST_F(RasterVsLlvmpipe, ExploreRandomNearFar) {
     Case c;
-    c.tris.push_back({at(c, -40.25, -3.5), at(c, 70.5, 12.75), at(c, 10.125, 90.0)});
-    c.tris.push_back({at(c, 31.0, -2.0), at(c, 40.0, 40.0), at(c, 25.5, 33.0)});
-    expect_identical(c, 300);
+    std::mt19937 rng(7u);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f);
+    for (int i = 0; i < 60; ++i) {
+        Tri t;
+        for (glm::vec4& v : t) {
+            const float w = wd(rng);
+            v = glm::vec4(1.5f * u(rng) * w, 1.5f * u(rng) * w, 2.0f * u(rng) * w, w);
+        }
+        c.tris.push_back(t);
+    }
+    for (bool reversed : {false, true}) {
+        const Compared r = compare(reversed ? with_reversed_winding(c) : c);
+        EXPECT_TRUE(r.diffs.empty()) << describe(r.diffs);
+    }
+    for (size_t i = 0; i < c.tris.size(); ++i) {
+        Case one;
+        one.tris = {c.tris[i]};
+        const Compared r = compare(one);
+        EXPECT_TRUE(r.diffs.empty()) << i << ": " << describe(r.diffs);
+    }
 }
 
 // ~200 small overlapping triangles with depth, random float positions and z.
@@ -440,6 +475,88 @@ TEST_F(RasterVsLlvmpipe, RandomSmallTrianglesWithDepth) {
         c.tris.push_back(t);
     }
     expect_identical(c, 1000);
+}
+
+int32_t solo(const Case& c, int32_t id, int x, int y, bool use_gl) {
+    Case one;
+    one.width = c.width;
+    one.height = c.height;
+    one.tris = {c.tris[size_t(id)]};
+    return use_gl ? gl().draw(one).at(x, y) : exact_coverage(input_of(one)).at(x, y);
+}
+double cpu_depth(const Case& c, int32_t id, int x, int y) {
+    Case one;
+    one.width = c.width;
+    one.height = c.height;
+    one.tris = {c.tris[size_t(id)]};
+    const RasterResult rr = rasterise(input_of(one));
+    const size_t p = rr.pixel(x, y);
+    double depth = -1;
+    for (uint32_t q = rr.first[p]; q < rr.first[p + 1]; ++q) depth = rr.candidates[q].depth;
+    return depth;
+}
+std::string clipinfo(const Tri& t) {
+    std::string s;
+    for (auto& v : t) {
+        if (v.z < -v.w) s += "N";
+        else if (v.z > v.w) s += "F";
+        else if (std::abs(v.x) > v.w || std::abs(v.y) > v.w) s += "X";
+        else s += ".";
+    }
+    return s;
+}
+void analyse(const Case& c, const std::vector<Diff>& diffs) {
+    for (const Diff& d : diffs) {
+        bool depth_order = d.gl >= 0 && d.cpu >= 0;
+        for (int32_t id : {d.gl, d.cpu})
+            if (id >= 0 && !(solo(c, id, d.x, d.y, true) == 0 && solo(c, id, d.x, d.y, false) == 0)) depth_order = false;
+        if (depth_order) {
+            const double a = cpu_depth(c, d.gl, d.x, d.y) * 16777215.0, b = cpu_depth(c, d.cpu, d.x, d.y) * 16777215.0;
+            std::printf("A px (%d,%d) gl %d cpu %d d24 %.4f %.4f diff %.4f  %s %s\n", d.x, d.y, d.gl, d.cpu, a, b, a - b,
+                        clipinfo(c.tris[size_t(d.gl)]).c_str(), clipinfo(c.tris[size_t(d.cpu)]).c_str());
+        } else {
+            std::string line = fmt::format("B px ({},{}) gl {} cpu {}:", d.x, d.y, d.gl, d.cpu);
+            for (int32_t id : {d.gl, d.cpu}) {
+                if (id < 0) continue;
+                line += fmt::format(" [tri {} solo gl {} cpu {} clip {}]", id, solo(c, id, d.x, d.y, true),
+                                    solo(c, id, d.x, d.y, false), clipinfo(c.tris[size_t(id)]));
+            }
+            std::printf("%s\n", line.c_str());
+        }
+    }
+}
+
+TEST_F(RasterVsLlvmpipe, ExploreMany) {
+    size_t total = 0, covered_px = 0;
+    for (unsigned seed = 1; seed <= 300; ++seed) {
+        Case c;
+        c.width = c.height = 64;
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f), off(-6.0f, 6.0f);
+        const int mode = seed % 3;
+        for (int i = 0; i < 100; ++i) {
+            Tri t;
+            const float cx = u(rng), cy = u(rng);
+            for (glm::vec4& v : t) {
+                if (mode == 0) {
+                    const float w = wd(rng);
+                    v = glm::vec4(1.5f * u(rng) * w, 1.5f * u(rng) * w, 2.0f * u(rng) * w, w);
+                } else if (mode == 1) {
+                    v = glm::vec4(cx + off(rng) / 32, cy + off(rng) / 32, u(rng), 1.0f);
+                } else {
+                    const float w = wd(rng);
+                    v = glm::vec4((cx + off(rng) / 32) * w, (cy + off(rng) / 32) * w, 0.9f * u(rng) * w, w);
+                }
+            }
+            c.tris.push_back(t);
+        }
+        const Compared r = compare(c);
+        total += r.diffs.size();
+        covered_px += covered(r.gl);
+        EXPECT_TRUE(r.diffs.empty()) << "seed " << seed << ": " << describe(r.diffs);
+        analyse(c, r.diffs);
+    }
+    std::printf("total diffs %zu over %zu covered px\n", total, covered_px);
 }
 
 }  // namespace

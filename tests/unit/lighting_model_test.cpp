@@ -100,8 +100,8 @@ TEST(ShadeBlinnPhong, FlatUsesTheBlinnPhongModel) {
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::flat), {}, kOrigin, kUp, kCamera), {0.76, 0.70, 0.345}));
 }
 
-TEST(ModelVariantTest, SpecularTimesObjectColour) {
-    ModelVariant variant;
+TEST(FormulationVariant, SpecularTimesObjectColour) {
+    Formulation variant;
     variant.specular_times_object_color = true;
     // Phong: (0.4,0.25,0.075) + 0.32*(0.8,0.5,0.15) = (0.656, 0.41, 0.123).
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), variant, kOrigin, kUp, kCamera), {0.656, 0.41, 0.123}));
@@ -110,8 +110,8 @@ TEST(ModelVariantTest, SpecularTimesObjectColour) {
         near3(shade(phong_family_scene(Task::blinn_phong), variant, kOrigin, kUp, kCamera), {0.76, 0.475, 0.1425}));
 }
 
-TEST(ModelVariantTest, ExponentFactorFour) {
-    ModelVariant variant;
+TEST(FormulationVariant, ExponentFactorFour) {
+    Formulation variant;
     variant.exponent_factor = 4.0;  // s' = 8
     // Phong: 0.5 * 0.8^8 = 0.08388608 -> (0.4,0.25,0.075) + 0.08388608*(0.8,1,0.6).
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), variant, kOrigin, kUp, kCamera),
@@ -121,7 +121,7 @@ TEST(ModelVariantTest, ExponentFactorFour) {
                       {0.66244, 0.57805, 0.27183}));
 }
 
-TEST(ModelVariantTest, GateSpecularByDiffusePhong) {
+TEST(FormulationVariant, GateSpecularByDiffusePhong) {
     // Light below the surface at (0,3,-4): l = (0,0.6,-0.8), <n,l> = -0.8, I_d = 0.
     // r = 2*(-0.8)*n - l = (0,-0.6,-0.8); camera at (0,-3,-4): v = r, <r,v> = 1, I_s = ks = 0.5.
     Scene s = phong_family_scene(Task::phong);
@@ -129,25 +129,25 @@ TEST(ModelVariantTest, GateSpecularByDiffusePhong) {
     const glm::dvec3 camera{0.0, -3.0, -4.0};
     // Ungated: 0.1*(0.8,0.5,0.15) + 0.5*(0.8,1,0.6) = (0.48, 0.55, 0.315).
     EXPECT_TRUE(near3(shade(s, {}, kOrigin, kUp, camera), {0.48, 0.55, 0.315}));
-    ModelVariant gated;
+    Formulation gated;
     gated.gate_specular_by_diffuse = true;
     // Gated: the ambient term only.
     EXPECT_TRUE(near3(shade(s, gated, kOrigin, kUp, camera), {0.08, 0.05, 0.015}));
 }
 
-TEST(ModelVariantTest, GateSpecularByDiffuseBlinnPhong) {
+TEST(FormulationVariant, GateSpecularByDiffuseBlinnPhong) {
     // l = (0,0.6,-0.8), v = (0,0,1): h = (0,0.6,0.2)/sqrt(0.4), <n,h>^2 = 0.04/0.4 = 0.1; I_s = 0.05.
     Scene s = phong_family_scene(Task::blinn_phong);
     s.light.position = {0.0, 3.0, -4.0};
     // Ungated: 0.1*(0.8,0.5,0.15) + 0.05*(0.8,1,0.6) = (0.12, 0.10, 0.045).
     EXPECT_TRUE(near3(shade(s, {}, kOrigin, kUp, kCamera), {0.12, 0.10, 0.045}));
-    ModelVariant gated;
+    Formulation gated;
     gated.gate_specular_by_diffuse = true;
     EXPECT_TRUE(near3(shade(s, gated, kOrigin, kUp, kCamera), {0.08, 0.05, 0.015}));
 }
 
-TEST(ModelVariantTest, GateLeavesLitSurfaceAlone) {
-    ModelVariant gated;
+TEST(FormulationVariant, GateLeavesLitSurfaceAlone) {
+    Formulation gated;
     gated.gate_specular_by_diffuse = true;
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), gated, kOrigin, kUp, kCamera), {0.656, 0.57, 0.267}));
 }

@@ -92,6 +92,13 @@ TEST(BlinnSpecularTerm, NegativeDotGivesZero) {
     EXPECT_EQ(blinn_specular_term(0.75, {0.0, 1.0, 0.0}, {0.0, -0.6, 0.8}, 3.0), 0.0);
 }
 
+TEST(GlslPow, NegativeBaseIsNaN) {
+    // GLSL leaves pow(x, y) undefined for x < 0; glint models the drivers' NaN, even for integer y.
+    EXPECT_TRUE(std::isnan(glsl_pow(-0.5, 2.0)));
+    EXPECT_DOUBLE_EQ(glsl_pow(0.25, 0.5), 0.5);
+    EXPECT_EQ(glsl_pow(0.0, 8.0), 0.0);
+}
+
 TEST(WorldNormal, NonUniformScaleUsesInverseTranspose) {
     // M = diag(2,1,1): (M^-1)^T = diag(0.5,1,1), so (1,1,0) -> (0.5,1,0), not renormalised.
     Scene scene;

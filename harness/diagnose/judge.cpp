@@ -1,0 +1,70 @@
+#include "diagnose/judge.hpp"
+
+#include <algorithm>
+
+#include "util/stopwatch.hpp"
+
+namespace glint {
+
+namespace {
+
+// A wrong diagnosis is worse than none, so the bars are high. The mistake's
+// image must be at least four times closer to the student's than the closest
+// accepted variant, measured either way: by RMSE (when the mistake is also
+// within a few LSB in absolute terms), or by the fraction of pixels beyond
+// tolerance (when nearly all pixels match the mistake). The second form
+// catches small errors whose RMSE drowns in the 0.29 LSB quantisation noise.
+constexpr double kExplainRmseLsb = 3.0;
+constexpr double kExplainFailingFraction = 0.02;
+constexpr double kExplainRatio = 0.25;
+
+}  // namespace
+
+bool explains(const MistakeMatch& m, const CompareMetrics& closest) {
+    const bool by_rmse = m.rmse <= kExplainRmseLsb && m.rmse <= kExplainRatio * closest.rmse;
+    const bool by_pixels = m.failing_fraction <= kExplainFailingFraction &&
+                           m.failing_fraction <= kExplainRatio * closest.failing_fraction;
+    return by_rmse || by_pixels;
+}
+
+Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
+                bool diagnose) {
+    Judgement j;
+    Stopwatch raster_time;
+    const auto raster = rasterise_scene(scene, tolerance.coverage_margin);
+    j.reference_ms += raster_time.ms();
+    bool have_closest = false;
+    for (const Formulation& f : accepted_formulations(scene.task)) {
+        Stopwatch shade_time;
+        ReferenceImage ref = shade_reference(scene, raster, f);
+        j.reference_ms += shade_time.ms();
+        Stopwatch compare_time;
+        CompareResult cmp = compare_images(raw, shown, ref, tolerance);
+        j.compare_ms += compare_time.ms();
+        const bool better = !have_closest || cmp.metrics.failing < j.result.metrics.failing ||
+                            (cmp.metrics.failing == j.result.metrics.failing && cmp.metrics.rmse < j.result.metrics.rmse);
+        if (cmp.metrics.passed || better) {
+            j.variant = f.name;
+            j.result = std::move(cmp);
+            j.reference = std::move(ref);
+            have_closest = true;
+        }
+        if (j.result.metrics.passed) {
+            j.passed = true;
+            return j;
+        }
+    }
+    j.closest_variant_rmse = j.result.metrics.rmse;
+    if (!diagnose) return j;
+    Stopwatch diagnose_time;
+    for (const Formulation& m : mistake_catalogue(scene.task)) {
+        const CompareResult cmp = compare_images(raw, shown, shade_reference(scene, raster, m), tolerance);
+        MistakeMatch match{m.name, m.description, cmp.metrics.rmse, cmp.metrics.failing_fraction};
+        if (explains(match, j.result.metrics)) j.explaining.push_back(match);
+    }
+    std::sort(j.explaining.begin(), j.explaining.end(), [](const auto& a, const auto& b) { return a.rmse < b.rmse; });
+    j.diagnose_ms = diagnose_time.ms();
+    return j;
+}
+
+}  // namespace glint
