@@ -259,14 +259,14 @@ CaseFile parse_case_file(const fs::path& path, const fs::path& cases_root) {
     return c;
 }
 
-std::vector<CaseFile> load_cases(const fs::path& dir) {
+std::vector<CaseFile> load_cases(const fs::path& dir, const fs::path& cases_root) {
     if (!fs::is_directory(dir)) throw InputError(fmt::format("{}: not a directory of case files", dir.string()));
     std::vector<fs::path> files;
     for (const auto& e : fs::recursive_directory_iterator(dir))
         if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path());
     std::sort(files.begin(), files.end());
     std::vector<CaseFile> out;
-    for (const auto& f : files) out.push_back(parse_case_file(f, dir));
+    for (const auto& f : files) out.push_back(parse_case_file(f, cases_root.empty() ? dir : cases_root));
     return out;
 }
 

@@ -27,7 +27,8 @@ struct CaseFile {
 // names the case; a file outside it is named by its stem.
 CaseFile parse_case_file(const std::filesystem::path& path, const std::filesystem::path& cases_root);
 
-// Every *.toml below `dir`, sorted, parsed.
-std::vector<CaseFile> load_cases(const std::filesystem::path& dir);
+// Every *.toml below `dir`, sorted, parsed; named relative to `cases_root`
+// (by default `dir` itself).
+std::vector<CaseFile> load_cases(const std::filesystem::path& dir, const std::filesystem::path& cases_root = {});
 
 }  // namespace glint

@@ -78,7 +78,7 @@ std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<
     for (const auto& f : files) {
         if (!fs::exists(f)) throw InputError(fmt::format("{}: no such case file", f));
         if (fs::is_directory(f)) {
-            for (auto& c : load_cases(f)) out.push_back(std::move(c));
+            for (auto& c : load_cases(f, paths.cases())) out.push_back(std::move(c));
         } else {
             out.push_back(parse_case_file(f, paths.cases()));
         }

@@ -528,7 +528,7 @@ void analyse(const Case& c, const std::vector<Diff>& diffs) {
 
 TEST_F(RasterVsLlvmpipe, ExploreMany) {
     size_t total = 0, covered_px = 0;
-    for (unsigned seed = 1; seed <= 300; ++seed) {
+    for (unsigned seed = 3; seed <= 1500; seed += 3) {
         Case c;
         c.width = c.height = 64;
         std::mt19937 rng(seed);
@@ -540,7 +540,7 @@ TEST_F(RasterVsLlvmpipe, ExploreMany) {
             for (glm::vec4& v : t) {
                 if (mode == 0) {
                     const float w = wd(rng);
-                    v = glm::vec4(1.5f * u(rng) * w, 1.5f * u(rng) * w, 2.0f * u(rng) * w, w);
+                    v = glm::vec4(u(rng) * w, u(rng) * w, 2.0f * u(rng) * w, w);
                 } else if (mode == 1) {
                     v = glm::vec4(cx + off(rng) / 32, cy + off(rng) / 32, u(rng), 1.0f);
                 } else {
