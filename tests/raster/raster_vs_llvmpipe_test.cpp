@@ -505,6 +505,32 @@ std::string clipinfo(const Tri& t) {
     }
     return s;
 }
+// Near/far clipping in double; returns min distance (in sub-pixels) of a new vertex's window coordinate*256 to a .5 boundary.
+double tie_distance(const Case& c, const Tri& t) {
+    std::vector<glm::dvec4> poly;
+    for (auto& v : t) poly.push_back(glm::dvec4(v));
+    std::vector<bool> fresh(3, false);
+    for (int plane = 0; plane < 2; ++plane) {
+        std::vector<glm::dvec4> out;
+        std::vector<bool> of;
+        auto d = [&](const glm::dvec4& p) { return plane == 0 ? p.z + p.w : p.w - p.z; };
+        for (size_t i = 0; i < poly.size(); ++i) {
+            const auto &A = poly[i], &B = poly[(i + 1) % poly.size()];
+            const double da = d(A), db = d(B);
+            if (da >= 0) { out.push_back(A); of.push_back(fresh[i]); }
+            if ((da >= 0) != (db >= 0)) { out.push_back(A + (da / (da - db)) * (B - A)); of.push_back(true); }
+        }
+        poly = out;
+        fresh = of;
+    }
+    double best = 1e9;
+    for (size_t i = 0; i < poly.size(); ++i) {
+        if (!fresh[i]) continue;
+        const double wx = (poly[i].x / poly[i].w + 1) * 0.5 * c.width * 256, wy = (poly[i].y / poly[i].w + 1) * 0.5 * c.height * 256;
+        for (double s : {wx, wy}) best = std::min(best, std::abs(s - std::floor(s) - 0.5));
+    }
+    return best;
+}
 void analyse(const Case& c, const std::vector<Diff>& diffs) {
     for (const Diff& d : diffs) {
         bool depth_order = d.gl >= 0 && d.cpu >= 0;
@@ -518,8 +544,8 @@ void analyse(const Case& c, const std::vector<Diff>& diffs) {
             std::string line = fmt::format("B px ({},{}) gl {} cpu {}:", d.x, d.y, d.gl, d.cpu);
             for (int32_t id : {d.gl, d.cpu}) {
                 if (id < 0) continue;
-                line += fmt::format(" [tri {} solo gl {} cpu {} clip {}]", id, solo(c, id, d.x, d.y, true),
-                                    solo(c, id, d.x, d.y, false), clipinfo(c.tris[size_t(id)]));
+                line += fmt::format(" [tri {} solo gl {} cpu {} clip {} tie {:.3g}]", id, solo(c, id, d.x, d.y, true),
+                                    solo(c, id, d.x, d.y, false), clipinfo(c.tris[size_t(id)]), tie_distance(c, c.tris[size_t(id)]));
             }
             std::printf("%s\n", line.c_str());
         }
