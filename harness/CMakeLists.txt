@@ -21,6 +21,7 @@ add_library(glint_core STATIC
   reference/rasteriser.cpp
   reference/lighting_terms.cpp
   reference/lighting_model.cpp
+  isolate/supervisor.cpp
   reference/formulation.cpp
   reference/reference_renderer.cpp
   diagnose/judge.cpp

@@ -21,9 +21,10 @@ foreach(case_file IN LISTS glint_case_files)
   add_test(NAME "case/${name}" COMMAND glint run "${case_file}" ${glint_root_args} ${glint_mesh_args})
 endforeach()
 
-# 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken}/<name>/shader.{vert,frag},
+# 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken,hostile}/<name>/shader.{vert,frag},
 #    optional args.txt (one extra argument per line). valid must pass (exit 0),
-#    buggy must fail (1), broken must be rejected (2).
+#    buggy must fail (1), broken must be rejected (2), hostile (endless loops,
+#    huge allocations) must end as a verdict within its time limit (1).
 file(GLOB glint_corpus_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*/*/*")
 foreach(dir IN LISTS glint_corpus_dirs)
   if(NOT IS_DIRECTORY "${dir}")
@@ -39,6 +40,8 @@ foreach(dir IN LISTS glint_corpus_dirs)
     set(code 1)
   elseif(category STREQUAL "broken")
     set(code 2)
+  elseif(category STREQUAL "hostile")
+    set(code 1)
   else()
     message(FATAL_ERROR "corpus category must be valid, buggy or broken: ${dir}")
   endif()
@@ -55,8 +58,15 @@ foreach(dir IN LISTS glint_corpus_dirs)
     set(diagnosis_args "-DJSON=${json}" "-DDIAGNOSIS=${mistake}")
     list(APPEND extra --json "${json}")
   endif()
+  set(match_args)
+  if(category STREQUAL "hostile")
+    # The verdict must name what happened, and the harness must come back on its own.
+    set(match_args "-DMATCH=(TIMEOUT|CRASH|FAIL)")
+    list(APPEND extra --timeout 4)
+  endif()
   add_test(NAME "corpus/${rel}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} ${diagnosis_args} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} ${diagnosis_args} ${match_args}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
                    $<TARGET_FILE:glint> check --task ${task} "${dir}/shader.vert" "${dir}/shader.frag"
                    ${extra} ${glint_root_args} ${glint_mesh_args})
 endforeach()

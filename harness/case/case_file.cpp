@@ -63,6 +63,7 @@ public:
         if (!n) return std::nullopt;
         if (allow_scalar && n->is_number()) {
             const double v = *n->value<double>();
+            if (!std::isfinite(v)) fail(n, fmt::format("{} must be a finite number", key_name(key)));
             return glm::dvec3(v);
         }
         const toml::array* a = n->as_array();

@@ -30,6 +30,11 @@ constexpr int kExitUsage = 3;
 
 struct CommonOptions {
     std::string root, meshes, json, report;
+    double timeout_s = 10.0;
+    double memory_limit_mib = 8192;
+    bool no_isolation = false;
+
+    IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };
 
 void add_common(CLI::App* app, CommonOptions& o, bool outputs) {
@@ -38,7 +43,23 @@ void add_common(CLI::App* app, CommonOptions& o, bool outputs) {
     if (outputs) {
         app->add_option("--json", o.json, "write the full report as JSON to FILE");
         app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json and summary.txt to DIR");
+        app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
+            ->check(CLI::PositiveNumber);
+        app->add_option("--memory-limit", o.memory_limit_mib,
+                        "address-space limit in MiB for each child process (default 8192; 0 = none)")
+            ->check(CLI::NonNegativeNumber);
+        app->add_flag("--no-isolation", o.no_isolation,
+                      "run the GL work in this process (no time or memory limit; for debugging)");
     }
+}
+
+RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
+                     bool check_references) {
+    RunOptions ro;
+    ro.mesh_dir = paths.meshes;
+    if (check_references) ro.references_dir = paths.references();
+    ro.image_dir = o.report;
+    return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
 }
 
 int finish(const RunReport& report, const CommonOptions& o) {
@@ -66,7 +87,7 @@ int check(const CommonOptions& o, const std::string& task_name, const std::strin
     for (const auto& c : cases)
         if (c.task == *task) group.cases.push_back(&c);
     if (group.cases.empty()) throw InputError(fmt::format("no cases for task {} in {}", task_name, paths.cases().string()));
-    RunReport report = run_suite({group}, {paths.meshes, {}, !o.report.empty()});
+    RunReport report = run_groups({group}, o, paths, false);
     report.command = "check";
     report.task = task_name;
     return finish(report, o);
@@ -97,7 +118,7 @@ int run(const CommonOptions& o, const std::vector<std::string>& files, bool chec
     }
     std::vector<SuiteGroup> groups;
     for (auto& [task, g] : by_task) groups.push_back(std::move(g));
-    RunReport report = run_suite(groups, {paths.meshes, check_references ? paths.references() : fs::path{}, !o.report.empty()});
+    RunReport report = run_groups(groups, o, paths, check_references);
     report.command = "run";
     return finish(report, o);
 }

@@ -29,18 +29,13 @@ uint8_t to_unorm8(double v) {
     return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
 }
 
-Rgba8Image shown_image(const FloatImage& raw) {
-    Rgba8Image out(raw.width, raw.height);
+Rgba8Image shown_image(const Rgba8Image& model_pass) {
+    Rgba8Image out(model_pass.width, model_pass.height);
     const auto q = [](double v) { return double(to_unorm8(v)) / 255.0; };
-    for (size_t i = 0; i < raw.size(); ++i) {
-        const glm::vec4& p = raw.pixels[i];
-        // The raw target already holds the Model pass blended over (0,0,0,1):
-        // rgb * a with alpha a^2 + 1 - a. ShaderLabWeb's RGBA8 target stores that
-        // quantised; the R2T copy and the output quad each blend it over black
-        // again, multiplying by the alpha they sample. With alpha = 1 all of this
-        // is the identity and the result is exact.
-        double rgb[3] = {q(p.r), q(p.g), q(p.b)};
-        double alpha = q(p.a);
+    for (size_t i = 0; i < model_pass.size(); ++i) {
+        const Rgba8& p = model_pass.pixels[i];
+        double rgb[3] = {p.r / 255.0, p.g / 255.0, p.b / 255.0};
+        double alpha = p.a / 255.0;
         for (int pass = 0; pass < 2; ++pass) {
             for (double& c : rgb) c = q(c * alpha);
             alpha = q(alpha * alpha + (1.0 - alpha));
@@ -48,6 +43,18 @@ Rgba8Image shown_image(const FloatImage& raw) {
         out.pixels[i] = {to_unorm8(rgb[0]), to_unorm8(rgb[1]), to_unorm8(rgb[2]), 255};
     }
     return out;
+}
+
+Rgba8Image shown_image(const FloatImage& fragments) {
+    Rgba8Image model_pass(fragments.width, fragments.height);
+    for (size_t i = 0; i < fragments.size(); ++i) {
+        const glm::vec4& f = fragments.pixels[i];
+        const double a = std::isnan(f.a) ? 0.0 : std::clamp(double(f.a), 0.0, 1.0);
+        // SRC_ALPHA / ONE_MINUS_SRC_ALPHA over the (0,0,0,1) clear.
+        const auto c = [&](float v) { return to_unorm8((std::isnan(v) ? 0.0 : std::clamp(double(v), 0.0, 1.0)) * a); };
+        model_pass.pixels[i] = {c(f.r), c(f.g), c(f.b), to_unorm8(a * a + (1.0 - a))};
+    }
+    return shown_image(model_pass);
 }
 
 }  // namespace glint

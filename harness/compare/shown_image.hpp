@@ -18,10 +18,14 @@ struct RawAnomalies {
 
 RawAnomalies scan_raw(const FloatImage& raw);
 
-// Clamp, apply the two further alpha multiplications of ShaderLabWeb's pass
-// chain (exact for alpha = 1, and for a single fragment layer otherwise),
-// quantise with round-to-nearest. NaN becomes 0, as UNORM conversion does.
-Rgba8Image shown_image(const FloatImage& raw);
+// What the canvas shows, from ShaderLabWeb's RGBA8 Model pass target: its R2T
+// copy and the output quad each blend the texture over black, multiplying rgb
+// by the alpha they sample. With alpha = 1 both are the identity.
+Rgba8Image shown_image(const Rgba8Image& model_pass);
+
+// The same from float colours (one fragment layer over the black clear): clamp
+// and quantise as the RGBA8 target stores them (NaN becomes 0), then the passes.
+Rgba8Image shown_image(const FloatImage& fragments);
 
 uint8_t to_unorm8(double v);
 

@@ -1,6 +1,7 @@
 #include "gl/gl_renderer.hpp"
 
 #include <stdexcept>
+#include <tuple>
 
 #include <epoxy/gl.h>
 #include <fmt/format.h>
@@ -53,9 +54,10 @@ GlRenderer::~GlRenderer() {
         glDeleteBuffers(4, buffers);
         glDeleteVertexArrays(1, &m.vao);
     }
-    if (fbo_) glDeleteFramebuffers(1, &fbo_);
-    if (colour_) glDeleteRenderbuffers(1, &colour_);
-    if (depth_) glDeleteRenderbuffers(1, &depth_);
+    const GLuint fbos[] = {float_fbo_, unorm_fbo_};
+    const GLuint rbs[] = {float_colour_, unorm_colour_, depth_};
+    glDeleteFramebuffers(2, fbos);
+    glDeleteRenderbuffers(3, rbs);
 }
 
 GlRenderer::GpuMesh& GlRenderer::upload(const std::shared_ptr<const Mesh>& mesh) {
@@ -76,43 +78,48 @@ GlRenderer::GpuMesh& GlRenderer::upload(const std::shared_ptr<const Mesh>& mesh)
     return meshes_.emplace(mesh.get(), g).first->second;
 }
 
-void GlRenderer::ensure_target(int width, int height) {
-    if (fbo_ && width == width_ && height == height_) return;
-    if (!fbo_) {
-        glGenFramebuffers(1, &fbo_);
-        glGenRenderbuffers(1, &colour_);
+void GlRenderer::ensure_targets(int width, int height) {
+    if (float_fbo_ && width == width_ && height == height_) return;
+    if (!float_fbo_) {
+        glGenFramebuffers(1, &float_fbo_);
+        glGenFramebuffers(1, &unorm_fbo_);
+        glGenRenderbuffers(1, &float_colour_);
+        glGenRenderbuffers(1, &unorm_colour_);
         glGenRenderbuffers(1, &depth_);
     }
-    glBindRenderbuffer(GL_RENDERBUFFER, colour_);
+    glBindRenderbuffer(GL_RENDERBUFFER, float_colour_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+    glBindRenderbuffer(GL_RENDERBUFFER, unorm_colour_);
+    glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
     glBindRenderbuffer(GL_RENDERBUFFER, depth_);
     glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour_);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
-    if (GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER); s != GL_FRAMEBUFFER_COMPLETE)
-        throw std::runtime_error(fmt::format("RGBA32F + depth24 framebuffer incomplete (0x{:x})", s));
+    for (auto [fbo, colour, what] : {std::tuple{float_fbo_, float_colour_, "RGBA32F"}, std::tuple{unorm_fbo_, unorm_colour_, "RGBA8"}}) {
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, colour);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        if (GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER); s != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error(fmt::format("{} + depth24 framebuffer incomplete (0x{:x})", what, s));
+    }
     width_ = width;
     height_ = height;
 }
 
-FloatImage GlRenderer::render(const GlProgram& program, const Binding& binding,
-                              const std::vector<UniformValue>& uniforms, const std::shared_ptr<const Mesh>& mesh,
-                              int width, int height) {
-    ensure_target(width, height);
-    GpuMesh& g = upload(mesh);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
-    glViewport(0, 0, width, height);
-
+void GlRenderer::draw(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
+                      const GpuMesh& g, size_t index_count, bool blend) {
+    glViewport(0, 0, width_, height_);
     // ShaderLabWeb's Model pass state (shaderlabweb.md section 6).
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDepthMask(GL_TRUE);
     glDisable(GL_CULL_FACE);
     glFrontFace(GL_CCW);
-    glEnable(GL_BLEND);
-    glBlendEquation(GL_FUNC_ADD);
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    if (blend) {
+        glEnable(GL_BLEND);
+        glBlendEquation(GL_FUNC_ADD);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+    } else {
+        glDisable(GL_BLEND);
+    }
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClearDepthf(1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
@@ -143,13 +150,26 @@ FloatImage GlRenderer::render(const GlProgram& program, const Binding& binding,
                               GL_FALSE, 0, nullptr);
     }
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, g.index);
-    glDrawElements(GL_TRIANGLES, GLsizei(mesh->indices.size()), GL_UNSIGNED_INT, nullptr);
+    glDrawElements(GL_TRIANGLES, GLsizei(index_count), GL_UNSIGNED_INT, nullptr);
+}
 
-    FloatImage image(width, height);
+GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& binding,
+                                      const std::vector<UniformValue>& uniforms,
+                                      const std::shared_ptr<const Mesh>& mesh, int width, int height) {
+    ensure_targets(width, height);
+    const GpuMesh& g = upload(mesh);
+    Output out{FloatImage(width, height), Rgba8Image(width, height)};
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, image.pixels.data());
+
+    glBindFramebuffer(GL_FRAMEBUFFER, unorm_fbo_);
+    draw(program, binding, uniforms, g, mesh->indices.size(), true);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.model_pass.pixels.data());
+
+    glBindFramebuffer(GL_FRAMEBUFFER, float_fbo_);
+    draw(program, binding, uniforms, g, mesh->indices.size(), false);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.raw.pixels.data());
     check_gl("draw and readback");
-    return image;
+    return out;
 }
 
 }  // namespace glint

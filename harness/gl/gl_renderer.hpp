@@ -1,7 +1,11 @@
 #pragma once
-// Draws one mesh with one program into an offscreen RGBA32F + depth24 target
-// under ShaderLabWeb's render state, and reads the raw floats back, so values
-// below 0, above 1, NaN and Inf in fragColor stay observable.
+// Draws one mesh with one program twice, reading both back:
+//  * into RGBA8 + depth24 under ShaderLabWeb's exact render state (its Model
+//    pass): what the student sees, NaN stored as 0 and blended like the canvas;
+//  * into RGBA32F + depth24 with blending off, so the raw fragColor of the
+//    visible surface (below 0, above 1, NaN, Inf) stays observable. Blending a
+//    float target would let a hidden fragment's NaN leak through (NaN * 0 is
+//    NaN), which ShaderLabWeb's UNORM target never shows.
 #include <map>
 #include <memory>
 #include <vector>
@@ -20,9 +24,13 @@ public:
     GlRenderer(const GlRenderer&) = delete;
     GlRenderer& operator=(const GlRenderer&) = delete;
 
+    struct Output {
+        FloatImage raw;         // visible surface's fragColor, unclamped
+        Rgba8Image model_pass;  // ShaderLabWeb's Model pass target
+    };
     // Throws std::runtime_error on a GL failure (incomplete framebuffer, GL error).
-    FloatImage render(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
-                      const std::shared_ptr<const Mesh>& mesh, int width, int height);
+    Output render(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
+                  const std::shared_ptr<const Mesh>& mesh, int width, int height);
 
 private:
     struct GpuMesh {
@@ -30,10 +38,12 @@ private:
         unsigned vao = 0, position = 0, normal = 0, uv = 0, index = 0;
     };
     GpuMesh& upload(const std::shared_ptr<const Mesh>& mesh);
-    void ensure_target(int width, int height);
+    void ensure_targets(int width, int height);
+    void draw(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
+              const GpuMesh& g, size_t index_count, bool blend);
 
     std::map<const Mesh*, GpuMesh> meshes_;
-    unsigned fbo_ = 0, colour_ = 0, depth_ = 0;
+    unsigned float_fbo_ = 0, unorm_fbo_ = 0, float_colour_ = 0, unorm_colour_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;
 };
 

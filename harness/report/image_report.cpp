@@ -44,14 +44,15 @@ Rgba8Image error_map_image(const CaseOutcome& c) {
     return out;
 }
 
+void write_case_images(const std::filesystem::path& dir, const CaseOutcome& c) {
+    if (!c.shown.width) return;
+    const auto base = dir / c.name;
+    write_png(base / "result.png", c.shown);
+    write_png(base / "reference.png", quantised(c.reference));
+    write_png(base / "error.png", error_map_image(c));
+}
+
 void write_report_dir(const std::filesystem::path& dir, const RunReport& report) {
-    for (const auto& c : report.cases) {
-        if (!c.shown.width) continue;
-        const auto base = dir / c.name;
-        write_png(base / "result.png", c.shown);
-        write_png(base / "reference.png", quantised(c.reference));
-        write_png(base / "error.png", error_map_image(c));
-    }
     write_file_atomically(dir / "report.json", to_json(report).dump(2) + "\n");
     std::ostringstream text;
     write_text_report(text, report, false);

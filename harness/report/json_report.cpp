@@ -8,7 +8,9 @@ nlohmann::json diagnostic_json(const Diagnostic& d) {
             {"message", d.message}, {"source", d.quoted}};
 }
 
-nlohmann::json case_json(const CaseOutcome& c) {
+}  // namespace
+
+nlohmann::json case_to_json(const CaseOutcome& c) {
     nlohmann::json j{{"name", c.name},
                      {"description", c.description},
                      {"task", std::string(task_info(c.task).name)},
@@ -57,19 +59,98 @@ nlohmann::json case_json(const CaseOutcome& c) {
     return j;
 }
 
-}  // namespace
+nlohmann::json shader_to_json(const ShaderReport& s) {
+    nlohmann::json diags = nlohmann::json::array();
+    for (const auto& d : s.diagnostics) diags.push_back(diagnostic_json(d));
+    return {{"vertex", s.vertex}, {"fragment", s.fragment}, {"glsl_version", s.version},
+            {"rejected", s.rejected}, {"diagnostics", diags}, {"warnings", s.warnings},
+            {"timings_ms", {{"glslang", s.glslang_ms}, {"driver_compile_link", s.driver_ms}}}};
+}
+
+CaseOutcome case_from_json(const nlohmann::json& j) {
+    CaseOutcome c;
+    c.name = j.value("name", "");
+    c.description = j.value("description", "");
+    c.task = parse_task(j.value("task", "lambert")).value_or(Task::lambert);
+    c.verdict = parse_verdict(j.value("verdict", "error")).value_or(Verdict::error);
+    c.reason = j.value("reason", "");
+    c.warnings = j.value("warnings", std::vector<std::string>{});
+    c.variant = j.value("variant", "");
+    c.closest_variant_rmse = j.value("closest_variant_rmse_lsb", 0.0);
+    if (j.contains("tolerance")) {
+        c.tolerance.lsb = j["tolerance"].value("lsb", c.tolerance.lsb);
+        c.tolerance.max_failing_pixels = j["tolerance"].value("max_failing_pixels", 0L);
+        c.tolerance.coverage_margin = j["tolerance"].value("coverage_margin_px", c.tolerance.coverage_margin);
+    }
+    if (j.contains("reference_drift_pixels")) c.reference_drift = j["reference_drift_pixels"].get<size_t>();
+    if (j.contains("raw")) {
+        const auto& r = j["raw"];
+        c.raw = {r.value("negative", size_t(0)), r.value("above_one", size_t(0)), r.value("nan", size_t(0)),
+                 r.value("inf", size_t(0)), r.value("alpha_not_one", size_t(0))};
+    }
+    if (j.contains("timings_ms")) {
+        const auto& t = j["timings_ms"];
+        c.times = {t.value("glslang", 0.0), t.value("driver_compile_link", 0.0), t.value("render_readback", 0.0),
+                   t.value("reference", 0.0), t.value("compare", 0.0), t.value("diagnose", 0.0)};
+    }
+    if (j.contains("metrics")) {
+        const auto& m = j["metrics"];
+        c.metrics.pixels = m.value("pixels", size_t(0));
+        c.metrics.max_error = m.value("max_error_lsb", 0.0);
+        c.metrics.rmse = m.value("rmse_lsb", 0.0);
+        c.metrics.p99_error = m.value("p99_error_lsb", 0.0);
+        c.metrics.failing = m.value("failing_pixels", size_t(0));
+        c.metrics.failing_fraction = m.value("failing_fraction", 0.0);
+        c.metrics.nan_inf = m.value("nan_inf_pixels", size_t(0));
+        c.metrics.full_failing = m.value("full_failing", size_t(0));
+        c.metrics.partial_exact_differs = m.value("partial_exact_differs", size_t(0));
+        if (m.contains("coverage")) {
+            c.metrics.full = m["coverage"].value("full", size_t(0));
+            c.metrics.partial = m["coverage"].value("partial", size_t(0));
+            c.metrics.none = m["coverage"].value("none", size_t(0));
+        }
+        c.metrics.passed = c.verdict == Verdict::passed;
+        for (const auto& p : m.value("first_failures", nlohmann::json::array())) {
+            PixelReport r;
+            r.x = p.value("x", 0);
+            r.y = p.value("y", 0);
+            r.coverage = p.value("coverage", "");
+            r.error = p.value("error_lsb", 0.0);
+            const auto e = p.value("expected", std::vector<double>{0, 0, 0});
+            const auto a = p.value("actual", std::vector<double>{0, 0, 0});
+            if (e.size() == 3) r.expected = {e[0], e[1], e[2]};
+            if (a.size() == 3) r.actual = {a[0], a[1], a[2]};
+            c.metrics.first_failures.push_back(r);
+        }
+    }
+    for (const auto& e : j.value("explained_by", nlohmann::json::array()))
+        c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
+                                e.value("failing_fraction", 0.0)});
+    return c;
+}
+
+ShaderReport shader_from_json(const nlohmann::json& j) {
+    ShaderReport s;
+    s.vertex = j.value("vertex", "");
+    s.fragment = j.value("fragment", "");
+    s.version = j.value("glsl_version", "");
+    s.rejected = j.value("rejected", false);
+    s.warnings = j.value("warnings", std::vector<std::string>{});
+    for (const auto& d : j.value("diagnostics", nlohmann::json::array()))
+        s.diagnostics.push_back({d.value("origin", ""), d.value("file", ""), d.value("line", 0), d.value("severity", ""),
+                                 d.value("message", ""), d.value("source", "")});
+    if (j.contains("timings_ms")) {
+        s.glslang_ms = j["timings_ms"].value("glslang", 0.0);
+        s.driver_ms = j["timings_ms"].value("driver_compile_link", 0.0);
+    }
+    return s;
+}
 
 nlohmann::json to_json(const RunReport& r) {
     nlohmann::json shaders = nlohmann::json::array();
-    for (const auto& s : r.shaders) {
-        nlohmann::json diags = nlohmann::json::array();
-        for (const auto& d : s.diagnostics) diags.push_back(diagnostic_json(d));
-        shaders.push_back({{"vertex", s.vertex}, {"fragment", s.fragment}, {"glsl_version", s.version},
-                           {"rejected", s.rejected}, {"diagnostics", diags}, {"warnings", s.warnings},
-                           {"timings_ms", {{"glslang", s.glslang_ms}, {"driver_compile_link", s.driver_ms}}}});
-    }
+    for (const auto& s : r.shaders) shaders.push_back(shader_to_json(s));
     nlohmann::json cases = nlohmann::json::array();
-    for (const auto& c : r.cases) cases.push_back(case_json(c));
+    for (const auto& c : r.cases) cases.push_back(case_to_json(c));
     nlohmann::json diagnosis = nullptr;
     if (r.diagnosis)
         diagnosis = {{"mistake", r.diagnosis->name.empty() ? nlohmann::json() : nlohmann::json(r.diagnosis->name)},
@@ -87,6 +168,8 @@ nlohmann::json to_json(const RunReport& r) {
             {"summary",
              {{"passed", r.count(Verdict::passed)},
               {"failed", r.count(Verdict::failed)},
+              {"timed_out", r.count(Verdict::timed_out)},
+              {"crashed", r.count(Verdict::crashed)},
               {"not_applicable", r.count(Verdict::not_applicable)},
               {"errors", r.count(Verdict::error)},
               {"exit_code", r.exit_code()},

@@ -13,6 +13,10 @@
 namespace glint {
 namespace {
 
+// libpng prints its errors before jumping back; glint reports them itself.
+void quiet_error(png_structp png, png_const_charp) { png_longjmp(png, 1); }
+void quiet_warning(png_structp, png_const_charp) {}
+
 struct FileCloser {
     void operator()(FILE* f) const { if (f) std::fclose(f); }
 };
@@ -66,7 +70,7 @@ void write_png16(const std::filesystem::path& path, const Rgba16Image& image) {
 Rgba16Image read_png16(const std::filesystem::path& path) {
     std::unique_ptr<FILE, FileCloser> file(std::fopen(path.c_str(), "rb"));
     if (!file) throw InputError(fmt::format("{}: cannot read PNG", path.string()));
-    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, quiet_error, quiet_warning);
     png_infop info = png_create_info_struct(png);
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_read_struct(&png, &info, nullptr);

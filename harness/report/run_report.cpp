@@ -14,7 +14,8 @@ bool RunReport::any_rejected() const {
 
 int RunReport::exit_code() const {
     if (any_rejected()) return 2;
-    if (count(Verdict::failed) || count(Verdict::error)) return 1;
+    for (const auto& c : cases)
+        if (is_failure(c.verdict)) return 1;
     return 0;
 }
 

@@ -23,8 +23,8 @@ const char* verdict_colour(Verdict v) {
     switch (v) {
         case Verdict::passed: return "32";
         case Verdict::failed: return "31;1";
-        case Verdict::not_applicable: return "2";
-        case Verdict::error: return "35;1";
+        case Verdict::not_applicable: case Verdict::not_run: return "2";
+        case Verdict::error: case Verdict::timed_out: case Verdict::crashed: return "35;1";
     }
     return "0";
 }
@@ -32,8 +32,8 @@ const char* verdict_colour(Verdict v) {
 }  // namespace
 
 void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
-    out << fmt::format("glint {}{}  [{} | {}]\n", r.command, r.task.empty() ? "" : " --task " + r.task, r.gl.renderer,
-                       r.gl.version);
+    out << fmt::format("glint {}{}  [{}]\n", r.command, r.task.empty() ? "" : " --task " + r.task,
+                       r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version);
     for (const auto& s : r.shaders) {
         out << fmt::format("shaders {} + {}: GLSL {}, glslang {:.1f} ms, driver compile+link {:.1f} ms{}\n", s.vertex,
                            s.fragment, s.version, s.glslang_ms, s.driver_ms,
@@ -44,7 +44,7 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
     size_t width = 4;
     for (const auto& c : r.cases) width = std::max(width, c.name.size());
     for (const auto& c : r.cases) {
-        const std::string verdict = fmt::format("{:<5}", verdict_name(c.verdict));
+        const std::string verdict = fmt::format("{:<7}", verdict_name(c.verdict));
         out << "  " << paint(colour, verdict_colour(c.verdict), verdict) << " " << fmt::format("{:<{}}", c.name, width);
         if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) {
             const auto& m = c.metrics;
@@ -84,14 +84,15 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
         else
             out << "no single diagnosis; each of these mistakes explains the failing cases: "
                 << fmt::format("{}", fmt::join(d.also_possible, ", ")) << "\n";
-    } else if (r.count(Verdict::failed)) {
+    } else if (r.count(Verdict::failed)) {  // only rendered-and-compared failures can be diagnosed
         out << "no known mistake explains the failing images clearly\n";
     }
-    const size_t passed = r.count(Verdict::passed), failed = r.count(Verdict::failed), na = r.count(Verdict::not_applicable),
-                 errors = r.count(Verdict::error);
+    size_t failing = 0;
+    for (const auto& c : r.cases) failing += is_failure(c.verdict);
+    const size_t passed = r.count(Verdict::passed), na = r.count(Verdict::not_applicable);
     const int code = r.exit_code();
     const char* word = code == 0 ? "PASS" : code == 2 ? "SHADER REJECTED" : "FAIL";
-    out << fmt::format("{} passed, {} failed", passed, failed + errors);
+    out << fmt::format("{} passed, {} failed", passed, failing);
     if (na) out << fmt::format(", {} not applicable", na);
     out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == 0 ? "32;1" : "31;1", word));
 }

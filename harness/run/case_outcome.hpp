@@ -14,8 +14,12 @@
 
 namespace glint {
 
-enum class Verdict { passed, failed, not_applicable, error };
+// timed_out and crashed come from the supervisor when the isolated child
+// running a student's shader hangs or dies; they fail the case like `failed`.
+enum class Verdict { passed, failed, not_applicable, error, timed_out, crashed, not_run };
+bool is_failure(Verdict v);
 std::string_view verdict_name(Verdict v);
+std::optional<Verdict> parse_verdict(std::string_view name);
 
 struct StageTimes {
     double glslang_ms = 0.0;    // per shader pair, shown on every case it ran

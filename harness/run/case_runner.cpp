@@ -17,8 +17,20 @@ std::string_view verdict_name(Verdict v) {
         case Verdict::failed: return "FAIL";
         case Verdict::not_applicable: return "n/a";
         case Verdict::error: return "error";
+        case Verdict::timed_out: return "TIMEOUT";
+        case Verdict::crashed: return "CRASH";
+        case Verdict::not_run: return "not run";
     }
     return "?";
+}
+
+bool is_failure(Verdict v) { return v != Verdict::passed && v != Verdict::not_applicable; }
+
+std::optional<Verdict> parse_verdict(std::string_view name) {
+    for (Verdict v : {Verdict::passed, Verdict::failed, Verdict::not_applicable, Verdict::error, Verdict::timed_out,
+                      Verdict::crashed, Verdict::not_run})
+        if (verdict_name(v) == name) return v;
+    return std::nullopt;
 }
 
 Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir) {
@@ -74,11 +86,13 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
 
         Stopwatch render_time;
-        const FloatImage raw = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+        const GlRenderer::Output rendered =
+            renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+        const FloatImage& raw = rendered.raw;
         out.times.render_ms = render_time.ms();
 
         out.raw = scan_raw(raw);
-        const Rgba8Image shown = shown_image(raw);
+        const Rgba8Image shown = shown_image(rendered.model_pass);
         Judgement j = judge(scene, raw, shown, c.tolerance, options.diagnose);
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;
@@ -100,7 +114,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
                                          "(run glint bless if the change is intended)", c.name, *out.reference_drift);
             }
         }
-        if (options.keep_images) {
+        if (!options.image_dir.empty()) {
             out.shown = shown;
             out.reference = ref.exact;
             out.error_map = std::move(cmp.error_map);

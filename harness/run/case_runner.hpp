@@ -13,8 +13,9 @@ namespace glint {
 struct RunOptions {
     std::filesystem::path mesh_dir;         // where OBJ meshes are found
     std::filesystem::path references_dir;   // when set, also check the reference against its stored image
-    bool keep_images = true;
+    std::filesystem::path image_dir;        // when set, each case's PNGs are written there as it finishes
     bool diagnose = true;                   // evaluate the mistake catalogue on failing cases
+    int progress_fd = -1;                   // isolated child: JSON lines about each shader and case, as they finish
 };
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);

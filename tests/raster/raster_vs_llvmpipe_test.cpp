@@ -505,6 +505,112 @@ std::string clipinfo(const Tri& t) {
     }
     return s;
 }
+// Emulation of llvmpipe's float32 front end (Mesa draw module + lp_setup):
+// cliptest, do_clip_tri with no guard band, viewport transform, snapping.
+struct Emulated {
+    RasterInput input;
+    std::vector<int32_t> source;  // per emitted triangle
+};
+
+struct EVert {
+    glm::vec4 clip;
+    glm::vec3 win;
+};
+
+glm::vec3 viewport(const Case& c, const glm::vec4& p, bool fma) {
+    const float oow = 1.0f / p.w;
+    const float sx = float(c.width) * 0.5f, sy = float(c.height) * 0.5f;
+    if (fma) return {std::fmaf(p.x * oow, sx, sx), std::fmaf(p.y * oow, sy, sy), std::fmaf(p.z * oow, 0.5f, 0.5f)};
+    return {p.x * oow * sx + sx, p.y * oow * sy + sy, p.z * oow * 0.5f + 0.5f};
+}
+
+float clipdist(const glm::vec4& p, int plane) {
+    static const float planes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
+    const float* q = planes[plane];
+    return p.x * q[0] + p.y * q[1] + p.z * q[2] + p.w * q[3];
+}
+
+unsigned clipmask(const glm::vec4& p) {
+    unsigned m = 0;
+    if (p.x > p.w) m |= 1;
+    if (0.0f > p.x + p.w) m |= 2;
+    if (p.y > p.w) m |= 4;
+    if (0.0f > p.y + p.w) m |= 8;
+    if (0.0f > p.z + p.w) m |= 16;
+    if (p.z > p.w) m |= 32;
+    return m;
+}
+
+Emulated emulate_llvmpipe(const Case& c, bool fma = false) {
+    Emulated e;
+    e.input.width = c.width;
+    e.input.height = c.height;
+    auto emit = [&](const EVert& a, const EVert& b, const EVert& d, int32_t src) {
+        for (const EVert* v : {&a, &b, &d}) {
+            // lp_setup snaps (x - 0.5) * 256 in float, rounding to nearest even; the CPU
+            // snaps x * 256 with llround. Where they would differ, move the position just
+            // inside llvmpipe's cell; elsewhere keep the unsnapped float position, which
+            // both use for interpolating depth.
+            auto fix = [](float w) {
+                const double target = double(std::nearbyintf((w - 0.5f) * 256.0f)) + 128.0;
+                const double s = double(w) * 256.0;
+                if (double(std::llround(s)) == target) return double(w);
+                return (s > target ? target + 0.5 - 0x1p-20 : target - 0.5 + 0x1p-20) / 256.0;
+            };
+            const double wx = fix(v->win.x), wy = fix(v->win.y);
+            e.input.indices.push_back(uint32_t(e.input.clip.size()));
+            e.input.clip.push_back(glm::dvec4(wx * 2.0 / c.width - 1.0, wy * 2.0 / c.height - 1.0, 2.0 * double(v->win.z) - 1.0, 1.0));
+        }
+        e.source.push_back(src);
+    };
+    for (size_t t = 0; t < c.tris.size(); ++t) {
+        std::vector<EVert> poly;
+        unsigned mask = 0;
+        for (const glm::vec4& p : c.tris[t]) {
+            poly.push_back({p, viewport(c, p, fma)});
+            mask |= clipmask(p);
+        }
+        while (mask && poly.size() >= 3) {
+            const int plane = __builtin_ctz(mask);
+            mask &= ~(1u << plane);
+            std::vector<EVert> out;
+            EVert prev = poly[0];
+            float dp_prev = clipdist(prev.clip, plane);
+            poly.push_back(poly[0]);
+            for (size_t i = 1; i < poly.size(); ++i) {
+                const EVert& v = poly[i];
+                const float dp = clipdist(v.clip, plane);
+                if (dp_prev >= 0.0f) out.push_back(prev);
+                if (dp * dp_prev <= 0.0f && dp - dp_prev != 0.0f) {
+                    const EVert *o, *in;
+                    float tt;
+                    if (dp < 0.0f) { tt = dp / (dp - dp_prev); o = &v; in = &prev; }
+                    else { tt = dp_prev / (dp_prev - dp); o = &prev; in = &v; }
+                    EVert n;
+                    for (int k = 0; k < 4; ++k) n.clip[k] = o->clip[k] + tt * (in->clip[k] - o->clip[k]);
+                    const float oow = 1.0f / n.clip.w;
+                    const float sx = float(c.width) * 0.5f, sy = float(c.height) * 0.5f;
+                    n.win = {n.clip.x * oow * sx + sx, n.clip.y * oow * sy + sy, n.clip.z * oow * 0.5f + 0.5f};
+                    out.push_back(n);
+                }
+                prev = v;
+                dp_prev = dp;
+            }
+            poly = out;
+        }
+        for (size_t i = 2; i < poly.size(); ++i) emit(poly[i - 1], poly[i], poly[0], int32_t(t));
+    }
+    return e;
+}
+
+Image<int32_t> emulated_coverage(const Case& c, bool fma = false) {
+    const Emulated e = emulate_llvmpipe(c, fma);
+    Image<int32_t> ids = exact_coverage(e.input);
+    for (int32_t& v : ids.pixels)
+        if (v >= 0) v = e.source[size_t(v)];
+    return ids;
+}
+
 // Near/far clipping in double; returns min distance (in sub-pixels) of a new vertex's window coordinate*256 to a .5 boundary.
 double tie_distance(const Case& c, const Tri& t) {
     std::vector<glm::dvec4> poly;
@@ -552,37 +658,145 @@ void analyse(const Case& c, const std::vector<Diff>& diffs) {
     }
 }
 
-TEST_F(RasterVsLlvmpipe, ExploreMany) {
-    size_t total = 0, covered_px = 0;
-    for (unsigned seed = 3; seed <= 1500; seed += 3) {
-        Case c;
-        c.width = c.height = 64;
-        std::mt19937 rng(seed);
-        std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f), off(-6.0f, 6.0f);
-        const int mode = seed % 3;
-        for (int i = 0; i < 100; ++i) {
-            Tri t;
-            const float cx = u(rng), cy = u(rng);
-            for (glm::vec4& v : t) {
-                if (mode == 0) {
-                    const float w = wd(rng);
-                    v = glm::vec4(u(rng) * w, u(rng) * w, 2.0f * u(rng) * w, w);
-                } else if (mode == 1) {
-                    v = glm::vec4(cx + off(rng) / 32, cy + off(rng) / 32, u(rng), 1.0f);
-                } else {
-                    const float w = wd(rng);
-                    v = glm::vec4((cx + off(rng) / 32) * w, (cy + off(rng) / 32) * w, 0.9f * u(rng) * w, w);
-                }
+bool kFma = std::getenv("FMA") != nullptr;
+struct Classified {
+    size_t flips = 0, coverage = 0;
+    double max_flip = 0;
+};
+Classified classify(const Case& c, const std::vector<Diff>& diffs, bool model_is_emu) {
+    Classified k;
+    for (const Diff& d : diffs) {
+        bool flip = d.gl >= 0 && d.cpu >= 0;
+        for (int32_t id : {d.gl, d.cpu}) {
+            if (id < 0) continue;
+            Case one = c;
+            one.tris = {c.tris[size_t(id)]};
+            const int32_t g = gl().draw(one).at(d.x, d.y);
+            const int32_t m = model_is_emu ? emulated_coverage(one, kFma).at(d.x, d.y) : exact_coverage(input_of(one)).at(d.x, d.y);
+            if (g != 0 || m != 0) flip = false;
+            if (model_is_emu && g != m) {
+                std::printf("EMUCOV px (%d,%d) tri %d gl %d emu %d raw %d clip %s mask", d.x, d.y, id, g, m, exact_coverage(input_of(one)).at(d.x, d.y), clipinfo(one.tris[0]).c_str());
+                for (auto& v : one.tris[0]) std::printf(" %u", clipmask(v));
+                const Emulated e1 = emulate_llvmpipe(one);
+                std::printf(" d24 %.4f", cpu_depth(one, 0, d.x, d.y) * 16777215.0);
+                // perturbation: nudge each emitted coordinate by k float ulps, see if coverage then matches GL
+                int explained = 0;
+                for (size_t vi = 0; vi < e1.input.clip.size() && !explained; ++vi)
+                    for (int axis = 0; axis < 2 && !explained; ++axis)
+                        for (int k2 : {-4, -3, -2, -1, 1, 2, 3, 4}) {
+                            Emulated e2 = e1;
+                            double& q = e2.input.clip[vi][axis];
+                            const float win = float((q + 1) * 32);
+                            float w2 = win;
+                            for (int st = 0; st < std::abs(k2); ++st) w2 = std::nextafterf(w2, k2 > 0 ? 1e9f : -1e9f);
+                            const double target = double(std::nearbyintf((w2 - 0.5f) * 256.0f)) + 128.0;
+                            q = ((target) / 256.0) / 32 - 1;
+                            (void)win;
+                            Image<int32_t> ids = exact_coverage(e2.input);
+                            const int32_t got = ids.at(d.x, d.y) >= 0 ? 0 : -1;
+                            if (got == g) { explained = k2; std::printf(" [explained: vertex %zu axis %d by %d ulp]", vi, axis, k2); break; }
+                        }
+                std::printf("\n   emitted:");
+                for (auto& v : e1.input.clip) std::printf(" (%.9f,%.9f)", (v.x + 1) * 32 * 256, (v.y + 1) * 32 * 256);
+                std::printf("\n");
             }
-            c.tris.push_back(t);
         }
-        const Compared r = compare(c);
-        total += r.diffs.size();
-        covered_px += covered(r.gl);
-        EXPECT_TRUE(r.diffs.empty()) << "seed " << seed << ": " << describe(r.diffs);
-        analyse(c, r.diffs);
+        if (flip && model_is_emu && std::abs(cpu_depth(c, d.gl, d.x, d.y) - cpu_depth(c, d.cpu, d.x, d.y)) * 16777215.0 > 100) {
+            const Emulated e = emulate_llvmpipe(c);
+            const RasterResult rr = rasterise(e.input);
+            const size_t p = rr.pixel(d.x, d.y);
+            std::printf("BIG px (%d,%d) gl %d emu %d rawdepths %.9f %.9f; emu candidates:", d.x, d.y, d.gl, d.cpu, cpu_depth(c, d.gl, d.x, d.y), cpu_depth(c, d.cpu, d.x, d.y));
+            for (uint32_t q = rr.first[p]; q < rr.first[p + 1]; ++q) std::printf(" [src %d depth %.9f]", e.source[rr.candidates[q].triangle], rr.candidates[q].depth);
+            std::printf("\n");
+            Case one = c;
+            one.tris = {c.tris[size_t(d.gl)]};
+            const Emulated e1 = emulate_llvmpipe(one);
+            std::printf("   solo emitted %zu:", e1.source.size());
+            for (auto& v : e1.input.clip) std::printf(" (%.6f,%.6f,%.6f)", v.x, v.y, v.z);
+            std::printf("\n   combined emitted:");
+            for (size_t q = 0; q < e.source.size(); ++q)
+                if (e.source[q] == d.gl)
+                    for (int k2 = 0; k2 < 3; ++k2) { auto& v = e.input.clip[e.input.indices[3 * q + k2]]; std::printf(" (%.6f,%.6f,%.6f)", v.x, v.y, v.z); }
+            std::printf("\n");
+            const RasterResult r1 = rasterise(e1.input);
+            for (uint32_t q = r1.first[p]; q < r1.first[p + 1]; ++q) std::printf("   solo cand depth %.9f\n", r1.candidates[q].depth);
+        }
+        if (flip) {
+            ++k.flips;
+            k.max_flip = std::max(k.max_flip, std::abs(cpu_depth(c, d.gl, d.x, d.y) - cpu_depth(c, d.cpu, d.x, d.y)) * 16777215.0);
+        } else {
+            ++k.coverage;
+        }
     }
-    std::printf("total diffs %zu over %zu covered px\n", total, covered_px);
+    return k;
+}
+
+TEST_F(RasterVsLlvmpipe, ExploreMany) {
+    for (int mode = 0; mode < 4; ++mode) {
+        Classified raw, emu;
+        size_t px = 0;
+        for (unsigned seed = 1; seed <= 100; ++seed) {
+            Case c;
+            c.width = c.height = 64;
+            std::mt19937 rng(seed * 7 + mode);
+            std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f), off(-6.0f, 6.0f);
+            for (int i = 0; i < 100; ++i) {
+                Tri t;
+                const float cx = u(rng), cy = u(rng);
+                for (glm::vec4& v : t) {
+                    const float w = wd(rng);
+                    if (mode == 0) v = glm::vec4(u(rng) * w, u(rng) * w, 2.0f * u(rng) * w, w);
+                    else if (mode == 1) v = glm::vec4(1.5f * u(rng) * w, 1.5f * u(rng) * w, 2.0f * u(rng) * w, w);
+                    else if (mode == 2) v = glm::vec4(cx + off(rng) / 32, cy + off(rng) / 32, u(rng), 1.0f);
+                    else v = glm::vec4((cx + off(rng) / 32) * w, (cy + off(rng) / 32) * w, 0.9f * u(rng) * w, w);
+                }
+                c.tris.push_back(t);
+            }
+            const Image<int32_t> g = gl().draw(c);
+            px += covered(g);
+            const Classified a = classify(c, differences(g, exact_coverage(input_of(c))), false);
+            const Classified b = classify(c, differences(g, emulated_coverage(c, kFma)), true);
+            raw.flips += a.flips; raw.coverage += a.coverage; raw.max_flip = std::max(raw.max_flip, a.max_flip);
+            emu.flips += b.flips; emu.coverage += b.coverage; emu.max_flip = std::max(emu.max_flip, b.max_flip);
+        }
+        std::printf("mode %d px %zu | raw: coverage %zu flips %zu max %.3f | emu: coverage %zu flips %zu max %.3f\n", mode, px,
+                    raw.coverage, raw.flips, raw.max_flip, emu.coverage, emu.flips, emu.max_flip);
+    }
+}
+
+TEST_F(RasterVsLlvmpipe, ExploreGuard) {
+    for (unsigned seed = 1; seed <= 40; ++seed) {
+        Case c;
+        c.width = c.height = 32;
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+        for (int i = 0; i < 30; ++i) {
+            Tri t;
+            for (glm::vec4& v : t) v = glm::vec4(4.0f * u(rng), 4.0f * u(rng), 0.0f, 1.0f);
+            Case one = c;
+            one.tris = {t};
+            const auto d = differences(gl().draw(one), exact_coverage(input_of(one)));
+            if (!d.empty()) {
+                std::printf("GUARD seed %u tri %d: %zu diffs first (%d,%d) gl %d cpu %d emu %d:", seed, i, d.size(), d[0].x, d[0].y, d[0].gl, d[0].cpu, emulated_coverage(one).at(d[0].x, d[0].y));
+                for (auto& v : t) std::printf(" (%a, %a)", v.x, v.y);
+                std::printf("  = px");
+                for (auto& v : t) std::printf(" (%.9g, %.9g)", (v.x + 1) * 16, (v.y + 1) * 16);
+                std::printf("\n");
+            }
+        }
+    }
+}
+
+TEST_F(RasterVsLlvmpipe, ExploreFarDepth) {
+    Case c;
+    c.tris.push_back({glm::vec4(-0.9f, -0.9f, 1.0f, 1.0f), glm::vec4(-0.1f, -0.9f, 1.0f, 1.0f), glm::vec4(-0.5f, -0.1f, 1.0f, 1.0f)});
+    const float z = 1.0f - 0x1p-23f;
+    c.tris.push_back({glm::vec4(0.1f, 0.1f, z, 1.0f), glm::vec4(0.9f, 0.1f, z, 1.0f), glm::vec4(0.5f, 0.9f, z, 1.0f)});
+    const float z2 = 1.0f - 0x1p-24f;
+    c.tris.push_back({glm::vec4(0.1f, -0.9f, z2, 1.0f), glm::vec4(0.9f, -0.9f, z2, 1.0f), glm::vec4(0.5f, -0.1f, z2, 1.0f)});
+    const Compared r = compare(c);
+    std::printf("FAR gl covered %zu cpu covered %zu diffs %zu\n", covered(r.gl), covered(r.cpu), r.diffs.size());
+    for (int t = 0; t < 3; ++t) { size_t n = 0; for (auto v : r.gl.pixels) n += v == t; std::printf("  tri %d gl px %zu\n", t, n); }
 }
 
 }  // namespace

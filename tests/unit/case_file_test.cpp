@@ -230,9 +230,7 @@ TEST(CaseFileTest, NonFiniteNumbersAreRejected) {
                     5, "camera.fov");
 }
 
-// LIBRARY BUG (case/case_file.cpp, Reader::vec3, the allow_scalar branch): a
-// scalar model.scale is not checked for finiteness, unlike every other number,
-// so `scale = inf` gives an infinite model matrix instead of an InputError.
+// A scalar model.scale must be finite like every other number in a case file.
 TEST(CaseFileTest, NonFiniteScalarScaleIsRejected) {
     expect_error_at("task = \"lambert\"\n"
                     "[light]\n"

@@ -1,0 +1,35 @@
+#version 330 core
+// Valid alternative: desktop GLSL 3.30 core, and GLSL's reflect(-l, n) (equal to
+// 2<n,l>n - l for unit n and l) instead of the handout's explicit formula.
+// Point light (lightPosition) or directional light (lightDirection, towards the
+// light); directionalLight says which.
+precision highp float;
+
+in vec3 fragmentPositionWorld;
+in vec3 fragmentNormalWorld;
+
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec4 fragColor;
+
+void main() {
+    vec3 p = fragmentPositionWorld;
+    vec3 n = normalize(fragmentNormalWorld);
+    vec3 l = directionalLight ? normalize(lightDirection) : normalize(lightPosition - p);
+    vec3 v = normalize(cameraPosition - p);
+    vec3 r = reflect(-l, n);
+
+    float I_a = ka;
+    float I_d = kd * clamp(dot(n, l), 0.0, 1.0);
+    float I_s = ks * pow(clamp(dot(r, v), 0.0, 1.0), shininess);
+    fragColor = vec4((I_a + I_d) * objectColor * lightColor + I_s * lightColor, 1.0);
+}

@@ -1,0 +1,28 @@
+#version 300 es
+// Point and directional light, transformed into view space here.
+precision highp float;
+in vec3 positionView;
+in vec3 normalView;
+uniform mat4 vMatrix;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+out vec4 outColor;
+void main() {
+    vec3 n = normalize(normalView);
+    vec3 l = directionalLight ? normalize(mat3(vMatrix) * lightDirection)
+                              : normalize((vMatrix * vec4(lightPosition, 1.0)).xyz - positionView);
+    vec3 v = normalize(-positionView);
+    vec3 r = normalize(2.0 * dot(n, l) * n - l);
+    vec3 surface = objectColor * lightColor;
+    vec3 color = ka * surface
+               + kd * clamp(dot(n, l), 0.0, 1.0) * surface
+               + ks * pow(clamp(dot(r, v), 0.0, 1.0), shininess) * lightColor;
+    outColor = vec4(color, 1.0);
+}
