@@ -53,6 +53,13 @@ target_link_libraries(glint_core PUBLIC
 )
 target_compile_definitions(glint_core PUBLIC GLM_FORCE_CTOR_INIT)
 
-add_executable(glint cli/main.cpp cli/paths.cpp)
+add_executable(glint
+  cli/main.cpp
+  cli/paths.cpp
+  cli/common_options.cpp
+  cli/check_verb.cpp
+  cli/run_verb.cpp
+  cli/bless_verb.cpp
+)
 target_compile_definitions(glint PRIVATE GLINT_DATA_DIR="${GLINT_DATA_DIR}")
 target_link_libraries(glint PRIVATE glint_core CLI11::CLI11)

@@ -1,0 +1,68 @@
+#include "cli/common_options.hpp"
+
+#include <iostream>
+
+#include <fmt/format.h>
+
+#include "report/image_report.hpp"
+#include "report/json_report.hpp"
+#include "report/text_report.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+
+namespace glint {
+
+namespace fs = std::filesystem;
+
+void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
+    app->add_option("--root", o.root, "glint data root holding cases/, shaders/, references/ (default: $GLINT_ROOT, else the source tree)");
+    app->add_option("--meshes", o.meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES); OBJ cases are n/a without it");
+    if (!outputs) return;
+    app->add_option("--json", o.json, "write the full report as JSON to FILE");
+    app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json and summary.txt to DIR");
+    app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
+        ->check(CLI::PositiveNumber);
+    app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
+        ->check(CLI::NonNegativeNumber);
+    app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
+}
+
+RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
+                     bool check_references) {
+    RunOptions ro;
+    ro.mesh_dir = paths.meshes;
+    if (check_references) ro.references_dir = paths.references();
+    ro.image_dir = o.report;
+    return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
+}
+
+int finish(const RunReport& report, const CommonOptions& o) {
+    write_text_report(std::cout, report, colour_wanted(1));
+    if (!o.json.empty()) write_file_atomically(o.json, to_json(report).dump(2) + "\n");
+    if (!o.report.empty()) {
+        write_report_dir(o.report, report);
+        std::cout << "report written to " << o.report << "\n";
+    }
+    return report.exit_code();
+}
+
+ShaderPair reference_shaders(const DataPaths& paths, Task task) {
+    const std::string stem = (paths.shaders() / task_info(task).name).string();
+    return {read_shader_file(stem + ".vert"), read_shader_file(stem + ".frag")};
+}
+
+std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<std::string>& files) {
+    if (files.empty()) return load_cases(paths.cases());
+    std::vector<CaseFile> out;
+    for (const auto& f : files) {
+        if (!fs::exists(f)) throw InputError(fmt::format("{}: no such case file", f));
+        if (fs::is_directory(f)) {
+            for (auto& c : load_cases(f, paths.cases())) out.push_back(std::move(c));
+        } else {
+            out.push_back(parse_case_file(f, paths.cases()));
+        }
+    }
+    return out;
+}
+
+}  // namespace glint

@@ -1,0 +1,50 @@
+#pragma once
+// What the verbs share: the data paths, the output flags, the isolation limits,
+// running groups of cases and writing every requested report.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "case/case_file.hpp"
+#include "cli/paths.hpp"
+#include "isolate/supervisor.hpp"
+#include "report/run_report.hpp"
+#include "run/suite_runner.hpp"
+
+namespace glint {
+
+inline constexpr int kExitUsage = 3;
+
+struct CommonOptions {
+    std::string root, meshes, json, report;
+    double timeout_s = 10.0;
+    double memory_limit_mib = 8192;
+    bool no_isolation = false;
+
+    IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
+};
+
+// --root and --meshes; with `outputs` also --json, --report, --timeout, --memory-limit, --no-isolation.
+void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
+
+// Runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.
+RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
+                     bool check_references);
+
+// Prints the text report and writes --json / --report; returns the exit code.
+int finish(const RunReport& report, const CommonOptions& o);
+
+// The task's reference solution, shaders/<task>.vert and .frag.
+ShaderPair reference_shaders(const DataPaths& paths, Task task);
+
+// Case files and directories from the command line; every case when empty.
+std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<std::string>& files);
+
+// A verb: its CLI11 subcommand and what runs when it was chosen.
+struct Verb {
+    CLI::App* command = nullptr;
+    std::function<int()> run;
+};
+
+}  // namespace glint
