@@ -2,6 +2,8 @@
 #   case/ -> scene/ (+ mesh/) -> gl/ (render) | reference/ (CPU) -> compare/ -> report/
 # shader/ is glslang's validation; run/ is the executor that drives a case
 # through both paths; cli/ is the glint executable.
+# project/ reads ShaderLabWeb's saved projects (.json, or .zip through libzip).
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 add_library(glint_core STATIC
   util/atomic_file.cpp
   case/case_file.cpp
@@ -10,6 +12,9 @@ add_library(glint_core STATIC
   scene/value.cpp
   scene/semantics.cpp
   scene/binding.cpp
+  scene/param_overrides.cpp
+  project/project_file.cpp
+  project/project_case.cpp
   mesh/procedural.cpp
   mesh/obj_loader.cpp
   mesh/mesh_spec.cpp
@@ -19,6 +24,7 @@ add_library(glint_core STATIC
   gl/gl_program.cpp
   gl/gl_renderer.cpp
   reference/rasteriser.cpp
+  reference/undefined_ops.cpp
   reference/lighting_terms.cpp
   reference/lighting_model.cpp
   isolate/supervisor.cpp
@@ -33,10 +39,21 @@ add_library(glint_core STATIC
   report/text_report.cpp
   report/json_report.cpp
   report/image_report.cpp
+  report/outcome_text.cpp
+  report/html_report.cpp
+  report/junit_report.cpp
+  report/gradescope_report.cpp
   run/shader_under_test.cpp
   run/case_runner.cpp
   run/reference_images.cpp
   run/suite_runner.cpp
+  grade/submission.cpp
+  grade/grade_result.cpp
+  grade/grade_runner.cpp
+  sweep/knob.cpp
+  sweep/sweep.cpp
+  sweep/sweep_output.cpp
+  sweep/progress_bar.cpp
 )
 target_include_directories(glint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_core PUBLIC
@@ -50,6 +67,7 @@ target_link_libraries(glint_core PUBLIC
   PkgConfig::EPOXY
   PkgConfig::EGL
   PNG::PNG
+  PkgConfig::LIBZIP
 )
 target_compile_definitions(glint_core PUBLIC GLM_FORCE_CTOR_INIT)
 
@@ -60,6 +78,8 @@ add_executable(glint
   cli/check_verb.cpp
   cli/run_verb.cpp
   cli/bless_verb.cpp
+  cli/grade_verb.cpp
+  cli/sweep_verb.cpp
 )
 target_compile_definitions(glint PRIVATE GLINT_DATA_DIR="${GLINT_DATA_DIR}")
 target_link_libraries(glint PRIVATE glint_core CLI11::CLI11)

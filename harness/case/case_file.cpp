@@ -99,7 +99,7 @@ const toml::table* sub_table(Reader& top, const toml::table& root, std::string_v
     return t;
 }
 
-void parse_mesh(Reader& r, MeshSpec& m) {
+void parse_mesh(Reader& r, MeshSpec& m, const fs::path& case_dir) {
     const std::string type = r.string("type").value_or("sphere");
     if (type == "sphere") m.kind = MeshKind::sphere;
     else if (type == "cube") m.kind = MeshKind::cube;
@@ -117,8 +117,10 @@ void parse_mesh(Reader& r, MeshSpec& m) {
     if (m.kind == MeshKind::cube || m.kind == MeshKind::plane) m.subdivisions = r.integer("subdivisions", 1, 1024).value_or(1);
     if (m.kind == MeshKind::obj) {
         auto file = r.string("file");
-        if (!file) r.fail(nullptr, "an obj mesh needs mesh.file (a file name looked up in --meshes DIR)");
-        m.file = *file;
+        if (!file) r.fail(nullptr, "an obj mesh needs mesh.file (a file name looked up in --meshes DIR, or ./relative)");
+        // "./x.obj" and "../x.obj" are files glint ships, relative to the case file.
+        m.bundled = file->rfind("./", 0) == 0 || file->rfind("../", 0) == 0;
+        m.file = m.bundled ? (case_dir / *file).lexically_normal().string() : *file;
     }
 }
 
@@ -213,7 +215,7 @@ CaseFile parse_case_file(const fs::path& path, const fs::path& cases_root) {
 
     if (const toml::table* t = sub_table(top, root, "mesh")) {
         Reader r(*t, file, "mesh");
-        parse_mesh(r, c.mesh);
+        parse_mesh(r, c.mesh, path.parent_path());
         r.reject_unknown();
     }
     if (const toml::table* t = sub_table(top, root, "model")) {

@@ -23,7 +23,7 @@ int run_bless(const BlessArgs& a) {
     const auto cases = cases_from_args(paths, a.files);
     size_t written = 0, skipped = 0;
     for (const auto& c : cases) {
-        if (c.mesh.kind == MeshKind::obj && paths.meshes.empty()) {
+        if (c.mesh.needs_mesh_dir() && paths.meshes.empty()) {
             std::cout << fmt::format("skipped {}: needs the OBJ mesh {} (--meshes DIR)\n", c.name, c.mesh.file);
             ++skipped;
             continue;

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "report/gradescope_report.hpp"
 #include "report/image_report.hpp"
 #include "report/json_report.hpp"
+#include "report/junit_report.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -19,7 +21,9 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
     app->add_option("--meshes", o.meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES); OBJ cases are n/a without it");
     if (!outputs) return;
     app->add_option("--json", o.json, "write the full report as JSON to FILE");
-    app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json and summary.txt to DIR");
+    app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json, summary.txt and index.html (a page of it all) to DIR");
+    app->add_option("--junit", o.junit, "write a JUnit XML report (one testcase per case) to FILE");
+    app->add_option("--gradescope", o.gradescope, "write Gradescope's results.json (one point per applicable case) to FILE");
     app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
         ->check(CLI::PositiveNumber);
     app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
@@ -39,6 +43,8 @@ RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions&
 int finish(const RunReport& report, const CommonOptions& o) {
     write_text_report(std::cout, report, colour_wanted(1));
     if (!o.json.empty()) write_file_atomically(o.json, to_json(report).dump(2) + "\n");
+    if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
+    if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report));
     if (!o.report.empty()) {
         write_report_dir(o.report, report);
         std::cout << "report written to " << o.report << "\n";

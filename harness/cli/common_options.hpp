@@ -18,6 +18,7 @@ inline constexpr int kExitUsage = 3;
 
 struct CommonOptions {
     std::string root, meshes, json, report;
+    std::string junit, gradescope;
     double timeout_s = 10.0;
     double memory_limit_mib = 8192;
     bool no_isolation = false;
@@ -25,7 +26,7 @@ struct CommonOptions {
     IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };
 
-// --root and --meshes; with `outputs` also --json, --report, --timeout, --memory-limit, --no-isolation.
+// --root and --meshes; with `outputs` also --json, --report, --junit, --gradescope, --timeout, --memory-limit, --no-isolation.
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 
 // Runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.

@@ -10,5 +10,7 @@ namespace glint {
 Verb add_check_verb(CLI::App& app);
 Verb add_run_verb(CLI::App& app);
 Verb add_bless_verb(CLI::App& app);
+Verb add_grade_verb(CLI::App& app);
+Verb add_sweep_verb(CLI::App& app);
 
 }  // namespace glint

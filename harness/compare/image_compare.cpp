@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "reference/undefined_ops.hpp"
 
 namespace glint {
 namespace {
@@ -34,17 +37,46 @@ const char* coverage_name(Coverage c) {
 
 }  // namespace
 
+std::string undefined_ops_text(uint8_t ops) {
+    std::string out;
+    for (UndefinedOp op : {kNormalizeZero, kPowUndefined})
+        if (ops & op) out += (out.empty() ? "" : ", ") + undefined_op_name(op);
+    return out;
+}
+
+std::string stability_text(const CompareMetrics& m) {
+    if (!m.undefined && !m.ill_conditioned) return "stable";
+    std::string out;
+    if (m.ill_conditioned) out = std::to_string(m.ill_conditioned) + " ill-conditioned";
+    if (m.undefined) out += (out.empty() ? "" : " and ") + std::to_string(m.undefined) + " undefined";
+    return out + " pixels";
+}
+
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
-                             const Tolerance& tolerance) {
+                             const Tolerance& tolerance, const Conditioning* conditioning) {
     const RasterResult& r = *reference.raster;
     const int W = reference.width(), H = reference.height();
     CompareResult out;
     out.error_map = Image<double>(W, H, 0.0);
+    out.status = Image<PixelStatus>(W, H, PixelStatus::judged);
     CompareMetrics& m = out.metrics;
     m.pixels = size_t(W) * size_t(H);
     std::vector<double> errors;
     errors.reserve(m.pixels);
     double sum_sq = 0.0;
+
+    // A value the pixel may take, with how far a correct fp32 evaluation may
+    // land from it and whether the reference met an undefined operation there.
+    struct Option {
+        glm::dvec4 colour;
+        double spread = 0.0;
+        uint8_t undefined = 0;
+    };
+    const auto candidate = [&](uint32_t c) {
+        return Option{reference.candidate_colour[c], conditioning ? double(conditioning->spread[c]) : 0.0,
+                      c < reference.candidate_undefined.size() ? reference.candidate_undefined[c] : uint8_t(0)};
+    };
+    std::vector<Option> options;
 
     for (int y = 0; y < H; ++y) {
         for (int x = 0; x < W; ++x) {
@@ -56,24 +88,49 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
             m.partial += cov == Coverage::partial;
             m.none += cov == Coverage::none;
 
-            const double exact_error = channel_error(s, reference.exact.at(x, y));
-            double best = exact_error;
-            glm::dvec4 best_ref = reference.exact.at(x, y);
+            // The first option is GL's exact coverage: the winner, or the background.
+            options.clear();
+            if (r.has_winner[p]) options.push_back(candidate(r.first[p]));
+            else options.push_back({kBackground});
             if (cov == Coverage::partial) {
-                for (uint32_t c = r.first[p]; c < r.first[p + 1]; ++c) {
-                    const double e = channel_error(s, reference.candidate_colour[c]);
-                    if (e < best) { best = e; best_ref = reference.candidate_colour[c]; }
-                }
-                if (r.background_possible[p]) {
-                    const double e = channel_error(s, kBackground);
-                    if (e < best) { best = e; best_ref = kBackground; }
-                }
-                if (best <= tolerance.lsb && exact_error > tolerance.lsb) ++m.partial_exact_differs;
+                for (uint32_t c = r.first[p] + (r.has_winner[p] ? 1 : 0); c < r.first[p + 1]; ++c) options.push_back(candidate(c));
+                if (r.background_possible[p] && r.has_winner[p]) options.push_back({kBackground});
             }
+            const auto judgeable = [](const Option& o) { return !o.undefined && o.spread <= Conditioning::kIllConditioned; };
+            if (!std::all_of(options.begin(), options.end(), judgeable)) {
+                // No verdict here: the pixel may take a value GLSL leaves undefined, or
+                // one that a correct fp32 evaluation may put anywhere. At a partial pixel
+                // one such candidate is enough, since the sample may belong to it.
+                const bool undefined = std::any_of(options.begin(), options.end(), [](auto& o) { return o.undefined != 0; });
+                out.status.at(x, y) = undefined ? PixelStatus::undefined : PixelStatus::ill_conditioned;
+                if (undefined) {
+                    ++m.undefined;
+                    for (const auto& o : options) m.undefined_ops |= o.undefined;
+                } else {
+                    ++m.ill_conditioned;
+                }
+                continue;
+            }
+            // The best option is the one the shown value exceeds by the least, beyond its own spread.
+            double best_excess = std::numeric_limits<double>::infinity(), best = 0.0, best_spread = 0.0;
+            glm::dvec4 best_ref = kBackground;
+            for (const Option& o : options) {
+                if (!judgeable(o)) continue;
+                const double e = channel_error(s, o.colour);
+                if (e - o.spread < best_excess) {
+                    best_excess = e - o.spread;
+                    best = e;
+                    best_spread = o.spread;
+                    best_ref = o.colour;
+                }
+            }
+            const bool exact_ok = judgeable(options[0]) && channel_error(s, options[0].colour) - options[0].spread <= tolerance.lsb;
+            if (cov == Coverage::partial && best_excess <= tolerance.lsb && !exact_ok) ++m.partial_exact_differs;
+            m.max_spread = std::max(m.max_spread, best_spread);
             // A NaN or Inf in the output fails only where the reference itself is defined.
             const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
                                     defined(best_ref);
-            const bool fails = best > tolerance.lsb || non_finite;
+            const bool fails = best_excess > tolerance.lsb || non_finite;
             if (non_finite) ++m.nan_inf;
             out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;
             errors.push_back(best);
@@ -91,7 +148,8 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
             }
         }
     }
-    m.rmse = m.pixels ? std::sqrt(sum_sq / double(3 * m.pixels)) : 0.0;
+    m.judged = errors.size();
+    m.rmse = m.judged ? std::sqrt(sum_sq / double(3 * m.judged)) : 0.0;
     if (!errors.empty()) {
         const size_t k = std::min(errors.size() - 1, size_t(std::ceil(0.99 * double(errors.size()))) - 1);
         std::nth_element(errors.begin(), errors.begin() + long(k), errors.end());

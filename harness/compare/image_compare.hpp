@@ -34,17 +34,33 @@ struct CompareMetrics {
     size_t nan_inf = 0;          // NaN or Inf in the raw output where the reference is defined
     size_t full = 0, partial = 0, none = 0;
     size_t full_failing = 0;
+    size_t judged = 0;           // pixels with a verdict (all but undefined and ill-conditioned ones)
+    size_t undefined = 0;        // the reference meets an operation GLSL leaves undefined: no verdict
+    uint8_t undefined_ops = 0;   // which ones (UndefinedOp bits)
+    size_t ill_conditioned = 0;  // a correct fp32 evaluation may land anywhere: no verdict
+    double max_spread = 0.0;     // LSB: the widest fp32 spread among judged pixels
     size_t partial_exact_differs = 0;  // partial pixels whose exact-coverage value differs but a candidate matches
     std::vector<PixelReport> first_failures;  // up to 8
     bool passed = false;
 };
 
+enum class PixelStatus : uint8_t { judged, undefined, ill_conditioned };
+
 struct CompareResult {
     CompareMetrics metrics;
     Image<double> error_map;  // per-pixel error in LSB (best candidate), NaN where the raw output was NaN/Inf
+    Image<PixelStatus> status;
 };
 
+// Each candidate's tolerance is `tolerance.lsb` widened by its fp32 spread
+// from `conditioning` (none: no widening). Pixels whose every candidate is
+// undefined or ill-conditioned get no verdict and are counted instead.
+// "normalize of a zero vector, pow(...)" for the UndefinedOp bits.
+std::string undefined_ops_text(uint8_t ops);
+// "stable", or "N ill-conditioned and M undefined pixels".
+std::string stability_text(const CompareMetrics& m);
+
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
-                             const Tolerance& tolerance);
+                             const Tolerance& tolerance, const Conditioning* conditioning = nullptr);
 
 }  // namespace glint

@@ -34,12 +34,17 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     const auto raster = rasterise_scene(scene, tolerance.coverage_margin);
     j.reference_ms += raster_time.ms();
     bool have_closest = false;
+    // One conditioning estimate, from the reference formulation, widens the
+    // tolerance for every formulation: the variants and mistakes differ from
+    // it in what they compute, not in how well fp32 can compute it.
+    Conditioning conditioning;
     for (const Formulation& f : accepted_formulations(scene.task)) {
         Stopwatch shade_time;
         ReferenceImage ref = shade_reference(scene, raster, f);
+        if (conditioning.spread.empty()) conditioning = estimate_conditioning(scene, ref, f);
         j.reference_ms += shade_time.ms();
         Stopwatch compare_time;
-        CompareResult cmp = compare_images(raw, shown, ref, tolerance);
+        CompareResult cmp = compare_images(raw, shown, ref, tolerance, &conditioning);
         j.compare_ms += compare_time.ms();
         const bool better = !have_closest || cmp.metrics.failing < j.result.metrics.failing ||
                             (cmp.metrics.failing == j.result.metrics.failing && cmp.metrics.rmse < j.result.metrics.rmse);
@@ -58,7 +63,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     if (!diagnose) return j;
     Stopwatch diagnose_time;
     for (const Formulation& m : mistake_catalogue(scene.task)) {
-        const CompareResult cmp = compare_images(raw, shown, shade_reference(scene, raster, m), tolerance);
+        const CompareResult cmp = compare_images(raw, shown, shade_reference(scene, raster, m), tolerance, &conditioning);
         MistakeMatch match{m.name, m.description, cmp.metrics.rmse, cmp.metrics.failing_fraction};
         if (explains(match, j.result.metrics)) j.explaining.push_back(match);
     }

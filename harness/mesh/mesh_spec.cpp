@@ -23,7 +23,8 @@ std::string MeshSpec::key() const {
 
 std::shared_ptr<const Mesh> build_mesh(const MeshSpec& spec, const std::filesystem::path& mesh_dir) {
     static std::map<std::string, std::shared_ptr<const Mesh>> cache;
-    const std::string key = spec.kind == MeshKind::obj ? "obj:" + (mesh_dir / spec.file).string() : spec.key();
+    const std::filesystem::path obj_path = spec.bundled ? std::filesystem::path(spec.file) : mesh_dir / spec.file;
+    const std::string key = spec.kind == MeshKind::obj ? "obj:" + obj_path.string() : spec.key();
     if (auto it = cache.find(key); it != cache.end()) return it->second;
     std::shared_ptr<const Mesh> mesh;
     switch (spec.kind) {
@@ -34,12 +35,13 @@ std::shared_ptr<const Mesh> build_mesh(const MeshSpec& spec, const std::filesyst
             mesh = std::make_shared<Mesh>(make_torus(spec.segments, spec.sides, spec.major_radius, spec.minor_radius));
             break;
         case MeshKind::obj: {
-            if (mesh_dir.empty())
+            if (spec.needs_mesh_dir() && mesh_dir.empty())
                 throw InputError(fmt::format("mesh {} is an OBJ file: say where it is with --meshes DIR", spec.file));
-            const auto path = mesh_dir / spec.file;
-            if (!std::filesystem::exists(path))
-                throw InputError(fmt::format("{}: OBJ mesh not found (from --meshes {})", path.string(), mesh_dir.string()));
-            mesh = std::make_shared<Mesh>(load_obj(path));
+            if (!std::filesystem::exists(obj_path))
+                throw InputError(spec.bundled ? fmt::format("{}: bundled OBJ mesh not found", obj_path.string())
+                                              : fmt::format("{}: OBJ mesh not found (from --meshes {})", obj_path.string(),
+                                                            mesh_dir.string()));
+            mesh = std::make_shared<Mesh>(load_obj(obj_path));
             break;
         }
     }

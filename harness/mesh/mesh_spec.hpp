@@ -19,7 +19,10 @@ struct MeshSpec {
     int sides = 16;         // torus
     int subdivisions = 1;   // cube, plane
     double major_radius = 1.0, minor_radius = 0.4;  // torus
-    std::string file;       // obj: a file name looked up in the mesh directory
+    std::string file;       // obj: a file name looked up in the mesh directory, or a bundled file's path
+    bool bundled = false;   // obj: `file` came as "./..." or "../..." relative to the case file: glint ships it
+
+    bool needs_mesh_dir() const { return kind == MeshKind::obj && !bundled; }
 
     std::string key() const;
 };

@@ -1,42 +1,64 @@
 #pragma once
-// The handout's lighting equations, one small function per term, in double
-// precision. Every dot product is clamped to [0, 1] as the handout's hint says.
+// The handout's lighting equations, one small function per term. Each is a
+// template over the scalar type: the reference evaluates them in double, and
+// the conditioning estimate evaluates the same code in float, as a shader would.
+// Every dot product is clamped to [0, 1], as the handout's hint says.
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
+#include "reference/undefined_ops.hpp"
 #include "scene/scene.hpp"
 
 namespace glint {
 
-double clamped_dot(const glm::dvec3& a, const glm::dvec3& b);
+template <typename T>
+using Vec3 = glm::vec<3, T, glm::defaultp>;
+template <typename T>
+using Mat3 = glm::mat<3, 3, T, glm::defaultp>;
+
+template <typename T>
+T clamped_dot(const Vec3<T>& a, const Vec3<T>& b);
+
+// GLSL's normalize: undefined for a zero vector (recorded), NaN as drivers give it.
+template <typename T>
+Vec3<T> glsl_normalize(const Vec3<T>& v);
+
+// GLSL's pow(x, y): undefined for x < 0, or x = 0 with y <= 0 (recorded); NaN
+// there, as exp2(y * log2(x)) gives on the drivers glint knows. C's pow would
+// give a real answer for integer y.
+template <typename T>
+T glsl_pow(T x, T y);
 
 // Object-space normal to world space with (M^-1)^T; not renormalised here.
-glm::dvec3 world_normal(const glm::dmat3& normal_matrix, const glm::dvec3& object_normal);
+template <typename T>
+Vec3<T> world_normal(const Mat3<T>& normal_matrix, const Vec3<T>& object_normal);
 
-// l: unit vector from the surface point towards the light.
+// l: unit vector from the surface point towards the light. `light` is the
+// position of a point light or the direction (towards the light) of a directional one.
+template <typename T>
+Vec3<T> light_vector(LightType type, const Vec3<T>& light, const Vec3<T>& p);
 glm::dvec3 light_vector(const Light& light, const glm::dvec3& p);
 // v: unit vector from the surface point towards the camera.
-glm::dvec3 view_vector(const glm::dvec3& camera, const glm::dvec3& p);
+template <typename T>
+Vec3<T> view_vector(const Vec3<T>& camera, const Vec3<T>& p);
 // r = normalize(2<n,l>n - l): l reflected about n.
-glm::dvec3 reflection_vector(const glm::dvec3& n, const glm::dvec3& l);
+template <typename T>
+Vec3<T> reflection_vector(const Vec3<T>& n, const Vec3<T>& l);
 // h = normalize(l + v).
-glm::dvec3 half_vector(const glm::dvec3& l, const glm::dvec3& v);
+template <typename T>
+Vec3<T> half_vector(const Vec3<T>& l, const Vec3<T>& v);
 
 // I_a = k_a
-double ambient_term(double ka);
+template <typename T>
+T ambient_term(T ka);
 // I_d = k_d <n, l>
-double diffuse_term(double kd, const glm::dvec3& n, const glm::dvec3& l);
+template <typename T>
+T diffuse_term(T kd, const Vec3<T>& n, const Vec3<T>& l);
 // I_s = k_s <r, v>^s (Phong)
-double phong_specular_term(double ks, const glm::dvec3& r, const glm::dvec3& v, double shininess);
+template <typename T>
+T phong_specular_term(T ks, const Vec3<T>& r, const Vec3<T>& v, T shininess);
 // I_s = k_s <n, h>^s (Blinn-Phong)
-double blinn_specular_term(double ks, const glm::dvec3& n, const glm::dvec3& h, double shininess);
-
-}  // namespace glint
-
-namespace glint {
-
-// GLSL's pow(x, y): undefined for x < 0, and NaN on the drivers glint knows
-// (exp2(y * log2(x))); C's pow would give a real answer for integer y.
-double glsl_pow(double x, double y);
+template <typename T>
+T blinn_specular_term(T ks, const Vec3<T>& n, const Vec3<T>& h, T shininess);
 
 }  // namespace glint

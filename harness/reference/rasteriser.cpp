@@ -24,9 +24,9 @@ struct ClipVertex {
 
 using PlaneFn = double (*)(const glm::dvec4&, double);
 
-// Near and far planes, plus a guard band in x and y far outside the viewport
-// that only keeps fixed-point arithmetic in range; inside the viewport it
-// changes nothing, as with llvmpipe's own guard band.
+// Near and far planes, and the viewport's sides in x and y: llvmpipe runs with
+// no guard band, so it clips at the viewport and snaps the new vertices, and
+// so must we for edges near the image border to land where its edges do.
 const std::array<PlaneFn, 6> kPlanes{
     [](const glm::dvec4& c, double) { return c.z + c.w; },
     [](const glm::dvec4& c, double) { return c.w - c.z; },
@@ -111,7 +111,7 @@ struct Setup {
 Setup set_up(const RasterInput& in) {
     Setup s;
     constexpr int k = Clipper::k;
-    Clipper clipper{double(1 << 20) / std::max(in.width, in.height), {}, 0};
+    Clipper clipper{1.0, {}, 0};
     clipper.next_id = in.clip.size();
     const size_t triangles = in.indices.size() / 3;
     for (size_t t = 0; t < triangles; ++t) {
@@ -135,8 +135,9 @@ Setup set_up(const RasterInput& in) {
                 st.window[c] = {(p.x * iw + 1.0) * 0.5 * in.width, (p.y * iw + 1.0) * 0.5 * in.height,
                                 (p.z * iw + 1.0) * 0.5};
                 st.inv_w[c] = iw;
-                st.fx[c] = std::llround(st.window[c].x * kSubpixelScale);
-                st.fy[c] = std::llround(st.window[c].y * kSubpixelScale);
+                // Round half to even (the FPU's default mode), as llvmpipe's snapping does.
+                st.fx[c] = std::llrint(st.window[c].x * kSubpixelScale);
+                st.fy[c] = std::llrint(st.window[c].y * kSubpixelScale);
             }
             const int64_t area = (st.fx[1] - st.fx[0]) * (st.fy[2] - st.fy[0]) -
                                  (st.fx[2] - st.fx[0]) * (st.fy[1] - st.fy[0]);
@@ -182,7 +183,9 @@ std::array<double, 3> perspective_weights(const ScreenTriangle& t, double px, do
         l[2] = ((b.x - a.x) * (py - a.y) - (px - a.x) * (b.y - a.y)) / area;
         l[0] = 1.0 - l[1] - l[2];
     }
-    if (depth) *depth = l[0] * a.z + l[1] * b.z + l[2] * c.z;
+    // Relative to vertex a: coplanar triangles then agree exactly on the depth
+    // of a shared plane, so the 24-bit rounding keeps the draw order.
+    if (depth) *depth = a.z + l[1] * (b.z - a.z) + l[2] * (c.z - a.z);
     const double p0 = l[0] * t.inv_w[0], p1 = l[1] * t.inv_w[1], p2 = l[2] * t.inv_w[2];
     const double sum = p0 + p1 + p2;
     return {p0 / sum, p1 / sum, p2 / sum};
@@ -249,8 +252,10 @@ RasterResult rasterise(const RasterInput& in) {
                 double depth = 0.0;
                 perspective_weights(t, x + 0.5, y + 0.5, &depth);
                 const double clamped = std::clamp(depth, 0.0, 1.0);
-                frags.push_back({uint32_t(y * W + x), ti, uint32_t(std::llround(clamped * 16777215.0)), depth, exact,
-                                 robust, near});
+                const auto depth24 = uint32_t(std::llround(clamped * 16777215.0));
+                // Depth LESS against the cleared 1.0: a fragment at the far end (0xFFFFFF) is never drawn.
+                if (depth24 >= 16777215u) continue;
+                frags.push_back({uint32_t(y * W + x), ti, depth24, depth, exact, robust, near});
             }
         }
     }

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "compare/shown_image.hpp"
+#include "report/html_report.hpp"
 #include "report/json_report.hpp"
 #include "report/png_io.hpp"
 #include "report/text_report.hpp"
@@ -57,6 +58,7 @@ void write_report_dir(const std::filesystem::path& dir, const RunReport& report)
     std::ostringstream text;
     write_text_report(text, report, false);
     write_file_atomically(dir / "summary.txt", text.str());
+    write_html_report(dir, report);
 }
 
 }  // namespace glint

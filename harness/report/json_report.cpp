@@ -50,6 +50,13 @@ nlohmann::json case_to_json(const CaseOutcome& c) {
                         {"nan_inf_pixels", m.nan_inf},
                         {"coverage", {{"full", m.full}, {"partial", m.partial}, {"none", m.none}}},
                         {"full_failing", m.full_failing},
+                        {"judged_pixels", m.judged},
+                        {"undefined_pixels", m.undefined},
+                        {"undefined_ops", undefined_ops_text(m.undefined_ops)},
+                        {"undefined_ops_bits", m.undefined_ops},
+                        {"ill_conditioned_pixels", m.ill_conditioned},
+                        {"max_fp32_spread_lsb", m.max_spread},
+                        {"stability", stability_text(m)},
                         {"partial_exact_differs", m.partial_exact_differs},
                         {"first_failures", failures}};
         j["raw"] = {{"negative", c.raw.negative}, {"above_one", c.raw.above_one}, {"nan", c.raw.nan},
@@ -103,6 +110,11 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
         c.metrics.failing_fraction = m.value("failing_fraction", 0.0);
         c.metrics.nan_inf = m.value("nan_inf_pixels", size_t(0));
         c.metrics.full_failing = m.value("full_failing", size_t(0));
+        c.metrics.judged = m.value("judged_pixels", size_t(0));
+        c.metrics.undefined = m.value("undefined_pixels", size_t(0));
+        c.metrics.undefined_ops = m.value("undefined_ops_bits", uint8_t(0));
+        c.metrics.ill_conditioned = m.value("ill_conditioned_pixels", size_t(0));
+        c.metrics.max_spread = m.value("max_fp32_spread_lsb", 0.0);
         c.metrics.partial_exact_differs = m.value("partial_exact_differs", size_t(0));
         if (m.contains("coverage")) {
             c.metrics.full = m["coverage"].value("full", size_t(0));

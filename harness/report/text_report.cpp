@@ -57,6 +57,9 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
             if (c.times.diagnose_ms > 0.0) out << fmt::format(" diag {:.1f} ms", c.times.diagnose_ms);
         }
         out << "\n";
+        if (c.verdict == Verdict::passed || c.verdict == Verdict::failed)
+            out << fmt::format("        stability: {}; fp32 spread up to {:.3g} LSB\n", stability_text(c.metrics),
+                               c.metrics.max_spread);
         if (c.verdict == Verdict::passed && c.variant != "reference")
             out << "        matched accepted variant: " << c.variant << "\n";
         if (c.verdict == Verdict::failed) {

@@ -76,7 +76,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
     if (light == LightSupport::hard_coded)
         out.warnings.push_back("the shader binds neither Light Position nor Light Direction: its light is hard-coded");
 
-    if (c.mesh.kind == MeshKind::obj && options.mesh_dir.empty()) {
+    if (c.mesh.needs_mesh_dir() && options.mesh_dir.empty()) {
         out.verdict = Verdict::not_applicable;
         out.reason = fmt::format("needs the OBJ mesh {}: say where it is with --meshes DIR", c.mesh.file);
         return out;
@@ -106,6 +106,12 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         out.explaining = j.explaining;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
+        if (cmp.metrics.undefined)
+            out.warnings.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",
+                                               cmp.metrics.undefined, undefined_ops_text(cmp.metrics.undefined_ops)));
+        if (cmp.metrics.ill_conditioned)
+            out.warnings.push_back(fmt::format("{} px left without a verdict: ill-conditioned (a correct fp32 evaluation "
+                                               "may land more than half the range away)", cmp.metrics.ill_conditioned));
         if (!options.references_dir.empty()) {
             out.reference_drift = reference_drift(ref.exact, options.references_dir, c.name);
             if (*out.reference_drift > 0) {

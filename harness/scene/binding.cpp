@@ -37,10 +37,23 @@ std::string semantics_of_type(GlslType type, SemanticKind kind) {
     return list.empty() ? "(none of this type)" : list;
 }
 
-// "weights[0]" is how GL names the first element of an array; the user writes "weights".
+// "weights[0]" is how GL names the first element of an array; the user writes
+// "weights". Only a trailing subscript goes: "lights[0].color" is a member of
+// one element of an array of structs and is bound by that name.
 std::string base_name(const std::string& name) {
-    const auto bracket = name.find('[');
+    if (name.empty() || name.back() != ']') return name;
+    const auto bracket = name.rfind('[');
     return bracket == std::string::npos ? name : name.substr(0, bracket);
+}
+
+// An array of a basic type is one reflected uniform ("weights", size 3); GL sets
+// each element by its own name, "weights[0]" ... "weights[2]".
+std::vector<std::string> element_names(const ReflectedVariable& u) {
+    if (u.array_size <= 1) return {u.name};
+    std::vector<std::string> names;
+    const std::string base = base_name(u.name);
+    for (int i = 0; i < u.array_size; ++i) names.push_back(fmt::format("{}[{}]", base, i));
+    return names;
 }
 
 const std::string* find_override(const BindOverrides& overrides, const std::string& name) {
@@ -62,36 +75,51 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
                                                    u.name, glsl_type_name(u.type)));
             continue;
         }
-        UniformBinding b{u.name, u.type, nullptr, std::nullopt};
-        const std::string* spec = find_override(overrides, u.name);
-        if (spec) used.push_back(overrides.find(u.name) != overrides.end() ? u.name : base_name(u.name));
-        if (spec) {
-            if (const Semantic* s = find_semantic(*spec); s && s->kind == SemanticKind::uniform) {
-                b.semantic = s;
-            } else if (auto v = parse_value(*spec, u.type)) {
-                b.constant = *v;
+        const std::vector<std::string> names = element_names(u);
+        std::vector<std::string> unbound;
+        for (const std::string& name : names) {
+            UniformBinding b{name, u.type, nullptr, std::nullopt};
+            const std::string* spec = find_override(overrides, name);
+            const std::string key = overrides.find(name) != overrides.end() ? name : base_name(name);
+            if (spec) used.push_back(key);
+            if (spec) {
+                if (const Semantic* s = find_semantic(*spec); s && s->kind == SemanticKind::uniform) {
+                    b.semantic = s;
+                } else if (auto v = parse_value(*spec, u.type)) {
+                    b.constant = *v;
+                } else {
+                    problems.push_back(fmt::format("--bind {}={}: not a semantic, nor a {} constant; semantics of type {}: {}",
+                                                   key, *spec, glsl_type_name(u.type), glsl_type_name(u.type),
+                                                   semantics_of_type(u.type, SemanticKind::uniform)));
+                    continue;
+                }
             } else {
-                problems.push_back(fmt::format("--bind {}={}: not a semantic, nor a {} constant; semantics of type {}: {}",
-                                               u.name, *spec, glsl_type_name(u.type), glsl_type_name(u.type),
-                                               semantics_of_type(u.type, SemanticKind::uniform)));
+                b.semantic = default_semantic_for(base_name(name));
+            }
+            if (!b.semantic && !b.constant) {
+                unbound.push_back(name);
                 continue;
             }
-        } else {
-            b.semantic = default_semantic_for(base_name(u.name));
+            if (b.semantic && b.semantic->type != u.type) {
+                problems.push_back(fmt::format("uniform {} is {} but \"{}\" is {}; semantics of type {}: {}", name,
+                                               glsl_type_name(u.type), b.semantic->name, glsl_type_name(b.semantic->type),
+                                               glsl_type_name(u.type), semantics_of_type(u.type, SemanticKind::uniform)));
+                continue;
+            }
+            binding.uniforms.push_back(std::move(b));
         }
-        if (!b.semantic && !b.constant) {
-            problems.push_back(fmt::format("active uniform {} {} has no binding; use --bind {}=SEMANTIC with one of: {}",
-                                           glsl_type_name(u.type), u.name, base_name(u.name),
+        if (names.size() > 1 && unbound.size() == names.size()) {
+            const std::string base = base_name(u.name);
+            problems.push_back(fmt::format("active uniform {} {}[{}] has no binding; use --bind {}=SEMANTIC for every "
+                                           "element or --bind {}[i]=SEMANTIC for one, with one of: {}",
+                                           glsl_type_name(u.type), base, names.size(), base, base,
                                            semantics_of_type(u.type, SemanticKind::uniform)));
             continue;
         }
-        if (b.semantic && b.semantic->type != u.type) {
-            problems.push_back(fmt::format("uniform {} is {} but \"{}\" is {}; semantics of type {}: {}", u.name,
-                                           glsl_type_name(u.type), b.semantic->name, glsl_type_name(b.semantic->type),
-                                           glsl_type_name(u.type), semantics_of_type(u.type, SemanticKind::uniform)));
-            continue;
-        }
-        binding.uniforms.push_back(std::move(b));
+        for (const std::string& name : unbound)
+            problems.push_back(fmt::format("active uniform {} {} has no binding; use --bind {}=SEMANTIC with one of: {}",
+                                           glsl_type_name(u.type), name, name,
+                                           semantics_of_type(u.type, SemanticKind::uniform)));
     }
 
     for (const auto& a : reflection.attributes) {

@@ -1,10 +1,20 @@
 // glint::exact_coverage against llvmpipe, pixel by pixel. Each case is a set of
-// triangles given as float clip-space positions; GL draws them (one id per
-// triangle, written to an R32I target, depth LESS into a 24-bit buffer) and the
-// CPU rasterises the very same float values, widened to double.
+// triangles given as float clip-space positions; GL draws them in order (one id
+// per triangle into an R32I target, depth LESS into a 24-bit buffer cleared to
+// 1.0, as glint's own renderer does) and the CPU rasterises the very same float
+// values, widened to double.
+//
+// Most cases must match exactly. Four differences between the CPU rasteriser and
+// llvmpipe are known (see the KnownDifference tests): each has a test that pins
+// llvmpipe's behaviour down with a precise model and shows the CPU differing.
+// When harness/reference/rasteriser.cpp gets the fix, that test fails and asks
+// for its flag below to be set, which makes the CPU comparison exact again.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
+#include <functional>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -13,6 +23,7 @@
 #include <epoxy/gl.h>
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
 #include "gl/egl_context.hpp"
@@ -22,6 +33,26 @@
 namespace glint {
 namespace {
 
+// Known differences of rasteriser.cpp from llvmpipe; set each to true once fixed.
+// 1. Snapping ties: std::llround rounds x.5 sub-pixels away from zero, llvmpipe
+//    (_mm_cvtps_epi32 / lrintf) to even. Fix: std::llrint.
+constexpr bool kFixedSnappingTies = true;
+// 2. No guard band: llvmpipe runs Mesa's draw module with guard-band clipping off
+//    and clips x and y at the viewport; the new vertices are snapped like any
+//    other, so near the viewport's sides the visible edges differ from the
+//    CPU's (whose x/y planes sit at +-2^20 / max(W, H) * w) by up to half a
+//    sub-pixel. Fix: clip x, y at +-w (guard 1.0).
+constexpr bool kFixedGuardBand = true;
+// 3. Equal depths: a constant-depth triangle's depth, interpolated as
+//    l0*z0 + l1*z1 + l2*z2, is not exactly z; at window z 0.5 (NDC z 0) the 24-bit
+//    value z * (2^24 - 1) is a rounding tie, so coplanar triangles get depths one
+//    apart and the later one can win. Fix: z0 + l1*(z1 - z0) + l2*(z2 - z0).
+constexpr bool kFixedEqualDepth = true;
+// 4. Depth 1.0: a fragment whose 24-bit depth is 0xffffff fails GL_LESS against
+//    the buffer's clear value 1.0, so GL draws nothing there; the CPU draws it.
+//    Fix: a fragment is exact only when its 24-bit depth is below 0xffffff.
+constexpr bool kFixedDepthOne = true;
+
 using Tri = std::array<glm::vec4, 3>;
 
 struct Case {
@@ -30,7 +61,7 @@ struct Case {
     std::vector<Tri> tris;
 };
 
-// ---- GL side ----------------------------------------------------------------
+// ---- GL side ------------------------------------------------------------------
 
 const char* kVertex = R"(#version 300 es
 layout(location = 0) in vec4 a_position;
@@ -64,7 +95,7 @@ GLuint compile(GLenum type, const char* text) {
     return s;
 }
 
-// Draws every triangle of a case in order into an R32I + DEPTH24 target and reads
+// Draws every triangle of a case, in order, into an R32I + DEPTH24 target and reads
 // back the id per pixel (-1 where nothing was drawn). Rows bottom-up, as glint's Image.
 class GlCoverage {
 public:
@@ -118,8 +149,9 @@ public:
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         const GLint clear_id[4] = {-1, 0, 0, 0};
+        const GLfloat clear_depth = 1.0f;
         glClearBufferiv(GL_COLOR, 0, clear_id);
-        glClearBufferfv(GL_DEPTH, 0, std::array<GLfloat, 1>{1.0f}.data());
+        glClearBufferfv(GL_DEPTH, 0, &clear_depth);
         glUseProgram(program_);
         glBindVertexArray(vao_);
         glBindBuffer(GL_ARRAY_BUFFER, buffers_[0]);
@@ -131,7 +163,7 @@ public:
         glEnableVertexAttribArray(1);
         glVertexAttribIPointer(1, 1, GL_INT, 0, nullptr);
         glDrawArrays(GL_TRIANGLES, 0, GLsizei(3 * c.tris.size()));
-        std::vector<int32_t> rgba(size_t(c.width) * c.height * 4);
+        std::vector<int32_t> rgba(size_t(c.width) * size_t(c.height) * 4);
         glPixelStorei(GL_PACK_ALIGNMENT, 4);
         glReadPixels(0, 0, c.width, c.height, GL_RGBA_INTEGER, GL_INT, rgba.data());
         if (GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x}", e));
@@ -151,7 +183,7 @@ GlCoverage& gl() {
     return g;
 }
 
-// ---- CPU side ---------------------------------------------------------------
+// ---- CPU side -----------------------------------------------------------------
 
 RasterInput input_of(const Case& c) {
     RasterInput in;
@@ -165,9 +197,11 @@ RasterInput input_of(const Case& c) {
     return in;
 }
 
-// ---- building cases -----------------------------------------------------------
+Image<int32_t> cpu_coverage(const Case& c) { return exact_coverage(input_of(c)); }
 
-// A clip-space vertex at window position (wx, wy) in pixels, depth z in NDC, w.
+// ---- building cases -------------------------------------------------------------
+
+// A clip-space vertex at window position (wx, wy) in pixels, NDC depth z, and w.
 // Positions on a binary grid are exact in float; check_exact insists on that.
 glm::vec4 at(const Case& c, double wx, double wy, double z = 0.0, double w = 1.0, bool check_exact = true) {
     const double x = (wx * 2.0 / c.width - 1.0) * w, y = (wy * 2.0 / c.height - 1.0) * w;
@@ -182,7 +216,13 @@ Case with_reversed_winding(Case c) {
     return c;
 }
 
-// ---- comparing ------------------------------------------------------------------
+Case only(const Case& c, size_t t) {
+    Case one = c;
+    one.tris = {c.tris[t]};
+    return one;
+}
+
+// ---- comparing --------------------------------------------------------------------
 
 struct Diff {
     int x, y;
@@ -197,39 +237,14 @@ std::vector<Diff> differences(const Image<int32_t>& gl_ids, const Image<int32_t>
     return d;
 }
 
-std::string describe(const std::vector<Diff>& d) {
-    std::string s = fmt::format("{} differing pixels (x, y: llvmpipe vs cpu):", d.size());
-    for (size_t i = 0; i < d.size() && i < 64; ++i) s += fmt::format("\n  ({}, {}): {} vs {}", d[i].x, d[i].y, d[i].gl, d[i].cpu);
+std::string describe(const std::vector<Diff>& d, const char* other = "cpu", size_t listed = 40) {
+    std::string s = fmt::format("{} differing pixels (x, y: llvmpipe vs {}):", d.size(), other);
+    for (size_t i = 0; i < d.size() && i < listed; ++i) s += fmt::format("\n  ({}, {}): {} vs {}", d[i].x, d[i].y, d[i].gl, d[i].cpu);
     return s;
 }
 
 size_t covered(const Image<int32_t>& ids) {
-    size_t n = 0;
-    for (int32_t v : ids.pixels) n += v >= 0;
-    return n;
-}
-
-struct Compared {
-    Image<int32_t> gl, cpu;
-    std::vector<Diff> diffs;
-};
-
-Compared compare(const Case& c) {
-    Compared r;
-    r.gl = gl().draw(c);
-    r.cpu = exact_coverage(input_of(c));
-    r.diffs = differences(r.gl, r.cpu);
-    return r;
-}
-
-// Both windings of the case must give identical coverage to llvmpipe's.
-void expect_identical(const Case& c, size_t min_covered = 1) {
-    for (bool reversed : {false, true}) {
-        SCOPED_TRACE(reversed ? "clockwise (reversed winding)" : "as given");
-        const Compared r = compare(reversed ? with_reversed_winding(c) : c);
-        EXPECT_GE(covered(r.gl), min_covered) << "the case draws (almost) nothing";
-        EXPECT_TRUE(r.diffs.empty()) << describe(r.diffs);
-    }
+    return size_t(std::count_if(ids.pixels.begin(), ids.pixels.end(), [](int32_t v) { return v >= 0; }));
 }
 
 class RasterVsLlvmpipe : public ::testing::Test {
@@ -244,7 +259,193 @@ protected:
     }
 };
 
-// ---- cases --------------------------------------------------------------------
+// Both windings of the case must give exactly llvmpipe's coverage.
+void expect_identical(const Case& c, size_t min_covered = 1) {
+    for (bool reversed : {false, true}) {
+        SCOPED_TRACE(reversed ? "reversed winding" : "as given");
+        const Case k = reversed ? with_reversed_winding(c) : c;
+        const Image<int32_t> g = gl().draw(k);
+        EXPECT_GE(covered(g), min_covered) << "the case draws (almost) nothing";
+        const auto d = differences(g, cpu_coverage(k));
+        EXPECT_TRUE(d.empty()) << describe(d);
+    }
+}
+
+// For a known difference: while unfixed the CPU must still differ (the test shows
+// the bug; when it stops differing, set the flag), once fixed it must match.
+void expect_known_difference(bool fixed, const char* flag, const std::vector<Diff>& cpu_diffs) {
+    if (fixed) {
+        EXPECT_TRUE(cpu_diffs.empty()) << describe(cpu_diffs);
+    } else {
+        EXPECT_FALSE(cpu_diffs.empty()) << "the CPU rasteriser now matches llvmpipe here: set " << flag << " = true";
+        std::printf("[ known    ] %s unset: the CPU differs from llvmpipe at %s\n", flag, describe(cpu_diffs, "cpu", 4).c_str());
+    }
+}
+
+// ---- models of llvmpipe ------------------------------------------------------------
+
+// The case with every window coordinate that lies exactly half-way between two
+// sub-pixel positions moved onto one of them, by the given rule (w = 1 only).
+enum class Tie { even, away_from_zero, down };
+
+Case with_ties_rounded(const Case& c, Tie rule) {
+    Case out = c;
+    for (Tri& t : out.tris)
+        for (glm::vec4& v : t) {
+            if (v.w != 1.0f) throw std::logic_error("with_ties_rounded needs w = 1");
+            for (int axis = 0; axis < 2; ++axis) {
+                const double size = axis == 0 ? c.width : c.height;
+                const double s = (double(v[axis]) + 1.0) * 0.5 * size * 256.0;  // exact
+                if (s - std::floor(s) != 0.5) continue;
+                const double r = rule == Tie::even ? std::nearbyint(s) : rule == Tie::away_from_zero ? std::round(s) : std::ceil(s - 0.5);
+                const double ndc = r / 256.0 * 2.0 / size - 1.0;
+                v[axis] = float(ndc);
+                if (double(v[axis]) != ndc) throw std::logic_error("rounded tie is not exact in float");
+            }
+        }
+    return out;
+}
+
+// GL_LESS with equal depths everywhere: the first triangle drawn that owns the sample.
+Image<int32_t> draw_order_model(const Case& c) {
+    Image<int32_t> out(c.width, c.height, -1);
+    for (size_t t = c.tris.size(); t-- > 0;) {
+        const Image<int32_t> one = cpu_coverage(only(c, t));
+        for (size_t p = 0; p < out.size(); ++p)
+            if (one.pixels[p] >= 0) out.pixels[p] = int32_t(t);
+    }
+    return out;
+}
+
+// llvmpipe's float32 front end, from Mesa's draw module and lp_setup: the
+// cliptest, do_clip_tri against x, y (no guard band), near and far in plane
+// order, the viewport transform, the fan of the clipped polygon, and the
+// snapping of (x - 0.5) * 256 to nearest even. Its output triangles are handed
+// to the CPU rasteriser as w = 1 positions it snaps to the same sub-pixels.
+struct EVert {
+    glm::vec4 clip;
+    glm::vec3 win;
+};
+
+glm::vec3 viewport(const Case& c, const glm::vec4& p) {
+    const float oow = 1.0f / p.w;
+    const float sx = float(c.width) * 0.5f, sy = float(c.height) * 0.5f;
+    return {p.x * oow * sx + sx, p.y * oow * sy + sy, p.z * oow * 0.5f + 0.5f};
+}
+
+float clip_distance(const glm::vec4& p, int plane) {
+    static const float planes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
+    const float* q = planes[plane];
+    return p.x * q[0] + p.y * q[1] + p.z * q[2] + p.w * q[3];
+}
+
+unsigned clip_mask(const glm::vec4& p) {
+    return (p.x > p.w ? 1u : 0u) | (0.0f > p.x + p.w ? 2u : 0u) | (p.y > p.w ? 4u : 0u) | (0.0f > p.y + p.w ? 8u : 0u) |
+           (0.0f > p.z + p.w ? 16u : 0u) | (p.z > p.w ? 32u : 0u);
+}
+
+Image<int32_t> llvmpipe_front_end_model(const Case& c) {
+    RasterInput in;
+    in.width = c.width;
+    in.height = c.height;
+    std::vector<int32_t> source;
+    // Keeps the unsnapped float position (depth interpolation uses it) unless the
+    // CPU's llround would snap it elsewhere than llvmpipe does.
+    const auto snapped_like_llvmpipe = [](float w) {
+        const double target = double(std::nearbyintf((w - 0.5f) * 256.0f)) + 128.0;
+        const double s = double(w) * 256.0;
+        if (double(std::llround(s)) == target) return double(w);
+        return (s > target ? target + 0.5 - 0x1p-20 : target - 0.5 + 0x1p-20) / 256.0;
+    };
+    const auto emit = [&](const EVert& a, const EVert& b, const EVert& d, size_t src) {
+        for (const EVert* v : {&a, &b, &d}) {
+            const double wx = snapped_like_llvmpipe(v->win.x), wy = snapped_like_llvmpipe(v->win.y);
+            in.indices.push_back(uint32_t(in.clip.size()));
+            in.clip.push_back(glm::dvec4(wx * 2.0 / c.width - 1.0, wy * 2.0 / c.height - 1.0, 2.0 * double(v->win.z) - 1.0, 1.0));
+        }
+        source.push_back(int32_t(src));
+    };
+    for (size_t t = 0; t < c.tris.size(); ++t) {
+        std::vector<EVert> poly;
+        unsigned mask = 0, all = ~0u;
+        for (const glm::vec4& p : c.tris[t]) {
+            poly.push_back({p, viewport(c, p)});
+            mask |= clip_mask(p);
+            all &= clip_mask(p);
+        }
+        if (all) continue;  // entirely outside one plane
+        while (mask && poly.size() >= 3) {
+            const int plane = __builtin_ctz(mask);
+            mask &= ~(1u << plane);
+            std::vector<EVert> out;
+            EVert prev = poly[0];
+            float dp_prev = clip_distance(prev.clip, plane);
+            poly.push_back(poly[0]);
+            for (size_t i = 1; i < poly.size(); ++i) {
+                const EVert& v = poly[i];
+                const float dp = clip_distance(v.clip, plane);
+                if (dp_prev >= 0.0f) out.push_back(prev);
+                if (dp * dp_prev <= 0.0f && dp - dp_prev != 0.0f) {
+                    // interp(): new = out + t * (in - out), t measured from the outside vertex.
+                    const bool leaving = dp < 0.0f;
+                    const float tt = leaving ? dp / (dp - dp_prev) : dp_prev / (dp_prev - dp);
+                    const EVert& o = leaving ? v : prev;
+                    const EVert& n = leaving ? prev : v;
+                    EVert x;
+                    for (int k = 0; k < 4; ++k) x.clip[k] = o.clip[k] + tt * (n.clip[k] - o.clip[k]);
+                    x.win = viewport(c, x.clip);
+                    out.push_back(x);
+                }
+                prev = v;
+                dp_prev = dp;
+            }
+            poly = out;
+        }
+        for (size_t i = 2; i < poly.size(); ++i) emit(poly[i - 1], poly[i], poly[0], t);
+    }
+    Image<int32_t> ids = exact_coverage(in);
+    for (int32_t& v : ids.pixels)
+        if (v >= 0) v = source[size_t(v)];
+    return ids;
+}
+
+// ---- explaining a difference ----------------------------------------------------------
+
+// Float32 precision: does moving one input coordinate (x, y, z or w of one vertex)
+// of one of the two triangles involved by at most max_ulps float ulps make
+// `coverage` (the CPU rasteriser, or a model) give the sample to llvmpipe's
+// triangle? Then the sample's owner is decided below llvmpipe's float32 arithmetic.
+using CoverageFn = std::function<Image<int32_t>(const Case&)>;
+
+bool float_sensitive(const Case& c, const Diff& d, const CoverageFn& coverage, int max_ulps = 4) {
+    for (int32_t id : {d.gl, d.cpu}) {
+        if (id < 0) continue;
+        for (int v = 0; v < 3; ++v)
+            for (int k = 0; k < 4; ++k)
+                for (float dir : {-INFINITY, INFINITY}) {
+                    Case p = c;
+                    float& f = p.tris[size_t(id)][size_t(v)][k];
+                    for (int n = 1; n <= max_ulps; ++n) {
+                        f = std::nextafter(f, dir);
+                        if (coverage(p).at(d.x, d.y) == d.gl) return true;
+                    }
+                }
+    }
+    return false;
+}
+
+// Known difference 4: the CPU's winner has 24-bit depth 0xffffff, which GL_LESS
+// against the cleared 1.0 rejects.
+bool winner_at_depth_one(const Case& c, const Diff& d) {
+    if (d.cpu < 0) return false;
+    const RasterResult r = rasterise(input_of(c));
+    const size_t p = r.pixel(d.x, d.y);
+    if (!r.has_winner[p]) return false;
+    const double depth = std::clamp(r.candidates[r.first[p]].depth, 0.0, 1.0);
+    return std::llround(depth * 16777215.0) >= 16777215;
+}
+
+// ---- exact cases ---------------------------------------------------------------------
 
 TEST_F(RasterVsLlvmpipe, AxisAlignedQuadFromTwoTriangles) {
     Case c;
@@ -376,18 +577,6 @@ TEST_F(RasterVsLlvmpipe, SnappingBetweenSubPixelPositions) {
 }
 
 // Exactly half a sub-pixel: the rounding rule for ties decides.
-TEST_F(RasterVsLlvmpipe, SnappingTiesAtHalfSubPixel) {
-    Case c;
-    const double h = 0.5 / 256;
-    double x = 1.5;
-    for (double o : {h, -h, 3 * h, -3 * h}) {
-        c.tris.push_back({at(c, x + o, 1.5 + o), at(c, x + 4 + o, 1.5 + o), at(c, x + o, 5.5 + o)});
-        c.tris.push_back({at(c, x + 4 + o, 12.5 + o), at(c, x + o, 12.5 + o), at(c, x + 4 + o, 8.5 + o)});
-        x += 7;
-    }
-    expect_identical(c, 50);
-}
-
 // Clip-space positions with w != 1 that need no clipping.
 TEST_F(RasterVsLlvmpipe, PerspectiveDivideOnly) {
     Case c;
@@ -416,7 +605,6 @@ TEST_F(RasterVsLlvmpipe, TriangleCrossingFarPlane) {
     expect_identical(c, 100);
 }
 
-// Larger than the viewport on every side: the x/y clip (or guard band) is used.
 TEST_F(RasterVsLlvmpipe, TrianglesBeyondTheViewport) {
     {
         Case c;
@@ -432,30 +620,6 @@ TEST_F(RasterVsLlvmpipe, TrianglesBeyondTheViewport) {
         Case c;  // far outside any guard band
         c.tris.push_back({at(c, -30000.0, 3.25), at(c, 20.5, -50000.0), at(c, 29.75, 30.5)});
         expect_identical(c, 10);
-    }
-}
-
-TEST_F(RasterVsLlvmpipe, ExploreRandomNearFar) {
-    Case c;
-    std::mt19937 rng(7u);
-    std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f);
-    for (int i = 0; i < 60; ++i) {
-        Tri t;
-        for (glm::vec4& v : t) {
-            const float w = wd(rng);
-            v = glm::vec4(1.5f * u(rng) * w, 1.5f * u(rng) * w, 2.0f * u(rng) * w, w);
-        }
-        c.tris.push_back(t);
-    }
-    for (bool reversed : {false, true}) {
-        const Compared r = compare(reversed ? with_reversed_winding(c) : c);
-        EXPECT_TRUE(r.diffs.empty()) << describe(r.diffs);
-    }
-    for (size_t i = 0; i < c.tris.size(); ++i) {
-        Case one;
-        one.tris = {c.tris[i]};
-        const Compared r = compare(one);
-        EXPECT_TRUE(r.diffs.empty()) << i << ": " << describe(r.diffs);
     }
 }
 
@@ -477,326 +641,189 @@ TEST_F(RasterVsLlvmpipe, RandomSmallTrianglesWithDepth) {
     expect_identical(c, 1000);
 }
 
-int32_t solo(const Case& c, int32_t id, int x, int y, bool use_gl) {
-    Case one;
-    one.width = c.width;
-    one.height = c.height;
-    one.tris = {c.tris[size_t(id)]};
-    return use_gl ? gl().draw(one).at(x, y) : exact_coverage(input_of(one)).at(x, y);
-}
-double cpu_depth(const Case& c, int32_t id, int x, int y) {
-    Case one;
-    one.width = c.width;
-    one.height = c.height;
-    one.tris = {c.tris[size_t(id)]};
-    const RasterResult rr = rasterise(input_of(one));
-    const size_t p = rr.pixel(x, y);
-    double depth = -1;
-    for (uint32_t q = rr.first[p]; q < rr.first[p + 1]; ++q) depth = rr.candidates[q].depth;
-    return depth;
-}
-std::string clipinfo(const Tri& t) {
-    std::string s;
-    for (auto& v : t) {
-        if (v.z < -v.w) s += "N";
-        else if (v.z > v.w) s += "F";
-        else if (std::abs(v.x) > v.w || std::abs(v.y) > v.w) s += "X";
-        else s += ".";
+// ---- known differences ---------------------------------------------------------------
+
+// Window coordinates exactly half-way between two sub-pixel positions. llvmpipe
+// rounds them to even; the CPU (std::llround) away from zero.
+TEST_F(RasterVsLlvmpipe, KnownDifference_SnappingTiesRoundToEven) {
+    Case c;
+    const double s = 1.0 / 256, h = 0.5 * s;
+    // Axis-aligned edges half a sub-pixel off the sample points, on both sides.
+    double x = 1.5;
+    for (double o : {h, -h, 3 * h, -3 * h}) {
+        c.tris.push_back({at(c, x + o, 1.5 + o), at(c, x + 4 + o, 1.5 + o), at(c, x + o, 5.5 + o)});
+        c.tris.push_back({at(c, x + 4 + o, 12.5 + o), at(c, x + o, 12.5 + o), at(c, x + 4 + o, 8.5 + o)});
+        x += 7;
     }
-    return s;
-}
-// Emulation of llvmpipe's float32 front end (Mesa draw module + lp_setup):
-// cliptest, do_clip_tri with no guard band, viewport transform, snapping.
-struct Emulated {
-    RasterInput input;
-    std::vector<int32_t> source;  // per emitted triangle
-};
+    // Left edges B -> A through the sample point (5.5, 18.5) when A.x is 1665 sub-pixels
+    // (odd: rounding down puts it there, to even does not) or, 8 px further right,
+    // 3714 (even: rounding to even puts it there, away from zero does not).
+    c.tris.push_back({at(c, 4.5, 16.5), at(c, 1665.5 * s, 5250 * s), at(c, 9.5, 18.0)});
+    c.tris.push_back({at(c, 12.5, 16.5), at(c, 3714.5 * s, 5252 * s), at(c, 17.5, 18.0)});
 
-struct EVert {
-    glm::vec4 clip;
-    glm::vec3 win;
-};
-
-glm::vec3 viewport(const Case& c, const glm::vec4& p, bool fma) {
-    const float oow = 1.0f / p.w;
-    const float sx = float(c.width) * 0.5f, sy = float(c.height) * 0.5f;
-    if (fma) return {std::fmaf(p.x * oow, sx, sx), std::fmaf(p.y * oow, sy, sy), std::fmaf(p.z * oow, 0.5f, 0.5f)};
-    return {p.x * oow * sx + sx, p.y * oow * sy + sy, p.z * oow * 0.5f + 0.5f};
-}
-
-float clipdist(const glm::vec4& p, int plane) {
-    static const float planes[6][4] = {{-1, 0, 0, 1}, {1, 0, 0, 1}, {0, -1, 0, 1}, {0, 1, 0, 1}, {0, 0, 1, 1}, {0, 0, -1, 1}};
-    const float* q = planes[plane];
-    return p.x * q[0] + p.y * q[1] + p.z * q[2] + p.w * q[3];
-}
-
-unsigned clipmask(const glm::vec4& p) {
-    unsigned m = 0;
-    if (p.x > p.w) m |= 1;
-    if (0.0f > p.x + p.w) m |= 2;
-    if (p.y > p.w) m |= 4;
-    if (0.0f > p.y + p.w) m |= 8;
-    if (0.0f > p.z + p.w) m |= 16;
-    if (p.z > p.w) m |= 32;
-    return m;
-}
-
-Emulated emulate_llvmpipe(const Case& c, bool fma = false) {
-    Emulated e;
-    e.input.width = c.width;
-    e.input.height = c.height;
-    auto emit = [&](const EVert& a, const EVert& b, const EVert& d, int32_t src) {
-        for (const EVert* v : {&a, &b, &d}) {
-            // lp_setup snaps (x - 0.5) * 256 in float, rounding to nearest even; the CPU
-            // snaps x * 256 with llround. Where they would differ, move the position just
-            // inside llvmpipe's cell; elsewhere keep the unsnapped float position, which
-            // both use for interpolating depth.
-            auto fix = [](float w) {
-                const double target = double(std::nearbyintf((w - 0.5f) * 256.0f)) + 128.0;
-                const double s = double(w) * 256.0;
-                if (double(std::llround(s)) == target) return double(w);
-                return (s > target ? target + 0.5 - 0x1p-20 : target - 0.5 + 0x1p-20) / 256.0;
-            };
-            const double wx = fix(v->win.x), wy = fix(v->win.y);
-            e.input.indices.push_back(uint32_t(e.input.clip.size()));
-            e.input.clip.push_back(glm::dvec4(wx * 2.0 / c.width - 1.0, wy * 2.0 / c.height - 1.0, 2.0 * double(v->win.z) - 1.0, 1.0));
-        }
-        e.source.push_back(src);
-    };
-    for (size_t t = 0; t < c.tris.size(); ++t) {
-        std::vector<EVert> poly;
-        unsigned mask = 0;
-        for (const glm::vec4& p : c.tris[t]) {
-            poly.push_back({p, viewport(c, p, fma)});
-            mask |= clipmask(p);
-        }
-        while (mask && poly.size() >= 3) {
-            const int plane = __builtin_ctz(mask);
-            mask &= ~(1u << plane);
-            std::vector<EVert> out;
-            EVert prev = poly[0];
-            float dp_prev = clipdist(prev.clip, plane);
-            poly.push_back(poly[0]);
-            for (size_t i = 1; i < poly.size(); ++i) {
-                const EVert& v = poly[i];
-                const float dp = clipdist(v.clip, plane);
-                if (dp_prev >= 0.0f) out.push_back(prev);
-                if (dp * dp_prev <= 0.0f && dp - dp_prev != 0.0f) {
-                    const EVert *o, *in;
-                    float tt;
-                    if (dp < 0.0f) { tt = dp / (dp - dp_prev); o = &v; in = &prev; }
-                    else { tt = dp_prev / (dp_prev - dp); o = &prev; in = &v; }
-                    EVert n;
-                    for (int k = 0; k < 4; ++k) n.clip[k] = o->clip[k] + tt * (in->clip[k] - o->clip[k]);
-                    const float oow = 1.0f / n.clip.w;
-                    const float sx = float(c.width) * 0.5f, sy = float(c.height) * 0.5f;
-                    n.win = {n.clip.x * oow * sx + sx, n.clip.y * oow * sy + sy, n.clip.z * oow * 0.5f + 0.5f};
-                    out.push_back(n);
-                }
-                prev = v;
-                dp_prev = dp;
-            }
-            poly = out;
-        }
-        for (size_t i = 2; i < poly.size(); ++i) emit(poly[i - 1], poly[i], poly[0], int32_t(t));
-    }
-    return e;
-}
-
-Image<int32_t> emulated_coverage(const Case& c, bool fma = false) {
-    const Emulated e = emulate_llvmpipe(c, fma);
-    Image<int32_t> ids = exact_coverage(e.input);
-    for (int32_t& v : ids.pixels)
-        if (v >= 0) v = e.source[size_t(v)];
-    return ids;
-}
-
-// Near/far clipping in double; returns min distance (in sub-pixels) of a new vertex's window coordinate*256 to a .5 boundary.
-double tie_distance(const Case& c, const Tri& t) {
-    std::vector<glm::dvec4> poly;
-    for (auto& v : t) poly.push_back(glm::dvec4(v));
-    std::vector<bool> fresh(3, false);
-    for (int plane = 0; plane < 2; ++plane) {
-        std::vector<glm::dvec4> out;
-        std::vector<bool> of;
-        auto d = [&](const glm::dvec4& p) { return plane == 0 ? p.z + p.w : p.w - p.z; };
-        for (size_t i = 0; i < poly.size(); ++i) {
-            const auto &A = poly[i], &B = poly[(i + 1) % poly.size()];
-            const double da = d(A), db = d(B);
-            if (da >= 0) { out.push_back(A); of.push_back(fresh[i]); }
-            if ((da >= 0) != (db >= 0)) { out.push_back(A + (da / (da - db)) * (B - A)); of.push_back(true); }
-        }
-        poly = out;
-        fresh = of;
-    }
-    double best = 1e9;
-    for (size_t i = 0; i < poly.size(); ++i) {
-        if (!fresh[i]) continue;
-        const double wx = (poly[i].x / poly[i].w + 1) * 0.5 * c.width * 256, wy = (poly[i].y / poly[i].w + 1) * 0.5 * c.height * 256;
-        for (double s : {wx, wy}) best = std::min(best, std::abs(s - std::floor(s) - 0.5));
-    }
-    return best;
-}
-void analyse(const Case& c, const std::vector<Diff>& diffs) {
-    for (const Diff& d : diffs) {
-        bool depth_order = d.gl >= 0 && d.cpu >= 0;
-        for (int32_t id : {d.gl, d.cpu})
-            if (id >= 0 && !(solo(c, id, d.x, d.y, true) == 0 && solo(c, id, d.x, d.y, false) == 0)) depth_order = false;
-        if (depth_order) {
-            const double a = cpu_depth(c, d.gl, d.x, d.y) * 16777215.0, b = cpu_depth(c, d.cpu, d.x, d.y) * 16777215.0;
-            std::printf("A px (%d,%d) gl %d cpu %d d24 %.4f %.4f diff %.4f  %s %s\n", d.x, d.y, d.gl, d.cpu, a, b, a - b,
-                        clipinfo(c.tris[size_t(d.gl)]).c_str(), clipinfo(c.tris[size_t(d.cpu)]).c_str());
-        } else {
-            std::string line = fmt::format("B px ({},{}) gl {} cpu {}:", d.x, d.y, d.gl, d.cpu);
-            for (int32_t id : {d.gl, d.cpu}) {
-                if (id < 0) continue;
-                line += fmt::format(" [tri {} solo gl {} cpu {} clip {} tie {:.3g}]", id, solo(c, id, d.x, d.y, true),
-                                    solo(c, id, d.x, d.y, false), clipinfo(c.tris[size_t(id)]), tie_distance(c, c.tris[size_t(id)]));
-            }
-            std::printf("%s\n", line.c_str());
-        }
+    // The case tells the three rules apart...
+    const Image<int32_t> even = cpu_coverage(with_ties_rounded(c, Tie::even));
+    EXPECT_FALSE(differences(even, cpu_coverage(with_ties_rounded(c, Tie::away_from_zero))).empty());
+    EXPECT_FALSE(differences(even, cpu_coverage(with_ties_rounded(c, Tie::down))).empty());
+    for (bool reversed : {false, true}) {
+        SCOPED_TRACE(reversed ? "reversed winding" : "as given");
+        const Case k = reversed ? with_reversed_winding(c) : c;
+        const Image<int32_t> g = gl().draw(k);
+        // ...and llvmpipe is the CPU given the ties already rounded to even.
+        const auto model = differences(g, cpu_coverage(with_ties_rounded(k, Tie::even)));
+        EXPECT_TRUE(model.empty()) << describe(model, "ties rounded to even");
+        expect_known_difference(kFixedSnappingTies, "kFixedSnappingTies", differences(g, cpu_coverage(k)));
     }
 }
 
-bool kFma = std::getenv("FMA") != nullptr;
-struct Classified {
-    size_t flips = 0, coverage = 0;
-    double max_flip = 0;
-};
-Classified classify(const Case& c, const std::vector<Diff>& diffs, bool model_is_emu) {
-    Classified k;
-    for (const Diff& d : diffs) {
-        bool flip = d.gl >= 0 && d.cpu >= 0;
-        for (int32_t id : {d.gl, d.cpu}) {
-            if (id < 0) continue;
-            Case one = c;
-            one.tris = {c.tris[size_t(id)]};
-            const int32_t g = gl().draw(one).at(d.x, d.y);
-            const int32_t m = model_is_emu ? emulated_coverage(one, kFma).at(d.x, d.y) : exact_coverage(input_of(one)).at(d.x, d.y);
-            if (g != 0 || m != 0) flip = false;
-            if (model_is_emu && g != m) {
-                std::printf("EMUCOV px (%d,%d) tri %d gl %d emu %d raw %d clip %s mask", d.x, d.y, id, g, m, exact_coverage(input_of(one)).at(d.x, d.y), clipinfo(one.tris[0]).c_str());
-                for (auto& v : one.tris[0]) std::printf(" %u", clipmask(v));
-                const Emulated e1 = emulate_llvmpipe(one);
-                std::printf(" d24 %.4f", cpu_depth(one, 0, d.x, d.y) * 16777215.0);
-                // perturbation: nudge each emitted coordinate by k float ulps, see if coverage then matches GL
-                int explained = 0;
-                for (size_t vi = 0; vi < e1.input.clip.size() && !explained; ++vi)
-                    for (int axis = 0; axis < 2 && !explained; ++axis)
-                        for (int k2 : {-4, -3, -2, -1, 1, 2, 3, 4}) {
-                            Emulated e2 = e1;
-                            double& q = e2.input.clip[vi][axis];
-                            const float win = float((q + 1) * 32);
-                            float w2 = win;
-                            for (int st = 0; st < std::abs(k2); ++st) w2 = std::nextafterf(w2, k2 > 0 ? 1e9f : -1e9f);
-                            const double target = double(std::nearbyintf((w2 - 0.5f) * 256.0f)) + 128.0;
-                            q = ((target) / 256.0) / 32 - 1;
-                            (void)win;
-                            Image<int32_t> ids = exact_coverage(e2.input);
-                            const int32_t got = ids.at(d.x, d.y) >= 0 ? 0 : -1;
-                            if (got == g) { explained = k2; std::printf(" [explained: vertex %zu axis %d by %d ulp]", vi, axis, k2); break; }
-                        }
-                std::printf("\n   emitted:");
-                for (auto& v : e1.input.clip) std::printf(" (%.9f,%.9f)", (v.x + 1) * 32 * 256, (v.y + 1) * 32 * 256);
-                std::printf("\n");
-            }
-        }
-        if (flip && model_is_emu && std::abs(cpu_depth(c, d.gl, d.x, d.y) - cpu_depth(c, d.cpu, d.x, d.y)) * 16777215.0 > 100) {
-            const Emulated e = emulate_llvmpipe(c);
-            const RasterResult rr = rasterise(e.input);
-            const size_t p = rr.pixel(d.x, d.y);
-            std::printf("BIG px (%d,%d) gl %d emu %d rawdepths %.9f %.9f; emu candidates:", d.x, d.y, d.gl, d.cpu, cpu_depth(c, d.gl, d.x, d.y), cpu_depth(c, d.cpu, d.x, d.y));
-            for (uint32_t q = rr.first[p]; q < rr.first[p + 1]; ++q) std::printf(" [src %d depth %.9f]", e.source[rr.candidates[q].triangle], rr.candidates[q].depth);
-            std::printf("\n");
-            Case one = c;
-            one.tris = {c.tris[size_t(d.gl)]};
-            const Emulated e1 = emulate_llvmpipe(one);
-            std::printf("   solo emitted %zu:", e1.source.size());
-            for (auto& v : e1.input.clip) std::printf(" (%.6f,%.6f,%.6f)", v.x, v.y, v.z);
-            std::printf("\n   combined emitted:");
-            for (size_t q = 0; q < e.source.size(); ++q)
-                if (e.source[q] == d.gl)
-                    for (int k2 = 0; k2 < 3; ++k2) { auto& v = e.input.clip[e.input.indices[3 * q + k2]]; std::printf(" (%.6f,%.6f,%.6f)", v.x, v.y, v.z); }
-            std::printf("\n");
-            const RasterResult r1 = rasterise(e1.input);
-            for (uint32_t q = r1.first[p]; q < r1.first[p + 1]; ++q) std::printf("   solo cand depth %.9f\n", r1.candidates[q].depth);
-        }
-        if (flip) {
-            ++k.flips;
-            k.max_flip = std::max(k.max_flip, std::abs(cpu_depth(c, d.gl, d.x, d.y) - cpu_depth(c, d.cpu, d.x, d.y)) * 16777215.0);
-        } else {
-            ++k.coverage;
-        }
+// Triangles leaving the viewport: llvmpipe clips x and y at +-w in float32 and
+// snaps the new vertices, which moves the visible part of the edges slightly.
+TEST_F(RasterVsLlvmpipe, KnownDifference_ViewportClippingWithoutGuardBand) {
+    {
+        // A sliver crossing the bottom and top of a 32 x 32 viewport. The sample
+        // (23.5, 17.5) is 0.076 sub-pixel inside the edge between the CPU's snapped
+        // vertices (6065, -1438) -> (5926, 15376), and 0.187 sub-pixel outside the
+        // edge between llvmpipe's snapped clip points (6053, 0) -> (5985, 8192).
+        Case c;
+        c.tris.push_back({glm::vec4(0x1.ec248p-2f, -0x1.59e61cp+0f, 0.0f, 1.0f),
+                          glm::vec4(0x1.c9628p-2f, 0x1.607d6cp+1f, 0.0f, 1.0f),
+                          glm::vec4(0x1.ab288p-2f, 0x1.d7237p-1f, 0.0f, 1.0f)});
+        const Image<int32_t> g = gl().draw(c);
+        EXPECT_EQ(g.at(23, 17), -1);
+        const auto model = differences(g, llvmpipe_front_end_model(c));
+        EXPECT_TRUE(model.empty()) << describe(model, "front-end model");
+        expect_known_difference(kFixedGuardBand, "kFixedGuardBand", differences(g, cpu_coverage(c)));
     }
-    return k;
-}
-
-TEST_F(RasterVsLlvmpipe, ExploreMany) {
-    for (int mode = 0; mode < 4; ++mode) {
-        Classified raw, emu;
+    // Random large triangles, most of them crossing the viewport's sides, each
+    // drawn on its own; flat (w = 1) and with perspective.
+    for (bool perspective : {false, true}) {
+        SCOPED_TRACE(perspective ? "perspective" : "w = 1");
+        std::mt19937 rng(perspective ? 1234u : 4321u);
+        std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.5f, 2.0f);
+        std::vector<Diff> cpu_diffs;
         size_t px = 0;
-        for (unsigned seed = 1; seed <= 100; ++seed) {
+        for (int i = 0; i < 300; ++i) {
+            Case c;
+            Tri t;
+            for (glm::vec4& v : t) {
+                const float w = perspective ? wd(rng) : 1.0f;
+                v = glm::vec4(4.0f * u(rng) * w, 4.0f * u(rng) * w, 0.5f * u(rng) * w, w);
+            }
+            c.tris.push_back(t);
+            const Image<int32_t> g = gl().draw(c);
+            px += covered(g);
+            const auto model = differences(g, llvmpipe_front_end_model(c));
+            EXPECT_TRUE(model.empty()) << "triangle " << i << ": " << describe(model, "front-end model");
+            for (const Diff& d : differences(g, cpu_coverage(c))) cpu_diffs.push_back(d);
+        }
+        EXPECT_GT(px, 50000u);
+        expect_known_difference(kFixedGuardBand, "kFixedGuardBand", cpu_diffs);
+    }
+}
+
+// Overlapping coplanar triangles at one depth: GL_LESS keeps the first drawn.
+TEST_F(RasterVsLlvmpipe, KnownDifference_EqualDepthKeepsDrawOrder) {
+    Case c;
+    std::mt19937 rng(99u);
+    std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+    for (int i = 0; i < 30; ++i) {
+        Tri t;
+        for (glm::vec4& v : t) v = glm::vec4(u(rng), u(rng), 0.0f, 1.0f);
+        c.tris.push_back(t);
+    }
+    for (bool reversed : {false, true}) {
+        SCOPED_TRACE(reversed ? "reversed winding" : "as given");
+        // At NDC z = 0.5 (window 0.75, 24-bit value 12582911.25) the CPU matches exactly.
+        Case k = reversed ? with_reversed_winding(c) : c;
+        for (Tri& t : k.tris)
+            for (glm::vec4& v : t) v.z = 0.5f;
+        Image<int32_t> g = gl().draw(k);
+        auto d = differences(g, draw_order_model(k));
+        EXPECT_TRUE(d.empty()) << describe(d, "draw order");
+        d = differences(g, cpu_coverage(k));
+        EXPECT_TRUE(d.empty()) << describe(d);
+        // At NDC z = 0 (window 0.5, 24-bit value 8388607.5, a rounding tie) it does not.
+        for (Tri& t : k.tris)
+            for (glm::vec4& v : t) v.z = 0.0f;
+        g = gl().draw(k);
+        d = differences(g, draw_order_model(k));
+        EXPECT_TRUE(d.empty()) << describe(d, "draw order");
+        expect_known_difference(kFixedEqualDepth, "kFixedEqualDepth", differences(g, cpu_coverage(k)));
+    }
+}
+
+// Fragments whose 24-bit depth is 0xffffff fail GL_LESS against the cleared 1.0.
+TEST_F(RasterVsLlvmpipe, KnownDifference_DepthOneIsNotDrawn) {
+    Case c;
+    const float one = 1.0f, below = 1.0f - 0x1p-23f, tie = 1.0f - 0x1p-24f;
+    // On the far plane (not clipped: z = w): window depth 1.0.
+    c.tris.push_back({glm::vec4(-0.9f, -0.9f, one, 1.0f), glm::vec4(-0.1f, -0.9f, one, 1.0f), glm::vec4(-0.5f, -0.1f, one, 1.0f)});
+    // Window depth 1 - 2^-24: 24-bit 16777214.00000006, drawn.
+    c.tris.push_back({glm::vec4(0.1f, 0.1f, below, 1.0f), glm::vec4(0.9f, 0.1f, below, 1.0f), glm::vec4(0.5f, 0.9f, below, 1.0f)});
+    // Window depth 1 - 2^-25 (1.0 in float): 24-bit 16777214.5 rounds to 0xffffff.
+    c.tris.push_back({glm::vec4(0.1f, -0.9f, tie, 1.0f), glm::vec4(0.9f, -0.9f, tie, 1.0f), glm::vec4(0.5f, -0.1f, tie, 1.0f)});
+    const Image<int32_t> g = gl().draw(c);
+    Image<int32_t> model = cpu_coverage(only(c, 1));
+    for (int32_t& v : model.pixels)
+        if (v >= 0) v = 1;
+    EXPECT_GT(covered(model), 50u);
+    const auto d = differences(g, model);
+    EXPECT_TRUE(d.empty()) << describe(d, "only triangle 1 drawn");
+    expect_known_difference(kFixedDepthOne, "kFixedDepthOne", differences(g, cpu_coverage(c)));
+}
+
+// ---- random clipped scenes -----------------------------------------------------------
+
+// Large random triangles with perspective, crossing the near and far planes (and,
+// in the second kind, the viewport's sides), drawn with depth. Each pixel where
+// the CPU differs from llvmpipe must be float-sensitive (a move of one input
+// coordinate by <= 4 float ulps gives it to llvmpipe's triangle), or, while the
+// known differences are unfixed, be what the front-end model gives (to within
+// the same 4 ulps) or what the depth-1.0 rule explains. Float-sensitive pixels
+// must stay rare.
+TEST_F(RasterVsLlvmpipe, RandomClippedPerspectiveTriangles) {
+    for (int kind = 0; kind < 2; ++kind) {
+        SCOPED_TRACE(kind == 0 ? "near/far only" : "near/far and x/y");
+        size_t px = 0, diffs = 0, sensitive = 0, known = 0;
+        for (unsigned scene = 0; scene < 300; ++scene) {
             Case c;
             c.width = c.height = 64;
-            std::mt19937 rng(seed * 7 + mode);
-            std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f), off(-6.0f, 6.0f);
-            for (int i = 0; i < 100; ++i) {
+            std::mt19937 rng(1000u * unsigned(kind) + scene);
+            std::uniform_real_distribution<float> u(-1.0f, 1.0f), wd(0.05f, 2.0f);
+            const float reach = kind == 0 ? 1.0f : 1.5f;  // |x|, |y| <= w: no x/y clipping
+            for (int i = 0; i < 80; ++i) {
                 Tri t;
-                const float cx = u(rng), cy = u(rng);
                 for (glm::vec4& v : t) {
                     const float w = wd(rng);
-                    if (mode == 0) v = glm::vec4(u(rng) * w, u(rng) * w, 2.0f * u(rng) * w, w);
-                    else if (mode == 1) v = glm::vec4(1.5f * u(rng) * w, 1.5f * u(rng) * w, 2.0f * u(rng) * w, w);
-                    else if (mode == 2) v = glm::vec4(cx + off(rng) / 32, cy + off(rng) / 32, u(rng), 1.0f);
-                    else v = glm::vec4((cx + off(rng) / 32) * w, (cy + off(rng) / 32) * w, 0.9f * u(rng) * w, w);
+                    v = glm::vec4(reach * u(rng) * w, reach * u(rng) * w, 2.0f * u(rng) * w, w);
                 }
                 c.tris.push_back(t);
             }
             const Image<int32_t> g = gl().draw(c);
             px += covered(g);
-            const Classified a = classify(c, differences(g, exact_coverage(input_of(c))), false);
-            const Classified b = classify(c, differences(g, emulated_coverage(c, kFma)), true);
-            raw.flips += a.flips; raw.coverage += a.coverage; raw.max_flip = std::max(raw.max_flip, a.max_flip);
-            emu.flips += b.flips; emu.coverage += b.coverage; emu.max_flip = std::max(emu.max_flip, b.max_flip);
-        }
-        std::printf("mode %d px %zu | raw: coverage %zu flips %zu max %.3f | emu: coverage %zu flips %zu max %.3f\n", mode, px,
-                    raw.coverage, raw.flips, raw.max_flip, emu.coverage, emu.flips, emu.max_flip);
-    }
-}
-
-TEST_F(RasterVsLlvmpipe, ExploreGuard) {
-    for (unsigned seed = 1; seed <= 40; ++seed) {
-        Case c;
-        c.width = c.height = 32;
-        std::mt19937 rng(seed);
-        std::uniform_real_distribution<float> u(-1.0f, 1.0f);
-        for (int i = 0; i < 30; ++i) {
-            Tri t;
-            for (glm::vec4& v : t) v = glm::vec4(4.0f * u(rng), 4.0f * u(rng), 0.0f, 1.0f);
-            Case one = c;
-            one.tris = {t};
-            const auto d = differences(gl().draw(one), exact_coverage(input_of(one)));
-            if (!d.empty()) {
-                std::printf("GUARD seed %u tri %d: %zu diffs first (%d,%d) gl %d cpu %d emu %d:", seed, i, d.size(), d[0].x, d[0].y, d[0].gl, d[0].cpu, emulated_coverage(one).at(d[0].x, d[0].y));
-                for (auto& v : t) std::printf(" (%a, %a)", v.x, v.y);
-                std::printf("  = px");
-                for (auto& v : t) std::printf(" (%.9g, %.9g)", (v.x + 1) * 16, (v.y + 1) * 16);
-                std::printf("\n");
+            const auto d = differences(g, cpu_coverage(c));
+            if (d.empty()) continue;
+            const Image<int32_t> model = llvmpipe_front_end_model(c);
+            for (const Diff& e : d) {
+                ++diffs;
+                const bool model_known = !kFixedGuardBand || !kFixedSnappingTies;
+                if (model_known && (model.at(e.x, e.y) == e.gl || float_sensitive(c, e, llvmpipe_front_end_model))) {
+                    ++known;
+                } else if (!kFixedDepthOne && winner_at_depth_one(c, e)) {
+                    ++known;
+                } else if (float_sensitive(c, e, cpu_coverage)) {
+                    ++sensitive;
+                } else {
+                    ADD_FAILURE() << fmt::format("scene {}: pixel ({}, {}) is {} in llvmpipe, {} in the CPU, unexplained",
+                                                 scene, e.x, e.y, e.gl, e.cpu);
+                }
             }
         }
+        std::printf("[ clipped  ] %s: %zu covered pixels, %zu differ: %zu float-sensitive, %zu known differences\n",
+                    kind == 0 ? "near/far only" : "near/far and x/y", px, diffs, sensitive, known);
+        EXPECT_GT(px, 800000u);
+        EXPECT_LE(sensitive * 100000, px) << "more than 1 in 100000 pixels float-sensitive";
     }
-}
-
-TEST_F(RasterVsLlvmpipe, ExploreFarDepth) {
-    Case c;
-    c.tris.push_back({glm::vec4(-0.9f, -0.9f, 1.0f, 1.0f), glm::vec4(-0.1f, -0.9f, 1.0f, 1.0f), glm::vec4(-0.5f, -0.1f, 1.0f, 1.0f)});
-    const float z = 1.0f - 0x1p-23f;
-    c.tris.push_back({glm::vec4(0.1f, 0.1f, z, 1.0f), glm::vec4(0.9f, 0.1f, z, 1.0f), glm::vec4(0.5f, 0.9f, z, 1.0f)});
-    const float z2 = 1.0f - 0x1p-24f;
-    c.tris.push_back({glm::vec4(0.1f, -0.9f, z2, 1.0f), glm::vec4(0.9f, -0.9f, z2, 1.0f), glm::vec4(0.5f, -0.1f, z2, 1.0f)});
-    const Compared r = compare(c);
-    std::printf("FAR gl covered %zu cpu covered %zu diffs %zu\n", covered(r.gl), covered(r.cpu), r.diffs.size());
-    for (int t = 0; t < 3; ++t) { size_t n = 0; for (auto v : r.gl.pixels) n += v == t; std::printf("  tri %d gl px %zu\n", t, n); }
 }
 
 }  // namespace

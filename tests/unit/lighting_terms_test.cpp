@@ -15,11 +15,11 @@ namespace {
 using test::near3;
 const double kS = 1.0 / std::sqrt(2.0);  // sin 45 = cos 45
 
-TEST(ClampedDot, PositiveDotIsUnchanged) { EXPECT_DOUBLE_EQ(clamped_dot({0.6, 0.8, 0.0}, {1.0, 0.0, 0.0}), 0.6); }
+TEST(ClampedDot, PositiveDotIsUnchanged) { EXPECT_DOUBLE_EQ(clamped_dot<double>({0.6, 0.8, 0.0}, {1.0, 0.0, 0.0}), 0.6); }
 
-TEST(ClampedDot, NegativeDotClampsToZero) { EXPECT_EQ(clamped_dot({0.6, 0.8, 0.0}, {-1.0, 0.0, 0.0}), 0.0); }
+TEST(ClampedDot, NegativeDotClampsToZero) { EXPECT_EQ(clamped_dot<double>({0.6, 0.8, 0.0}, {-1.0, 0.0, 0.0}), 0.0); }
 
-TEST(ClampedDot, DotAboveOneClampsToOne) { EXPECT_EQ(clamped_dot({2.0, 0.0, 0.0}, {3.0, 0.0, 0.0}), 1.0); }
+TEST(ClampedDot, DotAboveOneClampsToOne) { EXPECT_EQ(clamped_dot<double>({2.0, 0.0, 0.0}, {3.0, 0.0, 0.0}), 1.0); }
 
 TEST(LightVector, PointLightPointsFromSurfaceToLight) {
     Light light;
@@ -40,24 +40,24 @@ TEST(LightVector, DirectionalLightIsNormalisedAndIndependentOfPosition) {
 
 TEST(ViewVector, PointsFromSurfaceToCamera) {
     // (3,5,0) - (0,1,0) = (3,4,0), length 5.
-    EXPECT_TRUE(near3(view_vector({3.0, 5.0, 0.0}, {0.0, 1.0, 0.0}), {0.6, 0.8, 0.0}));
+    EXPECT_TRUE(near3(view_vector<double>({3.0, 5.0, 0.0}, {0.0, 1.0, 0.0}), {0.6, 0.8, 0.0}));
 }
 
 TEST(ReflectionVector, FortyFiveDegreesAboutY) {
     // n = (0,1,0), l = (s,s,0) with s = 1/sqrt2: 2<n,l>n - l = (0,2s,0) - (s,s,0) = (-s,s,0).
-    EXPECT_TRUE(near3(reflection_vector({0.0, 1.0, 0.0}, {kS, kS, 0.0}), {-kS, kS, 0.0}));
+    EXPECT_TRUE(near3(reflection_vector<double>({0.0, 1.0, 0.0}, {kS, kS, 0.0}), {-kS, kS, 0.0}));
 }
 
 TEST(ReflectionVector, ResultIsNormalised) {
     // A non-unit l = (1,1,0): 2*1*(0,1,0) - (1,1,0) = (-1,1,0), normalised (-s,s,0).
-    EXPECT_TRUE(near3(reflection_vector({0.0, 1.0, 0.0}, {1.0, 1.0, 0.0}), {-kS, kS, 0.0}));
+    EXPECT_TRUE(near3(reflection_vector<double>({0.0, 1.0, 0.0}, {1.0, 1.0, 0.0}), {-kS, kS, 0.0}));
 }
 
 TEST(HalfVector, BisectsLightAndView) {
-    EXPECT_TRUE(near3(half_vector({1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}), {kS, kS, 0.0}));
+    EXPECT_TRUE(near3(half_vector<double>({1.0, 0.0, 0.0}, {0.0, 1.0, 0.0}), {kS, kS, 0.0}));
     // l = (0,0.6,0.8), v = (0,0,1): l+v = (0,0.6,1.8), length sqrt(3.6).
     const double len = std::sqrt(3.6);
-    EXPECT_TRUE(near3(half_vector({0.0, 0.6, 0.8}, {0.0, 0.0, 1.0}), {0.0, 0.6 / len, 1.8 / len}));
+    EXPECT_TRUE(near3(half_vector<double>({0.0, 0.6, 0.8}, {0.0, 0.0, 1.0}), {0.0, 0.6 / len, 1.8 / len}));
 }
 
 TEST(AmbientTerm, IsKa) { EXPECT_EQ(ambient_term(0.15), 0.15); }

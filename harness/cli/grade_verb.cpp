@@ -1,0 +1,192 @@
+// glint grade DIR --task T: every submission in DIR (one sub-folder each) by a
+// `glint check` child process, in parallel; per-submission reports and one
+// summary CSV in OUTDIR.
+#include <algorithm>
+#include <atomic>
+#include <csignal>
+#include <iostream>
+#include <map>
+#include <memory>
+
+#include <fmt/format.h>
+#include <sys/ioctl.h>
+#include <unistd.h>
+
+#include "cli/verbs.hpp"
+#include "grade/grade_runner.hpp"
+#include "report/text_report.hpp"
+#include "util/atomic_file.hpp"
+#include "util/error.hpp"
+#include "util/stopwatch.hpp"
+
+namespace glint {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct GradeArgs {
+    CommonOptions common;  // --root, --meshes
+    std::string dir, task, out;
+    int jobs = 2;
+    double timeout_s = 10.0;
+    double memory_limit_mib = -1;
+    std::vector<std::string> binds;
+};
+
+std::atomic<bool> g_stop{false};
+extern "C" void on_stop_signal(int) { g_stop = true; }
+
+int terminal_width(int fd) {
+    winsize ws{};
+    if (::ioctl(fd, TIOCGWINSZ, &ws) == 0 && ws.ws_col >= 40) return ws.ws_col;
+    return 80;
+}
+
+// A one-line progress bar on a terminal's stderr, redrawn in place.
+class ProgressBar {
+public:
+    ProgressBar() : enabled_(::isatty(2)), colour_(colour_wanted(2)) {}
+    void draw(const GradeProgress& p) {
+        if (!enabled_) return;
+        const int width = terminal_width(2);
+        const int bar = 24;
+        const int filled = p.total ? int(bar * p.done / p.total) : bar;
+        const int secs = int(p.elapsed_s);
+        std::string running;
+        for (const auto& n : p.running) running += (running.empty() ? "" : ", ") + n;
+        std::string hashes(size_t(filled), '#'), dots(size_t(bar - filled), '.');
+        std::string text = fmt::format(" {}/{}  {}:{:02}  {}", p.done, p.total, secs / 60, secs % 60, running);
+        const size_t room = size_t(std::max(0, width - bar - 3));
+        if (text.size() > room) text = text.substr(0, room);
+        const std::string line = "[" + (colour_ ? "\033[32m" + hashes + "\033[0m" : hashes) + dots + "]" + text;
+        const size_t visible = size_t(bar) + 2 + text.size();
+        std::cerr << "\r" << line << std::string(last_ > visible ? last_ - visible : 0, ' ') << std::flush;
+        last_ = visible;
+    }
+    void clear() {
+        if (enabled_ && last_) std::cerr << "\r" << std::string(last_, ' ') << "\r" << std::flush;
+        last_ = 0;
+    }
+
+private:
+    bool enabled_, colour_;
+    size_t last_ = 0;
+};
+
+const char* verdict_colour(GradeVerdict v) {
+    switch (v) {
+        case GradeVerdict::pass: return "32";
+        case GradeVerdict::fail: return "31;1";
+        case GradeVerdict::rejected: return "31";
+        case GradeVerdict::input_error: return "33";
+        case GradeVerdict::timed_out: case GradeVerdict::crashed: return "35;1";
+    }
+    return "0";
+}
+
+void print_table(std::ostream& out, const std::vector<GradeResult>& results, bool colour) {
+    size_t name_w = 10;
+    for (const auto& r : results) name_w = std::max(name_w, std::min<size_t>(r.submission.size(), 32));
+    const int width = ::isatty(1) ? terminal_width(1) : 120;
+    out << fmt::format("{:<{}}  {:<11}  {:>7}  {:>5}  {:>6}  {}\n", "submission", name_w, "verdict", "cases", "score",
+                       "time", "diagnosis");
+    for (const auto& r : results) {
+        std::string name = r.submission.size() > 32 ? r.submission.substr(0, 31) + "~" : r.submission;
+        const std::string verdict = fmt::format("{:<11}", grade_verdict_name(r.verdict));
+        std::string line_start = fmt::format("{:<{}}  ", name, name_w);
+        std::string rest = fmt::format("  {:>7}  {:>5.2f}  {:>5.1f}s  ",
+                                       fmt::format("{}/{}", r.cases_passed, r.cases_total), r.score, r.wall_s);
+        const size_t used = line_start.size() + verdict.size() + rest.size();
+        std::string diagnosis = r.diagnosis;
+        const size_t room = size_t(std::max(20, width - int(used)));
+        if (diagnosis.size() > room) diagnosis = diagnosis.substr(0, room - 3) + "...";
+        out << line_start << (colour ? fmt::format("\033[{}m{}\033[0m", verdict_colour(r.verdict), verdict) : verdict)
+            << rest << diagnosis << "\n";
+    }
+}
+
+int run_grade(const GradeArgs& a) {
+    if (!parse_task(a.task))
+        throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
+    if (!fs::is_directory(a.dir)) throw InputError(fmt::format("{}: not a directory of submissions", a.dir));
+    const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
+    const fs::path dir = fs::weakly_canonical(fs::absolute(a.dir));
+    fs::path out = a.out.empty() ? fs::path(dir.string() + ".grade") : fs::weakly_canonical(fs::absolute(a.out));
+    const auto [d_end, o_it] = std::mismatch(dir.begin(), dir.end(), out.begin(), out.end());
+    if (d_end == dir.end())
+        throw InputError(fmt::format("--out {}: must not lie inside the submissions folder {}", out.string(), dir.string()));
+
+    GradeOptions o;
+    o.task = a.task;
+    o.out_dir = out;
+    o.jobs = a.jobs;
+    o.timeout_s = a.timeout_s;
+    o.extra = {"--root", fs::absolute(paths.root).string()};
+    if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
+    if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
+    if (!a.binds.empty()) {
+        o.extra.push_back("--bind");
+        o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
+    }
+
+    const auto submissions = find_submissions(dir);
+    if (submissions.empty()) throw InputError(fmt::format("{}: no submission folders in it", dir.string()));
+    fs::create_directories(out);
+
+    struct sigaction sa{};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    struct sigaction old_int{}, old_term{};
+    ::sigaction(SIGINT, &sa, &old_int);
+    ::sigaction(SIGTERM, &sa, &old_term);
+
+    Stopwatch wall;
+    ProgressBar bar;
+    const auto results = grade_submissions(submissions, o, [&](const GradeProgress& p) { bar.draw(p); }, &g_stop);
+    bar.clear();
+    ::sigaction(SIGINT, &old_int, nullptr);
+    ::sigaction(SIGTERM, &old_term, nullptr);
+
+    write_file_atomically(out / "summary.csv", summary_csv(results));
+    print_table(std::cout, results, colour_wanted(1));
+    std::map<GradeVerdict, size_t> counts;
+    for (const auto& r : results) ++counts[r.verdict];
+    std::string tally;
+    for (const auto& [v, n] : counts) tally += fmt::format("{}{} {}", tally.empty() ? "" : ", ", n, grade_verdict_name(v));
+    std::cout << fmt::format("{} of {} submissions graded: {}  ({:.1f} s, --jobs {})\n", results.size(),
+                             submissions.size(), tally, wall.ms() / 1000.0, a.jobs);
+    std::cout << "summary written to " << (out / "summary.csv").string() << ", reports in " << out.string() << "/\n";
+    if (g_stop) {
+        std::cerr << "glint: grade interrupted; the summary lists the submissions graded so far\n";
+        return 130;
+    }
+    return 0;
+}
+
+}  // namespace
+
+Verb add_grade_verb(CLI::App& app) {
+    auto args = std::make_shared<GradeArgs>();
+    auto* cmd = app.add_subcommand(
+        "grade",
+        "Grade a folder of submissions (one sub-folder each: one *.vert and one *.frag, or a ShaderLabWeb export) in "
+        "parallel; per-submission reports and summary.csv in OUTDIR. Exit 0 once every submission has a verdict "
+        "(pass, fail, rejected, input-error, timed-out, crashed), 3 on usage errors");
+    cmd->add_option("DIR", args->dir, "folder with one sub-folder per submission")->required();
+    cmd->add_option("--task", args->task, "lambert | gouraud | phong | blinn-phong | flat")->required();
+    cmd->add_option("--jobs,-j", args->jobs, "submissions checked at once (default 2)")->check(CLI::Range(1, 256));
+    cmd->add_option("--out", args->out,
+                    "where OUTDIR/<submission>/ (check.json, output.txt, report/) and OUTDIR/summary.csv go "
+                    "(default: DIR.grade beside DIR); score = cases passed / applicable cases");
+    cmd->add_option("--timeout", args->timeout_s, "wall-time limit in seconds for each submission's shaders (default 10)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--memory-limit", args->memory_limit_mib,
+                    "address-space limit in MiB for each submission's shader process (default: check's)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE for every submission, as for check")->take_all();
+    add_common_options(cmd, args->common, false);
+    return {cmd, [args] { return run_grade(*args); }};
+}
+
+}  // namespace glint

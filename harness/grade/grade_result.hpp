@@ -1,0 +1,51 @@
+#pragma once
+// One submission's grade, from how its `glint check` child ended and the JSON
+// report it wrote; and the summary CSV of a whole run.
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "grade/submission.hpp"
+
+namespace glint {
+
+enum class GradeVerdict { pass, fail, rejected, input_error, timed_out, crashed };
+std::string_view grade_verdict_name(GradeVerdict v);  // "pass", "fail", "rejected", "input-error", "timed-out", "crashed"
+
+// How a `glint check` child ended.
+struct CheckExit {
+    enum class Kind { exited, signalled, watchdog } kind = Kind::exited;
+    int code = 0;        // exited
+    int signal = 0;      // signalled
+    double limit_s = 0;  // watchdog: how long it was given
+};
+
+struct GradeResult {
+    std::string submission;
+    GradeVerdict verdict = GradeVerdict::input_error;
+    size_t cases_passed = 0;
+    size_t cases_total = 0;  // applicable cases (not "n/a")
+    double score = 0.0;      // cases_passed / cases_total, 0 when none ran
+    std::string diagnosis;   // the check's diagnosis, the shader error, or what went wrong
+    double wall_s = 0.0;
+};
+
+// `report` is the child's --json (nullopt when it wrote none or it does not
+// parse); `output` is what it printed (for the message of an input error).
+GradeResult classify_check(const Submission& s, const CheckExit& exit, const std::optional<nlohmann::json>& report,
+                           std::string_view output);
+
+// A submission that could not be run (no shaders, ambiguous files).
+GradeResult invalid_submission(const Submission& s);
+
+// submission,verdict,cases_passed,cases_total,score,diagnosis — one row per result, in the order given.
+std::string summary_csv(const std::vector<GradeResult>& results);
+
+// A CSV field: quoted when it has to be, newlines folded, and a leading
+// = + - @ defused so a spreadsheet never reads a student's text as a formula.
+std::string csv_field(std::string_view text);
+
+}  // namespace glint

@@ -1,0 +1,34 @@
+#pragma once
+// Operations GLSL ES 3.00 leaves undefined, recorded while the reference
+// evaluates a pixel: the pixel then gets no verdict, and a warning names the
+// operation. Recording goes to the innermost UndefinedScope on this thread, so
+// the term functions keep the handout's signatures.
+#include <cstdint>
+#include <string>
+
+namespace glint {
+
+enum UndefinedOp : uint8_t {
+    kNormalizeZero = 1 << 0,   // normalize() of a zero vector (incl. a zero-area face normal, l + v = 0)
+    kPowUndefined = 1 << 1,    // pow(x, y) with x < 0, or x = 0 and y <= 0
+};
+
+std::string undefined_op_name(UndefinedOp op);
+
+class UndefinedScope {
+public:
+    UndefinedScope();
+    ~UndefinedScope();
+    UndefinedScope(const UndefinedScope&) = delete;
+    UndefinedScope& operator=(const UndefinedScope&) = delete;
+    uint8_t ops() const { return ops_; }
+    void clear() { ops_ = 0; }
+
+    static void record(UndefinedOp op);
+
+private:
+    uint8_t ops_ = 0;
+    UndefinedScope* outer_;
+};
+
+}  // namespace glint

@@ -1,0 +1,50 @@
+#include "report/gradescope_report.hpp"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "report/outcome_text.hpp"
+
+namespace glint {
+
+nlohmann::json to_gradescope_json(const RunReport& r) {
+    nlohmann::json tests = nlohmann::json::array();
+    int score = 0, max_score = 0;
+    if (r.any_rejected()) {
+        std::string details;
+        for (const auto& s : r.shaders) details += shader_details(s);
+        tests.push_back({{"name", "shaders"}, {"score", 0}, {"max_score", 0}, {"status", "failed"},
+                         {"output", sanitise_text("The shaders were rejected, so no case could run.\n" + details)}});
+    }
+    for (const auto& c : r.cases) {
+        if (c.verdict == Verdict::not_applicable) continue;
+        const bool passed = c.verdict == Verdict::passed;
+        score += passed ? 1 : 0;
+        ++max_score;
+        tests.push_back({{"name", sanitise_text(c.name)},
+                         {"score", passed ? 1 : 0},
+                         {"max_score", 1},
+                         {"status", passed ? "passed" : "failed"},
+                         {"output", sanitise_text(case_details(c))}});
+    }
+    std::string output = fmt::format("glint {}{}: {}\n{} of {} cases passed", r.command,
+                                     r.task.empty() ? "" : " --task " + r.task, run_verdict_word(r), score, max_score);
+    if (const size_t na = r.count(Verdict::not_applicable)) output += fmt::format(" ({} not applicable)", na);
+    output += "\n";
+    if (const std::string d = run_diagnosis_text(r); !d.empty()) output += d + "\n";
+    if (r.any_rejected())
+        for (const auto& s : r.shaders) output += shader_details(s);
+    return {{"score", score},
+            {"execution_time", std::round(r.wall_ms) / 1000.0},
+            {"output", sanitise_text(output)},
+            {"output_format", "text"},
+            {"test_output_format", "text"},
+            {"tests", tests}};
+}
+
+std::string gradescope_text(const RunReport& report) {
+    return to_gradescope_json(report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace glint

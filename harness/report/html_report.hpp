@@ -1,0 +1,22 @@
+#pragma once
+// DIR/index.html: one self-contained page (inline CSS, no script, nothing from
+// the network) with the overall verdict and diagnosis at the top, the shader
+// diagnostics when a pair was rejected, and per case — failing cases first —
+// the student's image, the reference and the error map side by side with the
+// numbers. The images are the PNGs beside it (DIR/<case>/result.png,
+// reference.png, error.png), written by the isolated child as cases finish:
+// the page links each one only when the file is there and the case rendered.
+#include <filesystem>
+#include <string>
+
+#include "report/run_report.hpp"
+
+namespace glint {
+
+// The page for `report`, linking the images found under `dir`.
+std::string html_report(const RunReport& report, const std::filesystem::path& dir);
+
+// Writes DIR/index.html atomically.
+void write_html_report(const std::filesystem::path& dir, const RunReport& report);
+
+}  // namespace glint

@@ -1,0 +1,190 @@
+#include "report/outcome_text.hpp"
+
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+namespace glint {
+
+std::string_view run_verdict_word(const RunReport& r) {
+    const int code = r.exit_code();
+    return code == 0 ? "PASS" : code == 2 ? "SHADER REJECTED" : "FAIL";
+}
+
+std::string run_diagnosis_text(const RunReport& r) {
+    if (r.diagnosis) {
+        const Diagnosis& d = *r.diagnosis;
+        if (!d.name.empty())
+            return fmt::format("diagnosis: {} (RMSE {:.2f} LSB against this mistake, {:.2f} LSB against the closest "
+                               "accepted formulation)",
+                               d.description, d.rmse, d.closest_variant_rmse);
+        return fmt::format("no single diagnosis; each of these mistakes explains the failing cases: {}",
+                           fmt::join(d.also_possible, ", "));
+    }
+    if (r.count(Verdict::failed)) return "no known mistake explains the failing images clearly";
+    return "";
+}
+
+std::string run_counts_text(const RunReport& r) {
+    size_t failing = 0;
+    for (const auto& c : r.cases) failing += is_failure(c.verdict);
+    std::string out = fmt::format("{} passed, {} failed", r.count(Verdict::passed), failing);
+    if (const size_t na = r.count(Verdict::not_applicable)) out += fmt::format(", {} not applicable", na);
+    return out;
+}
+
+namespace {
+
+bool compared(const CaseOutcome& c) { return c.verdict == Verdict::passed || c.verdict == Verdict::failed; }
+
+std::string metrics_text(const CaseOutcome& c) {
+    const auto& m = c.metrics;
+    return fmt::format("max {:.2f} rmse {:.2f} p99 {:.2f} LSB, {} failing pixels ({:.2f}%)", m.max_error, m.rmse,
+                       m.p99_error, m.failing, 100.0 * m.failing_fraction);
+}
+
+}  // namespace
+
+std::string case_headline(const CaseOutcome& c) {
+    std::string out(verdict_name(c.verdict));
+    if (compared(c)) {
+        out += ": " + metrics_text(c);
+        if (c.verdict == Verdict::passed && !c.variant.empty() && c.variant != "reference")
+            out += "; matched accepted variant: " + c.variant;
+        if (c.verdict == Verdict::failed) {
+            if (!c.variant.empty()) out += "; closest accepted: " + c.variant;
+            if (!c.explaining.empty()) {
+                out += "; explained by: ";
+                for (size_t i = 0; i < c.explaining.size(); ++i)
+                    out += (i ? ", " : "") + c.explaining[i].description;
+            }
+        }
+    }
+    if (!c.reason.empty()) out += (compared(c) ? "; " : ": ") + c.reason;
+    return out;
+}
+
+std::string case_details(const CaseOutcome& c) {
+    std::string out = fmt::format("verdict: {}\n", verdict_name(c.verdict));
+    if (!c.description.empty()) out += "case: " + c.description + "\n";
+    if (!c.reason.empty()) out += "reason: " + c.reason + "\n";
+    if (compared(c)) {
+        const auto& m = c.metrics;
+        if (c.verdict == Verdict::passed)
+            out += "matched: " + (c.variant.empty() ? std::string("reference") : c.variant) + "\n";
+        else
+            out += fmt::format("closest accepted formulation: {} (RMSE {:.2f} LSB)\n", c.variant,
+                               c.closest_variant_rmse);
+        for (const auto& e : c.explaining)
+            out += fmt::format("explained by: {} (RMSE {:.2f} LSB)\n", e.description, e.rmse);
+        out += fmt::format("error: max {:.2f}, RMSE {:.2f}, p99 {:.2f} LSB (tolerance {:.2f} LSB)\n", m.max_error,
+                           m.rmse, m.p99_error, c.tolerance.lsb);
+        out += fmt::format("failing pixels: {} of {} ({:.2f}%), {} fully covered\n", m.failing, m.pixels,
+                           100.0 * m.failing_fraction, m.full_failing);
+        out += fmt::format("partial-coverage pixels: {} ({} differ from exact coverage)\n", m.partial,
+                           m.partial_exact_differs);
+        if (m.nan_inf) out += fmt::format("NaN/Inf pixels: {}\n", m.nan_inf);
+        if (c.reference_drift) out += fmt::format("reference drift: {} pixels\n", *c.reference_drift);
+        for (const auto& p : m.first_failures)
+            out += fmt::format("pixel ({}, {}) {}: expected ({:.1f}, {:.1f}, {:.1f}) got ({:.0f}, {:.0f}, {:.0f}), "
+                               "error {:.1f} LSB\n",
+                               p.x, p.y, p.coverage, p.expected.r, p.expected.g, p.expected.b, p.actual.r,
+                               p.actual.g, p.actual.b, p.error);
+        const auto& t = c.times;
+        out += fmt::format("timings: render {:.1f} ms, reference {:.1f} ms, compare {:.1f} ms, diagnose {:.1f} ms\n",
+                           t.render_ms, t.reference_ms, t.compare_ms, t.diagnose_ms);
+    }
+    for (const auto& w : c.warnings) out += "warning: " + w + "\n";
+    return out;
+}
+
+std::string shader_details(const ShaderReport& s) {
+    std::string out = fmt::format("shaders {} + {}: GLSL {}{}\n", s.vertex, s.fragment, s.version,
+                                  s.rejected ? ", rejected" : "");
+    for (const auto& d : s.diagnostics) out += d.format() + "\n";
+    for (const auto& w : s.warnings) out += "warning: " + w + "\n";
+    return out;
+}
+
+std::string first_shader_error(const RunReport& r) {
+    for (const auto& s : r.shaders) {
+        if (!s.rejected) continue;
+        for (const auto& d : s.diagnostics) {
+            if (d.severity != "error") continue;
+            std::string where = d.file.empty() ? "" : d.line > 0 ? fmt::format("{}:{}: ", d.file, d.line) : d.file + ": ";
+            return where + d.message;
+        }
+        return "shader rejected";
+    }
+    return "";
+}
+
+namespace {
+
+constexpr std::string_view kReplacement = "\xEF\xBF\xBD";  // U+FFFD
+
+// Length of the valid UTF-8 sequence at s[i] and its code point; 0 when invalid.
+size_t utf8_sequence(std::string_view s, size_t i, char32_t& cp) {
+    const auto b = [&](size_t k) { return static_cast<unsigned char>(s[i + k]); };
+    const unsigned char c = b(0);
+    size_t n;
+    char32_t min;
+    if (c < 0x80) { cp = c; return 1; }
+    if ((c & 0xE0) == 0xC0) { n = 2; cp = c & 0x1F; min = 0x80; }
+    else if ((c & 0xF0) == 0xE0) { n = 3; cp = c & 0x0F; min = 0x800; }
+    else if ((c & 0xF8) == 0xF0) { n = 4; cp = c & 0x07; min = 0x10000; }
+    else return 0;
+    if (i + n > s.size()) return 0;
+    for (size_t k = 1; k < n; ++k) {
+        if ((b(k) & 0xC0) != 0x80) return 0;
+        cp = (cp << 6) | (b(k) & 0x3F);
+    }
+    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
+    return n;
+}
+
+bool allowed(char32_t cp) {
+    if (cp == '\t' || cp == '\n' || cp == '\r') return true;
+    if (cp < 0x20 || (cp >= 0x7F && cp <= 0x9F)) return false;
+    return cp != 0xFFFE && cp != 0xFFFF;
+}
+
+}  // namespace
+
+std::string sanitise_text(std::string_view s) {
+    std::string out;
+    out.reserve(s.size());
+    for (size_t i = 0; i < s.size();) {
+        char32_t cp = 0;
+        const size_t n = utf8_sequence(s, i, cp);
+        if (n == 0) {
+            out += kReplacement;
+            ++i;
+            continue;
+        }
+        if (allowed(cp))
+            out.append(s.substr(i, n));
+        else
+            out += kReplacement;
+        i += n;
+    }
+    return out;
+}
+
+std::string escape_markup(std::string_view s) {
+    const std::string clean = sanitise_text(s);
+    std::string out;
+    out.reserve(clean.size() + clean.size() / 8);
+    for (char ch : clean) {
+        switch (ch) {
+            case '&': out += "&amp;"; break;
+            case '<': out += "&lt;"; break;
+            case '>': out += "&gt;"; break;
+            case '"': out += "&quot;"; break;
+            case '\'': out += "&#39;"; break;
+            default: out += ch;
+        }
+    }
+    return out;
+}
+
+}  // namespace glint

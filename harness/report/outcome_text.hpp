@@ -1,0 +1,43 @@
+#pragma once
+// The words the HTML, JUnit and Gradescope reports share for a run and its
+// cases, in plain text (no markup), and escaping for untrusted text (shader
+// messages and quoted source lines come from students).
+#include <string>
+#include <string_view>
+
+#include "report/run_report.hpp"
+
+namespace glint {
+
+// "PASS", "FAIL" or "SHADER REJECTED", as the text report's closing line says.
+std::string_view run_verdict_word(const RunReport& r);
+
+// The check's diagnosis as the text report words it; "" when no case failed
+// a comparison (nothing to diagnose).
+std::string run_diagnosis_text(const RunReport& r);
+
+// "3 passed, 2 failed, 1 not applicable".
+std::string run_counts_text(const RunReport& r);
+
+// One line: why a case did not pass, e.g. "FAIL: max 97.00 rmse 31.21 p99 80.00 LSB,
+// 3021 failing pixels (7.38%); closest accepted: reference; explained by: light reversed".
+std::string case_headline(const CaseOutcome& c);
+
+// Everything known about a case, one fact a line: verdict, variant, explaining
+// mistakes, metrics, reason, warnings, first failing pixels, timings.
+std::string case_details(const CaseOutcome& c);
+
+// A shader pair's diagnostics (FILE:LINE: severity: message, quoted line) and warnings.
+std::string shader_details(const ShaderReport& s);
+
+// The first error diagnostic of a rejected shader pair, one line; "" when none.
+std::string first_shader_error(const RunReport& r);
+
+// Replaces invalid UTF-8 and control characters other than \t \n \r with U+FFFD.
+std::string sanitise_text(std::string_view s);
+
+// sanitise_text, then & < > " ' as character references: safe in HTML and
+// XML 1.0 text and attribute values.
+std::string escape_markup(std::string_view s);
+
+}  // namespace glint
