@@ -78,6 +78,7 @@ add_executable(glint
   cli/check_verb.cpp
   cli/run_verb.cpp
   cli/bless_verb.cpp
+  cli/stability_verb.cpp
   cli/grade_verb.cpp
   cli/sweep_verb.cpp
 )

@@ -9,6 +9,15 @@ if(NOT GLINT_DATA_TESTS_ONLY)
   add_subdirectory(unit)
   # The CPU rasteriser's coverage against llvmpipe's on awkward triangles.
   add_subdirectory(raster)
+  # glint sweep: knob parser, a small sweep end to end, the verb's command line.
+  add_subdirectory(sweep)
 endif()
 # Every case file as its own test, the shader corpora, the CLI's exit codes.
 include(cases.cmake)
+# Reports (HTML in headless Chromium, JUnit, Gradescope) and glint grade.
+add_subdirectory(report)
+add_subdirectory(grade)
+# Third-party conventions (LearnOpenGL, three.js) with --bind and --param;
+# ShaderLabWeb project files (--project).
+add_subdirectory(conventions)
+add_subdirectory(project)

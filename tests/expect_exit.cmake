@@ -1,7 +1,8 @@
 # Runs a command and checks its exit code (and optionally its output, and the
 # diagnosis glint wrote to a JSON report).
-#   cmake -DEXPECT=<code> [-DMATCH=<regex>] [-DJSON=<file> -DDIAGNOSIS=<mistake>]
-#         -P expect_exit.cmake -- <command> <args>...
+#   cmake -DEXPECT=<code> [-DMATCH=<regex>] [-DJSON=<file> [-DDIAGNOSIS=<mistake>]
+#         [-DFAILS=<case>,<case>...]] -P expect_exit.cmake -- <command> <args>...
+# FAILS names cases whose verdict in the JSON report must be FAIL.
 # ctest's WILL_FAIL accepts any non-zero exit; glint's exit codes mean
 # different things (1 fails a case, 2 rejects a shader, 3 bad input), so the
 # test pins the exact one.
@@ -24,6 +25,24 @@ if(NOT "${rc}" STREQUAL "${EXPECT}")
 endif()
 if(DEFINED MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
   message(FATAL_ERROR "output does not match: ${MATCH}")
+endif()
+if(DEFINED FAILS)
+  file(READ "${JSON}" report)
+  string(REPLACE "," ";" must_fail "${FAILS}")
+  string(JSON count LENGTH "${report}" cases)
+  foreach(name IN LISTS must_fail)
+    set(found "")
+    math(EXPR last "${count} - 1")
+    foreach(i RANGE ${last})
+      string(JSON case_name GET "${report}" cases ${i} name)
+      if(case_name STREQUAL name)
+        string(JSON found GET "${report}" cases ${i} verdict)
+      endif()
+    endforeach()
+    if(NOT found STREQUAL "FAIL")
+      message(FATAL_ERROR "case ${name} must fail, its verdict is '${found}'")
+    endif()
+  endforeach()
 endif()
 if(DEFINED DIAGNOSIS)
   file(READ "${JSON}" report)

@@ -59,7 +59,7 @@ public:
         std::string text = fmt::format(" {}/{}  {}:{:02}  {}", p.done, p.total, secs / 60, secs % 60, running);
         const size_t room = size_t(std::max(0, width - bar - 3));
         if (text.size() > room) text = text.substr(0, room);
-        const std::string line = "[" + (colour_ ? "\033[32m" + hashes + "\033[0m" : hashes) + dots + "]" + text;
+        const std::string line = "[" + (colour_ && filled ? "\033[32m" + hashes + "\033[0m" : hashes) + dots + "]" + text;
         const size_t visible = size_t(bar) + 2 + text.size();
         std::cerr << "\r" << line << std::string(last_ > visible ? last_ - visible : 0, ' ') << std::flush;
         last_ = visible;

@@ -14,7 +14,8 @@ int main(int argc, char** argv) {
                  "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error."};
     app.require_subcommand(1);
     app.set_version_flag("--version", "glint 0.1.0");
-    const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app)};
+    const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
+                                  add_stability_verb(app)};
 
     try {
         app.parse(argc, argv);

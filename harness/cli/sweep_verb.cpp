@@ -1,5 +1,6 @@
 // glint sweep: one knob of a case varied; error against a truth and run time
 // per point and series, as a CSV and a gnuplot plot.
+#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -39,14 +40,18 @@ curve. Per point the GL path (render + readback) runs once untimed, then --repea
 Output: the CSV (series, knob, value, vertices, triangles, width, height, rmse_lsb, max_lsb, p99_lsb,
 failing_fraction, gl_ms, reference_ms, case, task, against, status, message), FILE.gp next to it and
 FILE.png drawn from it by gnuplot: error against the knob's measure and against GL time, log-log,
-with the least-squares slope of each curve in the key. Slopes are printed too.
+with the least-squares slope of each curve in the key (over --fit FROM:TO, knob values, if given).
+Slopes are printed too.
+Examples:
+  glint sweep --task gouraud --task phong --against phong --case gouraud/sphere-coarse --vary tessellation=8:256:x2
+  glint sweep --task gouraud my.vert my.frag --case gouraud/sphere-fine --vary size=64,128,256 -o out/size.csv
 Exit codes: 0 every point measured, 1 a point failed (GL error, NaN, timeout, crash), 2 a shader
 pair was rejected, 3 usage or input error.)";
 
 struct SweepArgs {
     std::string root, meshes;
     std::vector<std::string> cases, tasks, series, binds;
-    std::string vert, frag, against, vary, output = "sweep.csv", title, metric = "rmse";
+    std::string vert, frag, against, vary, output = "sweep.csv", title, metric = "rmse", fit;
     int repeat = 5;
     double timeout_s = 60.0;
     double memory_limit_mib = 8192;
@@ -67,12 +72,12 @@ CaseFile load_case(const DataPaths& paths, const std::string& arg) {
     throw InputError(fmt::format("--case {}: no such case file, nor {}", arg, named.string()));
 }
 
-std::string fmt_opt(const std::optional<double>& v) { return v ? fmt::format("{:+.2f}", *v) : std::string("n/a"); }
+std::string fmt_opt(const std::optional<double>& v) { return slope_text(v); }
 
-void print_summary(std::ostream& out, const SweepPlan& plan, const SweepResult& r) {
+void print_summary(std::ostream& out, const SweepPlan& plan, const SweepResult& r, const FitRange& fit) {
     const Knob knob = plan.vary.knob;
     size_t w = 6;
-    for (const auto& row : r.rows) w = std::max(w, row.series.size());
+    for (const auto& row : r.rows) w = std::max(w, row.curve.size());
     out << fmt::format("{:<{}}  {:>12}  {:>8}  {:>9}  {:>9}  {:>8}  {:>8}  {:>8}  {:>8}  {:>9}  {:>9}  {}\n", "series", w,
                        knob_name(knob), "vertices", "triangles", "image", "rmse", "max", "p99", "failing", "gl_ms",
                        "ref_ms", "status");
@@ -80,19 +85,21 @@ void print_summary(std::ostream& out, const SweepPlan& plan, const SweepResult& 
         const std::string size = fmt::format("{}x{}", row.width, row.height);
         if (row.status == PointStatus::ok)
             out << fmt::format("{:<{}}  {:>12g}  {:>8}  {:>9}  {:>9}  {:>8.3f}  {:>8.3f}  {:>8.3f}  {:>7.3f}%  {:>9.3f}  {:>9.3f}  ok\n",
-                               row.series, w, row.value, row.vertices, row.triangles, size, row.rmse, row.max, row.p99,
+                               row.curve, w, row.value, row.vertices, row.triangles, size, row.rmse, row.max, row.p99,
                                100.0 * row.failing_fraction, row.gl_ms, row.reference_ms);
         else
-            out << fmt::format("{:<{}}  {:>12g}  {:>8}  {:>9}  {:>9}  {}: {}\n", row.series, w, row.value, row.vertices,
+            out << fmt::format("{:<{}}  {:>12g}  {:>8}  {:>9}  {:>9}  {}: {}\n", row.curve, w, row.value, row.vertices,
                                row.triangles, size, point_status_name(row.status), row.message);
     }
     const std::string_view m = knob_measure_name(knob);
-    out << fmt::format("\nfitted slopes, least squares on log-log (error ~ x^slope, LSB):\n");
+    const bool all = fit.from <= 0.0 && !std::isfinite(fit.to);
+    out << fmt::format("\nfitted slopes, least squares on log-log (error ~ x^slope, LSB){}:\n",
+                       all ? std::string() : fmt::format(", over {} {:g}..{:g}", knob_name(knob), fit.from, fit.to));
     out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>10}  {:>10}\n", "series", w, "points",
                        fmt::format("rmse/{}", m), fmt::format("max/{}", m), fmt::format("p99/{}", m), "rmse/gl_ms",
                        "max/gl_ms", "rmse/ref_ms", "max/ref_ms");
-    for (const auto& c : fit_slopes(r.rows))
-        out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>10}  {:>10}\n", c.series, w, c.points,
+    for (const auto& c : fit_slopes(r.rows, fit))
+        out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>10}  {:>10}\n", c.curve, w, c.points,
                            fmt_opt(c.vs_measure[0]), fmt_opt(c.vs_measure[1]), fmt_opt(c.vs_measure[2]),
                            fmt_opt(c.vs_gl[0]), fmt_opt(c.vs_gl[1]), fmt_opt(c.vs_reference[0]),
                            fmt_opt(c.vs_reference[1]));
@@ -107,6 +114,7 @@ int run_sweep_verb(const SweepArgs& a) {
     plan.mesh_dir = paths.meshes;
     const auto metric = parse_sweep_metric(a.metric);
     if (!metric) throw InputError(fmt::format("--metric {}: not one of rmse, max, p99", a.metric));
+    const FitRange fit = a.fit.empty() ? FitRange{} : parse_fit_range(a.fit);
     for (const auto& c : a.cases) plan.cases.push_back(load_case(paths, c));
 
     const std::optional<Task> against = a.against.empty() ? std::nullopt : std::optional(task_arg(a.against, "--against"));
@@ -149,7 +157,7 @@ int run_sweep_verb(const SweepArgs& a) {
     std::cout << fmt::format("glint sweep: {} of {}; {} series x {} values; medians of {} timings; {}\n",
                              knob_name(plan.vary.knob), fmt::join(case_names, ", "), plan.series.size(),
                              plan.vary.values.size(), plan.repeat, result.gl_renderer.empty() ? "no GL" : result.gl_renderer);
-    print_summary(std::cout, plan, result);
+    print_summary(std::cout, plan, result, fit);
     for (const auto& text : result.rejections) std::cerr << text;
 
     write_file_atomically(csv, sweep_csv(result.rows));
@@ -161,6 +169,7 @@ int run_sweep_verb(const SweepArgs& a) {
         po.metric = *metric;
         po.knob = plan.vary.knob;
         po.repeat = plan.repeat;
+        po.fit = fit;
         po.title = !a.title.empty() ? a.title
                                     : fmt::format("glint sweep: {} of {} ({})", knob_name(plan.vary.knob),
                                                   fmt::join(case_names, ", "), result.gl_renderer);
@@ -194,6 +203,8 @@ Verb add_sweep_verb(CLI::App& app) {
     cmd->add_option("--against", args->against, "the truth's model for series without @AGAINST (default: their own task)");
     cmd->add_option("--repeat", args->repeat, "timings per point; medians are reported (default 5)")->check(CLI::Range(1, 1000));
     cmd->add_option("--metric", args->metric, "error on the plot's y axis: rmse, max, p99 (default rmse)");
+    cmd->add_option("--fit", args->fit, "FROM:TO: only points whose knob value lies in [FROM, TO] enter the slope fits "
+                                        "(either side may be empty; default: every point)");
     cmd->add_option("-o,--output", args->output, "the CSV to write; FILE.gp and FILE.png go next to it (default sweep.csv)");
     cmd->add_option("--title", args->title, "the plot's title");
     cmd->add_flag("--no-plot", args->no_plot, "write only the CSV");

@@ -53,7 +53,7 @@ std::string stability_text(const CompareMetrics& m) {
 }
 
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
-                             const Tolerance& tolerance, const Conditioning* conditioning) {
+                             const Tolerance& tolerance, const Conditioning* conditioning, NanOutput nan_output) {
     const RasterResult& r = *reference.raster;
     const int W = reference.width(), H = reference.height();
     CompareResult out;
@@ -127,9 +127,10 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
             const bool exact_ok = judgeable(options[0]) && channel_error(s, options[0].colour) - options[0].spread <= tolerance.lsb;
             if (cov == Coverage::partial && best_excess <= tolerance.lsb && !exact_ok) ++m.partial_exact_differs;
             m.max_spread = std::max(m.max_spread, best_spread);
-            // A NaN or Inf in the output fails only where the reference itself is defined.
+            // A NaN or Inf in the output fails wherever the reference is defined (every
+            // judged pixel), unless the formulation under test predicts it there.
             const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
-                                    defined(best_ref);
+                                    !(nan_output == NanOutput::matches_nan && !defined(best_ref));
             const bool fails = best_excess > tolerance.lsb || non_finite;
             if (non_finite) ++m.nan_inf;
             out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;

@@ -60,7 +60,12 @@ std::string undefined_ops_text(uint8_t ops);
 // "stable", or "N ill-conditioned and M undefined pixels".
 std::string stability_text(const CompareMetrics& m);
 
+// NaN or Inf in the output: a failure at every judged pixel (a verdict), or a
+// match where the formulation itself predicts NaN (diagnosing a mistake).
+enum class NanOutput { fails, matches_nan };
+
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
-                             const Tolerance& tolerance, const Conditioning* conditioning = nullptr);
+                             const Tolerance& tolerance, const Conditioning* conditioning = nullptr,
+                             NanOutput nan_output = NanOutput::fails);
 
 }  // namespace glint

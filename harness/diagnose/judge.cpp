@@ -37,11 +37,19 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     // One conditioning estimate, from the reference formulation, widens the
     // tolerance for every formulation: the variants and mistakes differ from
     // it in what they compute, not in how well fp32 can compute it.
+    // Likewise the reference decides where GLSL leaves the result undefined: a
+    // variant or a mistake that meets an undefined operation where the reference
+    // does not must not excuse those pixels.
     Conditioning conditioning;
+    std::vector<uint8_t> undefined;
     for (const Formulation& f : accepted_formulations(scene.task)) {
         Stopwatch shade_time;
         ReferenceImage ref = shade_reference(scene, raster, f);
-        if (conditioning.spread.empty()) conditioning = estimate_conditioning(scene, ref, f);
+        if (conditioning.spread.empty()) {
+            conditioning = estimate_conditioning(scene, ref, f);
+            undefined = ref.candidate_undefined;
+        }
+        ref.candidate_undefined = undefined;
         j.reference_ms += shade_time.ms();
         Stopwatch compare_time;
         CompareResult cmp = compare_images(raw, shown, ref, tolerance, &conditioning);
@@ -63,7 +71,10 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     if (!diagnose) return j;
     Stopwatch diagnose_time;
     for (const Formulation& m : mistake_catalogue(scene.task)) {
-        const CompareResult cmp = compare_images(raw, shown, shade_reference(scene, raster, m), tolerance, &conditioning);
+        ReferenceImage ref = shade_reference(scene, raster, m);
+        ref.candidate_undefined = undefined;
+        // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
+        const CompareResult cmp = compare_images(raw, shown, ref, tolerance, &conditioning, NanOutput::matches_nan);
         MistakeMatch match{m.name, m.description, cmp.metrics.rmse, cmp.metrics.failing_fraction};
         if (explains(match, j.result.metrics)) j.explaining.push_back(match);
     }

@@ -37,17 +37,29 @@ std::string one_line(std::string_view text, size_t limit = 400) {
     return sanitise_text(out);
 }
 
-// What glint said went wrong: its "glint: ..." line, else CLI11's first line.
+// What glint said went wrong: its last "glint: ..." message with the indented
+// lines that continue it, else CLI11's first line.
 std::string error_line(std::string_view output) {
     std::istringstream in{std::string(output)};
-    std::string line, glint_line, first;
+    std::string line, glint_message, first;
+    bool continuing = false;
     while (std::getline(in, line)) {
-        if (line.rfind("glint: ", 0) == 0) glint_line = line.substr(7);
+        if (line.rfind("glint: ", 0) == 0) {
+            glint_message = line.substr(7);
+            continuing = true;
+            continue;
+        }
+        if (continuing && !line.empty() && (line[0] == ' ' || line[0] == '\t')) {
+            glint_message += ' ';
+            glint_message.append(line, line.find_first_not_of(" \t"), std::string::npos);
+            continue;
+        }
+        continuing = false;
         if (first.empty() && line.find_first_not_of(" \t\r") != std::string::npos &&
             line.rfind("Run with --help", 0) != 0)
             first = line;
     }
-    return one_line(!glint_line.empty() ? glint_line : first);
+    return one_line(!glint_message.empty() ? glint_message : first);
 }
 
 std::string diagnosis_of(const nlohmann::json& report) {

@@ -21,24 +21,32 @@ bool uses_half_vector(Task t) { return t == Task::blinn_phong || t == Task::flat
 
 std::vector<Formulation> accepted_formulations(Task task) {
     std::vector<Formulation> out{Formulation{}};
-    if (!has_specular(task)) return out;
     // Every accepted variant is a mistake glint can no longer detect: keep the set small.
-    for (int times_object = 0; times_object < 2; ++times_object)
-        for (int gate = 0; gate < 2; ++gate)
-            for (int four = 0; four < (uses_half_vector(task) ? 2 : 1); ++four) {
-                if (!times_object && !gate && !four) continue;  // the reference itself
-                Formulation f;
-                f.specular_times_object_color = times_object;
-                f.gate_specular_by_diffuse = gate;
-                f.exponent_factor = four ? 4.0 : 1.0;
-                std::vector<std::string> parts;
-                if (times_object) parts.push_back("specular*objectColor");
-                if (gate) parts.push_back("specular gated by <n,l>>0");
-                if (four) parts.push_back("exponent 4s");
-                f.name = fmt::format("{}", fmt::join(parts, ", "));
-                f.description = f.name;
-                out.push_back(f);
-            }
+    // Normalising the normal in the vertex stage as well as after interpolation is
+    // as faithful to the smooth surface as the reference's way; it differs only
+    // where the transformed normals' lengths vary (non-uniform scale).
+    const bool interpolated_normal = evaluation_stage(task) == EvaluationStage::per_fragment;
+    const bool specular = has_specular(task);
+    for (int times_object = 0; times_object < (specular ? 2 : 1); ++times_object)
+        for (int gate = 0; gate < (specular ? 2 : 1); ++gate)
+            for (int four = 0; four < (uses_half_vector(task) ? 2 : 1); ++four)
+                for (int per_vertex_normalised = 0; per_vertex_normalised < (interpolated_normal ? 2 : 1);
+                     ++per_vertex_normalised) {
+                    if (!times_object && !gate && !four && !per_vertex_normalised) continue;  // the reference itself
+                    Formulation f;
+                    f.specular_times_object_color = times_object;
+                    f.gate_specular_by_diffuse = gate;
+                    f.exponent_factor = four ? 4.0 : 1.0;
+                    f.normal_normalised_per_vertex = per_vertex_normalised;
+                    std::vector<std::string> parts;
+                    if (times_object) parts.push_back("specular*objectColor");
+                    if (gate) parts.push_back("specular gated by <n,l>>0");
+                    if (four) parts.push_back("exponent 4s");
+                    if (per_vertex_normalised) parts.push_back("normal normalised per vertex too");
+                    f.name = fmt::format("{}", fmt::join(parts, ", "));
+                    f.description = f.name;
+                    out.push_back(f);
+                }
     return out;
 }
 

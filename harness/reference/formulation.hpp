@@ -24,6 +24,7 @@ struct Formulation {
     bool specular_times_object_color = false;  // "I_s is sometimes only multiplied with the light color"
     double exponent_factor = 1.0;              // Blinn-Phong's s' = 4s heuristic
     bool gate_specular_by_diffuse = false;     // no highlight where <n,l> <= 0
+    bool normal_normalised_per_vertex = false; // per-fragment tasks: normalised before interpolation too
 
     // --- known mistakes ---
     NormalTransform normal_transform = NormalTransform::inverse_transpose;

@@ -96,6 +96,7 @@ private:
             world_[i] = Vec3<T>(model * glm::vec<4, T>(pos, T(1)));
             if (mesh_.has_normals())
                 normal_[i] = transformed_normal(normal_matrix, model3, jitter_(Vec3<T>(mesh_.normals[i]), 101 + 2 * i));
+            if (f_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment) normal_[i] = glsl_normalize(normal_[i]);
         }
         if (stage_ != EvaluationStage::per_vertex) return;
         colour_.resize(n);

@@ -1,6 +1,7 @@
 #include "sweep/progress_bar.hpp"
 
 #include <fmt/format.h>
+#include <sys/ioctl.h>
 #include <unistd.h>
 
 namespace glint {
@@ -35,7 +36,9 @@ ProgressBar::~ProgressBar() { clear(); }
 
 void ProgressBar::update(size_t done, size_t total, const std::string& what) {
     if (!enabled_) return;
-    write_all(fd_, "\r\033[K" + progress_line(done, total, what));
+    winsize ws{};
+    const size_t columns = ::ioctl(fd_, TIOCGWINSZ, &ws) == 0 && ws.ws_col > 1 ? size_t(ws.ws_col) - 1 : 79;
+    write_all(fd_, "\r\033[K" + progress_line(done, total, what, columns));
     drawn_ = true;
 }
 

@@ -169,7 +169,9 @@ SeriesSpec parse_series(std::string_view spec) {
 
 std::string series_label(const SeriesSpec& spec, Task against) {
     const std::string shader = spec.vert.empty() ? std::string(task_info(spec.task).name) : fs::path(spec.vert).stem().string();
-    return sanitise(fmt::format("{} vs {}", shader, task_info(against).name));
+    // Gouraud's truth is its model per fragment: say so, it is not Gouraud's own image.
+    const std::string truth = against == Task::gouraud ? "per-fragment gouraud" : std::string(task_info(against).name);
+    return sanitise(fmt::format("{} vs {}", shader, truth));
 }
 
 Scene truth_scene(const Scene& scene, Task against) {
@@ -232,6 +234,14 @@ SweepResult run_sweep(const SweepPlan& plan, bool isolate, const IsolationLimits
         for (size_t s = 0; s < plan.series.size(); ++s)
             for (size_t v = 0; v < plan.vary.values.size(); ++v) jobs.push_back({c, s, v});
 
+    // A case is called by its file's stem ("sphere-coarse") unless two cases share one.
+    std::vector<std::string> case_titles;
+    for (const CaseFile& c : plan.cases) case_titles.push_back(sanitise(fs::path(c.name).filename().string()));
+    for (size_t a = 0; a < case_titles.size(); ++a)
+        for (size_t b = 0; b < case_titles.size(); ++b)
+            if (a != b && fs::path(plan.cases[a].name).filename() == fs::path(plan.cases[b].name).filename())
+                case_titles[a] = sanitise(plan.cases[a].name);
+
     SweepResult result;
     std::vector<bool> rejected(plan.series.size(), false);
     std::map<std::pair<size_t, size_t>, std::string> stopped;  // (case, series) -> why its curve stopped
@@ -246,13 +256,16 @@ SweepResult run_sweep(const SweepPlan& plan, bool isolate, const IsolationLimits
         const SweepSeries& s = plan.series[job.series_index];
         const double value = plan.vary.values[job.value_index];
         SweepRow row;
-        row.series = plan.cases.size() > 1 ? fmt::format("{}: {}", sanitise(c.name), s.label) : s.label;
+        row.series = s.label;
         row.case_name = c.name;
+        row.curve = plan.cases.size() > 1 ? fmt::format("{}: {}", case_titles[job.case_index], s.label) : s.label;
+        row.series_index = job.series_index;
+        row.case_index = job.case_index;
         row.task = s.task;
         row.against = s.against;
         row.knob = plan.vary.knob;
         row.value = value;
-        if (progress) progress(i, jobs.size(), fmt::format("{} {}={}", row.series, knob_name(plan.vary.knob), value));
+        if (progress) progress(i, jobs.size(), fmt::format("{} {}={}", row.curve, knob_name(plan.vary.knob), value));
 
         if (rejected[job.series_index]) {
             row.status = PointStatus::rejected;

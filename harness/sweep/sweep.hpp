@@ -42,7 +42,8 @@ struct SweepSeries {
 };
 
 // The label glint gives a series: the task, or the vertex shader's stem when
-// the pair is the user's, then " vs " and the truth's task.
+// the pair is the user's, then " vs " and the truth's task ("per-fragment
+// gouraud" for Gouraud's).
 std::string series_label(const SeriesSpec& spec, Task against);
 
 // The truth's scene and formulation for a series measured against `against`.
@@ -66,8 +67,10 @@ enum class PointStatus { ok, error, timed_out, crashed, rejected, not_run };
 std::string_view point_status_name(PointStatus s);  // "ok", "error", "timeout", "crash", "rejected", "not run"
 
 struct SweepRow {
-    std::string series;
-    std::string case_name;
+    std::string series;      // the series' label
+    std::string case_name;   // "gouraud/sphere-coarse"
+    std::string curve;       // what plots and tables call the curve: the series, after the case's stem when there are several cases
+    size_t series_index = 0, case_index = 0;
     Task task = Task::phong;
     Task against = Task::phong;
     Knob knob = Knob::tessellation;

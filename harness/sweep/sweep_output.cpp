@@ -1,6 +1,7 @@
 #include "sweep/sweep_output.hpp"
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -9,6 +10,8 @@
 #include <fmt/format.h>
 #include <sys/wait.h>
 #include <unistd.h>
+
+#include "util/error.hpp"
 
 namespace glint {
 
@@ -32,11 +35,18 @@ std::string gp_string(std::string_view s) {
     return out + "\"";
 }
 
-std::string slope_text(const std::optional<double>& s) { return s ? fmt::format("{:+.2f}", *s) : std::string("n/a"); }
+}  // namespace
+
+std::string slope_text(const std::optional<double>& s) {
+    if (!s) return "n/a";
+    return std::abs(*s) < 0.005 ? std::string("0.00") : fmt::format("{:+.2f}", *s);
+}
+
+namespace {
 
 // 1-based CSV columns the script reads.
 constexpr int kColSeries = 1, kColValue = 3, kColVertices = 4, kColWidth = 6, kColHeight = 7, kColRmse = 8,
-              kColGlMs = 12, kColStatus = 17;
+              kColGlMs = 12, kColCase = 14, kColStatus = 17;
 
 }  // namespace
 
@@ -108,17 +118,43 @@ std::optional<double> loglog_slope(const std::vector<double>& x, const std::vect
     return sxy / sxx;
 }
 
-std::vector<CurveSlopes> fit_slopes(const std::vector<SweepRow>& rows) {
-    std::vector<std::string> order;
-    for (const auto& r : rows)
-        if (std::find(order.begin(), order.end(), r.series) == order.end()) order.push_back(r.series);
+FitRange parse_fit_range(std::string_view spec) {
+    const size_t colon = spec.find(':');
+    if (colon == std::string_view::npos || spec.find(':', colon + 1) != std::string_view::npos)
+        throw InputError(fmt::format("--fit {}: expected FROM:TO (knob values; either may be left out)", spec));
+    const auto number = [&](std::string_view t, double fallback) {
+        if (t.empty()) return fallback;
+        double v = 0.0;
+        const auto [end, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (ec != std::errc() || end != t.data() + t.size() || !std::isfinite(v))
+            throw InputError(fmt::format("--fit {}: \"{}\" is not a number", spec, t));
+        return v;
+    };
+    FitRange r;
+    r.from = number(spec.substr(0, colon), r.from);
+    r.to = number(spec.substr(colon + 1), r.to);
+    if (r.from > r.to) throw InputError(fmt::format("--fit {}: FROM is larger than TO", spec));
+    return r;
+}
+
+std::vector<CurveSlopes> fit_slopes(const std::vector<SweepRow>& rows, const FitRange& range) {
     std::vector<CurveSlopes> out;
-    for (const std::string& series : order) {
+    for (const auto& r : rows) {
+        const auto same = [&](const CurveSlopes& c) { return c.series == r.series && c.case_name == r.case_name; };
+        if (std::find_if(out.begin(), out.end(), same) != out.end()) continue;
         CurveSlopes c;
-        c.series = series;
+        c.curve = r.curve.empty() ? r.series : r.curve;
+        c.series = r.series;
+        c.case_name = r.case_name;
+        c.series_index = r.series_index;
+        c.case_index = r.case_index;
+        out.push_back(std::move(c));
+    }
+    for (CurveSlopes& c : out) {
         std::vector<double> measure, gl, ref, err[3];
         for (const auto& r : rows) {
-            if (r.series != series || r.status != PointStatus::ok) continue;
+            if (r.series != c.series || r.case_name != c.case_name || r.status != PointStatus::ok || !range.contains(r.value))
+                continue;
             measure.push_back(knob_measure(r));
             gl.push_back(r.gl_ms);
             ref.push_back(r.reference_ms);
@@ -130,7 +166,6 @@ std::vector<CurveSlopes> fit_slopes(const std::vector<SweepRow>& rows) {
             c.vs_gl[m] = loglog_slope(gl, err[m]);
             c.vs_reference[m] = loglog_slope(ref, err[m]);
         }
-        out.push_back(std::move(c));
     }
     return out;
 }
@@ -159,18 +194,20 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
 }
 
 std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions& o) {
-    const std::vector<CurveSlopes> slopes = fit_slopes(rows);
+    const std::vector<CurveSlopes> slopes = fit_slopes(rows, o.fit);
     const int metric_col = kColRmse + int(o.metric);
     const std::string_view measure = knob_measure_name(o.knob);
-    std::string measure_expr, measure_label;
+    std::string measure_expr, measure_label, measure_format = "%g";
     switch (o.knob) {
         case Knob::tessellation:
             measure_expr = fmt::format("${}", kColVertices);
             measure_label = "mesh vertices";
+            measure_format = "10^{%T}";
             break;
         case Knob::image_size:
             measure_expr = fmt::format("(${}*${})", kColWidth, kColHeight);
             measure_label = "image pixels (width x height)";
+            measure_format = "10^{%T}";
             break;
         case Knob::shininess:
             measure_expr = fmt::format("${}", kColValue);
@@ -184,59 +221,81 @@ std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions&
     const std::string metric_label = o.metric == SweepMetric::rmse  ? "RMSE"
                                      : o.metric == SweepMetric::max ? "max error"
                                                                     : "99th-percentile error";
+    // Layout in pixels: title, two panels side by side, their x labels, then
+    // the key (one line per curve) across the figure.
+    const int width = 1280, title_h = 60, panel_h = 560, xlabel_h = 80, row_h = 26;
+    const int key_h = row_h * int(slopes.size() + 1) + 24;
+    const int height = title_h + panel_h + xlabel_h + key_h;
+    const auto screen_y = [&](int px_from_bottom) { return double(px_from_bottom) / double(height); };
+
+    // Okabe-Ito colours, one per series; point and dash types tell the cases apart.
+    static const char* const kColours[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#000000", "#999999"};
+    static const int kPoints[] = {7, 5, 9, 13, 11};
+    static const int kDashes[] = {1, 2, 4, 5, 3};
+
     std::string s;
-    s += "# Written by glint sweep. Regenerate the PNG in this directory with: gnuplot " + o.png_name.substr(0, o.png_name.rfind('.')) +
-         ".gp\n";
+    s += fmt::format("# Written by glint sweep. Regenerate the PNG in this directory with: gnuplot {}.gp\n",
+                     o.png_name.substr(0, o.png_name.rfind('.')));
     s += fmt::format("csv = {}\n", gp_string(o.csv_name));
-    s += "if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {\n"
-         "    set terminal pngcairo size 1280,860 font \"Sans,16\" linewidth 1.5\n"
-         "} else {\n"
-         "    set terminal png size 1280,860\n"
-         "}\n";
+    s += fmt::format("if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {{\n"
+                     "    set terminal pngcairo size {0},{1} enhanced font \"Sans,15\" linewidth 1.5\n"
+                     "}} else {{\n"
+                     "    set terminal png size {0},{1} enhanced\n"
+                     "}}\n", width, height);
     s += fmt::format("set output {}\n", gp_string(o.png_name));
     s += "set encoding utf8\n"
          "set datafile separator \",\"\n"
          "set logscale xy\n"
-         "set format x \"%g\"\n"
          "set format y \"%g\"\n"
-         "set grid xtics ytics mxtics mytics lc rgb \"#e0e0e0\"\n"
-         "set border lw 1\n"
-         "set tics nomirror\n"
+         "set grid xtics ytics mxtics mytics lc rgb \"#e4e4e4\"\n"
+         "set tics nomirror out\n"
          "set style data linespoints\n";
+    for (size_t i = 0; i < slopes.size(); ++i)
+        s += fmt::format("set linetype {} lc rgb \"{}\" lw 2 pt {} ps 1.4 dt {}\n", i + 1,
+                         kColours[slopes[i].series_index % std::size(kColours)], kPoints[slopes[i].case_index % std::size(kPoints)],
+                         kDashes[slopes[i].case_index % std::size(kDashes)]);
     s += fmt::format("set ylabel \"{} against the truth [LSB = 1/255]\"\n", metric_label);
-    s += fmt::format("set multiplot title {} noenhanced\n", gp_string(o.title));
-    // Two panels side by side above a key that spans the figure.
-    const double key_top = 0.06 + 0.045 * double((slopes.size() + 1) / 2);
-    s += fmt::format("set lmargin at screen 0.08\nset rmargin at screen 0.49\nset tmargin at screen 0.91\n"
-                     "set bmargin at screen {:.3f}\n", key_top + 0.09);
-    s += "unset key\n";
+    s += fmt::format("set multiplot title {} noenhanced font \",17\"\n", gp_string(o.title));
+    s += fmt::format("set tmargin at screen {:.4f}\nset bmargin at screen {:.4f}\n", screen_y(height - title_h),
+                     screen_y(key_h + xlabel_h));
+    s += "set lmargin at screen 0.085\nset rmargin at screen 0.49\nunset key\n";
+    s += fmt::format("set format x \"{}\"\n", measure_format);
     s += fmt::format("set xlabel \"{}\"\n", measure_label);
     const auto plot = [&](const std::string& x_expr, bool with_key) {
         std::string cmd = "plot \\\n";
         for (size_t i = 0; i < slopes.size(); ++i) {
             const CurveSlopes& c = slopes[i];
-            const std::string sel = fmt::format("(strcol({}) eq {} && strcol({}) eq \"ok\" ? ", kColSeries,
-                                                gp_string(c.series), kColStatus);
+            const std::string sel = fmt::format("(strcol({}) eq {} && strcol({}) eq {} && strcol({}) eq \"ok\" ? ", kColSeries,
+                                                gp_string(c.series), kColCase, gp_string(c.case_name), kColStatus);
             const std::string x = sel + x_expr + " : NaN)";
             const std::string y = sel + fmt::format("${}", metric_col) + " : NaN)";
-            const std::string title =
-                with_key ? fmt::format("{}: slope {} vs {}, {} vs GL time", c.series,
-                                       slope_text(c.vs_measure[int(o.metric)]), measure, slope_text(c.vs_gl[int(o.metric)]))
-                         : std::string();
-            cmd += fmt::format("    csv every ::1 using {}:{} lt {} pt {} lw 2 ps 1.5 {}, \\\n", x, y, i + 1, 5 + 2 * (i % 4),
+            const std::string title = fmt::format("{}:  slope {} vs {},  {} vs GL time", c.curve,
+                                                  slope_text(c.vs_measure[int(o.metric)]), measure,
+                                                  slope_text(c.vs_gl[int(o.metric)]));
+            cmd += fmt::format("    csv every ::1 using {}:{} lt {} {}, \\\n", x, y, i + 1,
                                with_key ? "title " + gp_string(title) + " noenhanced" : "notitle");
-            cmd += fmt::format("    csv every ::1 using {}:{}:(sprintf(\"%g\", ${})) with labels offset char 0.9,0.7 "
-                               "font \",12\" tc lt {} notitle{}\n",
-                               x, y, kColValue, i + 1, i + 1 < slopes.size() ? ", \\" : "");
+            // Each point labelled with the knob's value, alternately above and below the curve.
+            cmd += fmt::format("    csv every ::1 using {}:{}:(sprintf(\"%g\", ${})) with labels offset char 0.7,{} "
+                               "font \",11\" tc rgb \"{}\" notitle{}\n",
+                               x, y, kColValue, i % 2 ? "-0.8" : "0.8", kColours[c.series_index % std::size(kColours)],
+                               i + 1 < slopes.size() ? ", \\" : "");
         }
         return cmd;
     };
     s += plot(measure_expr, false);
-    s += fmt::format("set lmargin at screen 0.57\nset rmargin at screen 0.98\n");
+    s += "set lmargin at screen 0.575\nset rmargin at screen 0.98\n";
+    s += "set format x \"%g\"\n";
     s += fmt::format("set xlabel \"GL render + readback [ms, median of {}]\"\n", o.repeat);
     s += "set ylabel \"\"\n";
-    s += fmt::format("set key at screen 0.5,{:.3f} center top horizontal maxcols 2 samplen 2 spacing 1.2 "
-                     "box lc rgb \"#bbbbbb\" font \",14\"\n", key_top);
+    const std::string fitted =
+        o.fit.from > 0.0 || std::isfinite(o.fit.to)
+            ? fmt::format(", fitted over {} {}..{}", knob_name(o.knob), o.fit.from > 0.0 ? fmt::format("{:g}", o.fit.from) : "",
+                          std::isfinite(o.fit.to) ? fmt::format("{:g}", o.fit.to) : "")
+            : std::string();
+    s += fmt::format("set key at screen 0.5,{:.4f} center top vertical maxcols 1 Left reverse samplen 3 spacing 1.1 "
+                     "box lc rgb \"#bbbbbb\" font \",14\" title {} noenhanced\n",
+                     screen_y(key_h - 8),
+                     gp_string(fmt::format("least-squares slopes of log({}) against log(x){}", sweep_metric_name(o.metric), fitted)));
     s += plot(fmt::format("${}", kColGlMs), true);
     s += "unset multiplot\n";
     return s;

@@ -3,6 +3,7 @@
 // script next to the CSV that draws error against run time (and against the
 // knob's own measure: vertices, pixels, the value itself), which glint runs.
 #include <filesystem>
+#include <limits>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -25,14 +26,27 @@ std::string_view knob_measure_name(Knob knob);  // "vertices", "pixels", "shinin
 // Least-squares slope of log(y) against log(x) over the points where both are
 // positive; nullopt with fewer than two distinct x.
 std::optional<double> loglog_slope(const std::vector<double>& x, const std::vector<double>& y);
+std::string slope_text(const std::optional<double>& s);  // "-1.02", "+0.31", "0.00", "n/a"
+
+// The knob values whose points enter the fits (inclusive); all by default.
+struct FitRange {
+    double from = 0.0;
+    double to = std::numeric_limits<double>::infinity();
+    bool contains(double v) const { return v >= from && v <= to; }
+};
+// "FROM:TO" (either side may be empty). Throws InputError.
+FitRange parse_fit_range(std::string_view spec);
 
 struct CurveSlopes {
-    std::string series;     // the rows' series label (one curve)
-    size_t points = 0;      // ok points
+    std::string curve;      // the rows' curve label
+    std::string series, case_name;
+    size_t series_index = 0, case_index = 0;
+    size_t points = 0;      // ok points in the fit range
     std::optional<double> vs_measure[3], vs_gl[3], vs_reference[3];  // indexed by SweepMetric
 };
-// One entry per curve in the order the rows have them; only ok points are fitted.
-std::vector<CurveSlopes> fit_slopes(const std::vector<SweepRow>& rows);
+// One entry per curve (case and series) in the order the rows have them;
+// only ok points within `range` are fitted.
+std::vector<CurveSlopes> fit_slopes(const std::vector<SweepRow>& rows, const FitRange& range = {});
 
 // The CSV's header, in column order.
 const std::vector<std::string>& sweep_csv_columns();
@@ -45,6 +59,7 @@ struct PlotOptions {
     SweepMetric metric = SweepMetric::rmse;
     Knob knob = Knob::tessellation;
     int repeat = 5;
+    FitRange fit;
 };
 std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions& o);
 

@@ -8,9 +8,12 @@ add_executable(glint_unit_tests
   case_file_test.cpp
   compare_test.cpp
   png_io_test.cpp
+  conditioning_compare_test.cpp
+  reference_properties_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glint_unit_tests PRIVATE glint_core GTest::gtest_main)
+find_package(rapidcheck REQUIRED CONFIG)
+target_link_libraries(glint_unit_tests PRIVATE glint_core GTest::gtest_main rapidcheck)
 gtest_discover_tests(glint_unit_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   PROPERTIES LABELS unit

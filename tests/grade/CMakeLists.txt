@@ -1,0 +1,32 @@
+# glint grade: submission discovery, verdicts and the CSV (unit tests); twenty
+# generated submissions graded end to end; the verb's usage errors.
+if(NOT GLINT_DATA_TESTS_ONLY)
+  add_executable(glint_grade_tests grade_test.cpp)
+  target_link_libraries(glint_grade_tests PRIVATE glint_core GTest::gtest_main)
+  gtest_discover_tests(glint_grade_tests
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES LABELS "unit;grade"
+    DISCOVERY_TIMEOUT 30
+  )
+endif()
+
+add_test(NAME grade/twenty-submissions
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/twenty -DMESHES=${GLINT_TEST_MESHES}
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_twenty.cmake)
+set_tests_properties(grade/twenty-submissions PROPERTIES TIMEOUT 600 LABELS grade)
+
+function(glint_grade_usage_test name code match)
+  add_test(NAME "grade/${name}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} "-DMATCH=${match}"
+                   -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" -- $<TARGET_FILE:glint> grade ${ARGN})
+  set_tests_properties("grade/${name}" PROPERTIES LABELS grade)
+endfunction()
+set(corpus "${PROJECT_SOURCE_DIR}/tests/corpus/lambert")
+glint_grade_usage_test(help 0 "--jobs.*--out.*--timeout" --help)
+glint_grade_usage_test(missing-dir 3 "not a directory of submissions" /nonexistent --task lambert)
+glint_grade_usage_test(unknown-task 3 "not one of" "${corpus}" --task toon)
+glint_grade_usage_test(no-task 3 "--task is required" "${corpus}")
+glint_grade_usage_test(bad-jobs 3 "--jobs" "${corpus}" --task lambert --jobs 0)
+glint_grade_usage_test(out-inside-dir 3 "must not lie inside" "${corpus}" --task lambert --out "${corpus}/graded"
+                       --root "${PROJECT_SOURCE_DIR}")
