@@ -28,6 +28,7 @@ find_package(CLI11 REQUIRED CONFIG)
 find_package(fmt REQUIRED CONFIG)
 find_package(PNG REQUIRED)
 find_package(tinyobjloader REQUIRED CONFIG)
+pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # ShaderLabWeb's .zip exports
 
 # Where a built glint finds its bundled cases, shaders and references when the
 # user gives no --root: the source tree it was built from.

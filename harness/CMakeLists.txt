@@ -3,7 +3,6 @@
 # shader/ is glslang's validation; run/ is the executor that drives a case
 # through both paths; cli/ is the glint executable.
 # project/ reads ShaderLabWeb's saved projects (.json, or .zip through libzip).
-pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)
 add_library(glint_core STATIC
   util/atomic_file.cpp
   case/case_file.cpp

@@ -53,37 +53,6 @@ CaseOutcome not_applicable(const CaseFile& c, std::string reason) {
     return o;
 }
 
-// glslang writes "NAME:LINE: message", and shader_source.cpp's parser expects
-// NAME without a colon; a project's shader names ("shaderlab.json:Model/base.frag")
-// have one, so such a diagnostic comes back without its line. Recover it here.
-// (The clean fix is a lazy NAME match in parse_info_log; then this finds nothing.)
-void recover_project_lines(ShaderReport& s, const ShaderPair& shaders) {
-    static const std::regex token_re(R"(^'([^']*)' :\s+(.*)$)");
-    for (Diagnostic& d : s.diagnostics) {
-        if (d.line != 0 || d.file.empty()) continue;
-        const ShaderFile* f = d.file == shaders.vertex.name ? &shaders.vertex
-                            : d.file == shaders.fragment.name ? &shaders.fragment : nullptr;
-        if (!f || d.message.rfind(f->name + ":", 0) != 0) continue;
-        const std::string rest = d.message.substr(f->name.size() + 1);
-        size_t digits = 0;
-        while (digits < rest.size() && std::isdigit(static_cast<unsigned char>(rest[digits]))) ++digits;
-        if (digits == 0 || rest.compare(digits, 2, ": ") != 0) continue;
-        d.line = std::stoi(rest.substr(0, digits));
-        d.message = rest.substr(digits + 2);
-        std::smatch t;
-        if (std::regex_match(d.message, t, token_re))
-            d.message = t[1].length() ? t[1].str() + ": " + t[2].str() : t[2].str();
-        std::istringstream in(f->text);
-        std::string line;
-        for (int i = 1; std::getline(in, line); ++i)
-            if (i == d.line) {
-                while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
-                d.quoted = line;
-                break;
-            }
-    }
-}
-
 bool absolute_obj(const CaseFile& c) { return c.mesh.kind == MeshKind::obj && fs::path(c.mesh.file).is_absolute(); }
 
 int run_check(const CheckArgs& a) {
@@ -171,8 +140,6 @@ int run_check(const CheckArgs& a) {
             report.cases.push_back(not_applicable(skipped, "not run: " + project_scene.skipped));
         }
     }
-    if (project)
-        for (ShaderReport& s : report.shaders) recover_project_lines(s, project->shaders);
     if (project && !report.shaders.empty()) {
         auto& warnings = report.shaders.front().warnings;
         // A uniform the project lists but the shader does not use is ordinary

@@ -42,7 +42,7 @@ RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions&
 
 int finish(const RunReport& report, const CommonOptions& o) {
     write_text_report(std::cout, report, colour_wanted(1));
-    if (!o.json.empty()) write_file_atomically(o.json, to_json(report).dump(2) + "\n");
+    if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
     if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
     if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report));
     if (!o.report.empty()) {

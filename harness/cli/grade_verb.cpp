@@ -27,7 +27,7 @@ namespace {
 
 struct GradeArgs {
     CommonOptions common;  // --root, --meshes
-    std::string dir, task, out;
+    std::string dir, task, out, assets;
     int jobs = 2;
     double timeout_s = 10.0;
     double memory_limit_mib = -1;
@@ -111,8 +111,13 @@ int run_grade(const GradeArgs& a) {
         throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
     if (!fs::is_directory(a.dir)) throw InputError(fmt::format("{}: not a directory of submissions", a.dir));
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
-    const fs::path dir = fs::weakly_canonical(fs::absolute(a.dir));
-    fs::path out = a.out.empty() ? fs::path(dir.string() + ".grade") : fs::weakly_canonical(fs::absolute(a.out));
+    // No trailing separator (an empty last component): DIR.grade must be DIR's sibling.
+    const auto normal = [](const fs::path& p) {
+        fs::path n = fs::weakly_canonical(fs::absolute(p)).lexically_normal();
+        return n.has_filename() || n == n.root_path() ? n : n.parent_path();
+    };
+    const fs::path dir = normal(a.dir);
+    const fs::path out = a.out.empty() ? fs::path(dir.string() + ".grade") : normal(a.out);
     const auto [d_end, o_it] = std::mismatch(dir.begin(), dir.end(), out.begin(), out.end());
     if (d_end == dir.end())
         throw InputError(fmt::format("--out {}: must not lie inside the submissions folder {}", out.string(), dir.string()));
@@ -124,6 +129,10 @@ int run_grade(const GradeArgs& a) {
     o.timeout_s = a.timeout_s;
     o.extra = {"--root", fs::absolute(paths.root).string()};
     if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
+    if (!a.assets.empty()) {
+        if (!fs::is_directory(a.assets)) throw InputError(fmt::format("--assets {}: not a directory", a.assets));
+        o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
+    }
     if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
     if (!a.binds.empty()) {
         o.extra.push_back("--bind");
@@ -132,7 +141,10 @@ int run_grade(const GradeArgs& a) {
 
     const auto submissions = find_submissions(dir);
     if (submissions.empty()) throw InputError(fmt::format("{}: no submission folders in it", dir.string()));
-    fs::create_directories(out);
+    std::error_code ec;
+    fs::create_directories(out, ec);
+    if (ec || !fs::is_directory(out))
+        throw InputError(fmt::format("--out {}: cannot create it: {}", out.string(), ec.message()));
 
     struct sigaction sa{};
     sa.sa_handler = on_stop_signal;
@@ -184,6 +196,8 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_option("--memory-limit", args->memory_limit_mib,
                     "address-space limit in MiB for each submission's shader process (default: check's)")
         ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--assets", args->assets,
+                    "ShaderLabWeb's public/assets (teapot.obj, sphere.obj) for the scenes of exported projects, as for check");
     cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE for every submission, as for check")->take_all();
     add_common_options(cmd, args->common, false);
     return {cmd, [args] { return run_grade(*args); }};

@@ -95,14 +95,14 @@ void print_summary(std::ostream& out, const SweepPlan& plan, const SweepResult& 
     const bool all = fit.from <= 0.0 && !std::isfinite(fit.to);
     out << fmt::format("\nfitted slopes, least squares on log-log (error ~ x^slope, LSB){}:\n",
                        all ? std::string() : fmt::format(", over {} {:g}..{:g}", knob_name(knob), fit.from, fit.to));
-    out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>10}  {:>10}\n", "series", w, "points",
-                       fmt::format("rmse/{}", m), fmt::format("max/{}", m), fmt::format("p99/{}", m), "rmse/gl_ms",
-                       "max/gl_ms", "rmse/ref_ms", "max/ref_ms");
+    out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>11}  {:>10}  {:>14}  {:>15}\n", "series", w,
+                       "points", fmt::format("rmse/{}", m), fmt::format("max/{}", m), fmt::format("p99/{}", m), "rmse/gl_ms",
+                       "max/gl_ms", "rmse/ref_ms", "max/ref_ms", fmt::format("gl_ms/{}", m), fmt::format("ref_ms/{}", m));
     for (const auto& c : fit_slopes(r.rows, fit))
-        out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>10}  {:>10}\n", c.curve, w, c.points,
-                           fmt_opt(c.vs_measure[0]), fmt_opt(c.vs_measure[1]), fmt_opt(c.vs_measure[2]),
+        out << fmt::format("{:<{}}  {:>6}  {:>13}  {:>13}  {:>13}  {:>10}  {:>10}  {:>11}  {:>10}  {:>14}  {:>15}\n", c.curve, w,
+                           c.points, fmt_opt(c.vs_measure[0]), fmt_opt(c.vs_measure[1]), fmt_opt(c.vs_measure[2]),
                            fmt_opt(c.vs_gl[0]), fmt_opt(c.vs_gl[1]), fmt_opt(c.vs_reference[0]),
-                           fmt_opt(c.vs_reference[1]));
+                           fmt_opt(c.vs_reference[1]), fmt_opt(c.gl_vs_measure), fmt_opt(c.reference_vs_measure));
 }
 
 int run_sweep_verb(const SweepArgs& a) {

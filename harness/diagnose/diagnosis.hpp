@@ -1,6 +1,6 @@
 #pragma once
-// One diagnosis for a whole check: the known mistake that explains every
-// failing case, when exactly one does. Silence when none or several do.
+// One diagnosis for a whole check: the known mistake that explains the
+// failing cases, when one clearly does. Silence when none or several do.
 #include <optional>
 #include <string>
 #include <vector>

@@ -145,7 +145,14 @@ std::vector<GradeResult> grade_submissions(const std::vector<Submission>& subs, 
                 ++done;
                 continue;
             }
-            running.push_back({i, spawn_check(s, o, out), Clock::now()});
+            try {
+                running.push_back({i, spawn_check(s, o, out), Clock::now()});
+            } catch (const std::exception& e) {
+                CheckExit failed;
+                failed.code = 4;
+                results[i] = classify_check(s, failed, std::nullopt, std::string("glint: ") + e.what());
+                ++done;
+            }
             report(true);
         }
         bool changed = false;

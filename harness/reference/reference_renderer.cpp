@@ -44,6 +44,7 @@ public:
                                                                   : scene.camera_position()),
                           2);
         towards_viewer_ = Vec3<T>(scene.camera.position - scene.camera.target);
+        eye_ = Vec3<T>(scene.camera_position());
         run_vertex_stage();
     }
 
@@ -118,7 +119,8 @@ private:
     Vec3<T> face_normal(uint32_t triangle, const Vec3<T>& p) const {
         const uint32_t* tri = &mesh_.indices[3 * size_t(triangle)];
         const Vec3<T> n = glsl_normalize(glm::cross(world_[tri[1]] - world_[tri[0]], world_[tri[2]] - world_[tri[0]]));
-        const Vec3<T> towards = scene_.camera.projection == Projection::perspective ? camera_ - p : towards_viewer_;
+        // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
+        const Vec3<T> towards = scene_.camera.projection == Projection::perspective ? eye_ - p : towards_viewer_;
         return glm::dot(n, towards) < T(0) ? -n : n;
     }
 
@@ -128,7 +130,7 @@ private:
     Jitter jitter_;
     ModelInputs<T> in_;
     EvaluationStage stage_;
-    Vec3<T> camera_{0}, towards_viewer_{0};
+    Vec3<T> camera_{0}, towards_viewer_{0}, eye_{0};
     std::vector<Vec3<T>> world_, normal_, colour_;
     std::vector<uint8_t> vertex_undefined_;
 };

@@ -1,5 +1,7 @@
 #include "report/gradescope_report.hpp"
 
+#include "report/json_report.hpp"
+
 #include <cmath>
 
 #include <fmt/format.h>
@@ -44,7 +46,7 @@ nlohmann::json to_gradescope_json(const RunReport& r) {
 }
 
 std::string gradescope_text(const RunReport& report) {
-    return to_gradescope_json(report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) + "\n";
+    return dump_json(to_gradescope_json(report), 2) + "\n";
 }
 
 }  // namespace glint

@@ -218,6 +218,8 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         row(h, "partial coverage", fmt::format("{} pixels, {} differ from exact coverage", m.partial,
                                                m.partial_exact_differs));
         if (m.nan_inf) row(h, "NaN / Inf", fmt::format("<b>{}</b> pixels", m.nan_inf));
+        row(h, "stability", fmt::format("{} <span class=\"meta\">(fp32 spread up to {:.3g} LSB)</span>",
+                                        esc(stability_text(m)), m.max_spread));
         if (c.reference_drift) row(h, "reference drift", fmt::format("{} pixels", *c.reference_drift));
         const auto& t = c.times;
         std::string timing = fmt::format("render {:.1f} · reference {:.1f} · compare {:.1f}", t.render_ms,

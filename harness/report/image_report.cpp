@@ -54,7 +54,7 @@ void write_case_images(const std::filesystem::path& dir, const CaseOutcome& c) {
 }
 
 void write_report_dir(const std::filesystem::path& dir, const RunReport& report) {
-    write_file_atomically(dir / "report.json", to_json(report).dump(2) + "\n");
+    write_file_atomically(dir / "report.json", dump_json(to_json(report), 2) + "\n");
     std::ostringstream text;
     write_text_report(text, report, false);
     write_file_atomically(dir / "summary.txt", text.str());

@@ -158,6 +158,10 @@ ShaderReport shader_from_json(const nlohmann::json& j) {
     return s;
 }
 
+std::string dump_json(const nlohmann::json& j, int indent) {
+    return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 nlohmann::json to_json(const RunReport& r) {
     nlohmann::json shaders = nlohmann::json::array();
     for (const auto& s : r.shaders) shaders.push_back(shader_to_json(s));

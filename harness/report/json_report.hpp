@@ -8,6 +8,10 @@
 namespace glint {
 
 nlohmann::json to_json(const RunReport& report);
+
+// Serialises with invalid UTF-8 (a Latin-1 byte in a student's shader) replaced,
+// instead of nlohmann's exception.
+std::string dump_json(const nlohmann::json& j, int indent = -1);
 nlohmann::json case_to_json(const CaseOutcome& c);
 nlohmann::json shader_to_json(const ShaderReport& s);
 // The inverse, for what an isolated child reported before it died (no images).

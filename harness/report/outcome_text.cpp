@@ -83,6 +83,7 @@ std::string case_details(const CaseOutcome& c) {
         out += fmt::format("partial-coverage pixels: {} ({} differ from exact coverage)\n", m.partial,
                            m.partial_exact_differs);
         if (m.nan_inf) out += fmt::format("NaN/Inf pixels: {}\n", m.nan_inf);
+        out += fmt::format("stability: {}; fp32 spread up to {:.3g} LSB\n", stability_text(m), m.max_spread);
         if (c.reference_drift) out += fmt::format("reference drift: {} pixels\n", *c.reference_drift);
         for (const auto& p : m.first_failures)
             out += fmt::format("pixel ({}, {}) {}: expected ({:.1f}, {:.1f}, {:.1f}) got ({:.0f}, {:.0f}, {:.0f}), "

@@ -20,7 +20,7 @@ GlRenderer& renderer_for(GlApi api) {
     return *slot;
 }
 
-void emit(const RunOptions& o, const nlohmann::json& event) { send_progress(o.progress_fd, event.dump()); }
+void emit(const RunOptions& o, const nlohmann::json& event) { send_progress(o.progress_fd, dump_json(event)); }
 
 void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report) {
     auto shader = prepare_shader(g.shaders, g.binds);
@@ -118,7 +118,7 @@ RunReport run_suite_isolated(const std::vector<SuiteGroup>& groups, const RunOpt
                 try {
                     run_group(g, child_options, partial);
                 } catch (const InputError& e) {
-                    send_progress(fd, nlohmann::json{{"event", "input_error"}, {"message", e.what()}}.dump());
+                    send_progress(fd, dump_json(nlohmann::json{{"event", "input_error"}, {"message", e.what()}}));
                 }
                 return 0;
             },

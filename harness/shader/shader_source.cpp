@@ -64,7 +64,9 @@ std::string trim(std::string s) {
 
 std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile* file, const std::string& origin) {
     // glslang: "ERROR: name:12: 'x' : undeclared identifier"; Mesa: "0:12(5): error: `x' undeclared".
-    static const std::regex glslang_re(R"(^(ERROR|WARNING): (?:([^:]*):(\d+): )?(.*)$)");
+    // The file name is matched lazily: a project's shader names contain colons
+    // ("shaderlab.json:Model/base.frag").
+    static const std::regex glslang_re(R"(^(ERROR|WARNING): (?:(.*?):(\d+): )?(.*)$)");
     static const std::regex mesa_re(R"(^(?:\d+):(\d+)\((\d+)\): (error|warning): (.*)$)");
     std::vector<Diagnostic> out;
     std::istringstream in(log);

@@ -44,6 +44,21 @@ std::string slope_text(const std::optional<double>& s) {
 
 namespace {
 
+// Text for gnuplot's enhanced mode, its markup characters escaped.
+std::string gp_plain(std::string_view s) {
+    std::string out;
+    for (char c : s) {
+        if (c == '^' || c == '_' || c == '@' || c == '&' || c == '~' || c == '{' || c == '}') out += "\\";
+        out += c;
+    }
+    return out;
+}
+
+// A slope as an exponent in enhanced text: V^{-0.81}.
+std::string power(std::string_view base, const std::optional<double>& slope) {
+    return fmt::format("{}^{{{}}}", base, slope_text(slope));
+}
+
 // 1-based CSV columns the script reads.
 constexpr int kColSeries = 1, kColValue = 3, kColVertices = 4, kColWidth = 6, kColHeight = 7, kColRmse = 8,
               kColGlMs = 12, kColCase = 14, kColStatus = 17;
@@ -161,6 +176,8 @@ std::vector<CurveSlopes> fit_slopes(const std::vector<SweepRow>& rows, const Fit
             for (int m = 0; m < 3; ++m) err[m].push_back(metric_of(r, SweepMetric(m)));
         }
         c.points = measure.size();
+        c.gl_vs_measure = loglog_slope(measure, gl);
+        c.reference_vs_measure = loglog_slope(measure, ref);
         for (int m = 0; m < 3; ++m) {
             c.vs_measure[m] = loglog_slope(measure, err[m]);
             c.vs_gl[m] = loglog_slope(gl, err[m]);
@@ -196,26 +213,29 @@ std::string sweep_csv(const std::vector<SweepRow>& rows) {
 std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions& o) {
     const std::vector<CurveSlopes> slopes = fit_slopes(rows, o.fit);
     const int metric_col = kColRmse + int(o.metric);
-    const std::string_view measure = knob_measure_name(o.knob);
-    std::string measure_expr, measure_label, measure_format = "%g";
+    std::string measure_expr, measure_label, measure_format = "%g", symbol;
     switch (o.knob) {
         case Knob::tessellation:
             measure_expr = fmt::format("${}", kColVertices);
-            measure_label = "mesh vertices";
+            measure_label = "mesh vertices V";
             measure_format = "10^{%T}";
+            symbol = "V";
             break;
         case Knob::image_size:
             measure_expr = fmt::format("(${}*${})", kColWidth, kColHeight);
-            measure_label = "image pixels (width x height)";
+            measure_label = "image pixels N (width x height)";
             measure_format = "10^{%T}";
+            symbol = "N";
             break;
         case Knob::shininess:
             measure_expr = fmt::format("${}", kColValue);
-            measure_label = "shininess (specular exponent)";
+            measure_label = "shininess s (specular exponent)";
+            symbol = "s";
             break;
         case Knob::scale:
             measure_expr = fmt::format("${}", kColValue);
-            measure_label = "model scale (uniform)";
+            measure_label = "model scale k (uniform)";
+            symbol = "k";
             break;
     }
     const std::string metric_label = o.metric == SweepMetric::rmse  ? "RMSE"
@@ -223,7 +243,7 @@ std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions&
                                                                     : "99th-percentile error";
     // Layout in pixels: title, two panels side by side, their x labels, then
     // the key (one line per curve) across the figure.
-    const int width = 1280, title_h = 60, panel_h = 560, xlabel_h = 80, row_h = 26;
+    const int width = 1200, title_h = 64, panel_h = 540, xlabel_h = 100, row_h = 29;
     const int key_h = row_h * int(slopes.size() + 1) + 24;
     const int height = title_h + panel_h + xlabel_h + key_h;
     const auto screen_y = [&](int px_from_bottom) { return double(px_from_bottom) / double(height); };
@@ -238,7 +258,7 @@ std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions&
                      o.png_name.substr(0, o.png_name.rfind('.')));
     s += fmt::format("csv = {}\n", gp_string(o.csv_name));
     s += fmt::format("if (strstrt(GPVAL_TERMINALS, \"pngcairo\") > 0) {{\n"
-                     "    set terminal pngcairo size {0},{1} enhanced font \"Sans,15\" linewidth 1.5\n"
+                     "    set terminal pngcairo size {0},{1} enhanced font \"Sans,17\" linewidth 1.5\n"
                      "}} else {{\n"
                      "    set terminal png size {0},{1} enhanced\n"
                      "}}\n", width, height);
@@ -254,11 +274,11 @@ std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions&
         s += fmt::format("set linetype {} lc rgb \"{}\" lw 2 pt {} ps 1.4 dt {}\n", i + 1,
                          kColours[slopes[i].series_index % std::size(kColours)], kPoints[slopes[i].case_index % std::size(kPoints)],
                          kDashes[slopes[i].case_index % std::size(kDashes)]);
-    s += fmt::format("set ylabel \"{} against the truth [LSB = 1/255]\"\n", metric_label);
-    s += fmt::format("set multiplot title {} noenhanced font \",17\"\n", gp_string(o.title));
+    s += fmt::format("set ylabel \"{} against the truth [LSB = 1/255]\" offset 0.5,0\n", metric_label);
+    s += fmt::format("set multiplot title {} noenhanced font \",18\"\n", gp_string(o.title));
     s += fmt::format("set tmargin at screen {:.4f}\nset bmargin at screen {:.4f}\n", screen_y(height - title_h),
                      screen_y(key_h + xlabel_h));
-    s += "set lmargin at screen 0.085\nset rmargin at screen 0.49\nunset key\n";
+    s += "set lmargin at screen 0.105\nset rmargin at screen 0.49\nunset key\n";
     s += fmt::format("set format x \"{}\"\n", measure_format);
     s += fmt::format("set xlabel \"{}\"\n", measure_label);
     const auto plot = [&](const std::string& x_expr, bool with_key) {
@@ -269,33 +289,34 @@ std::string gnuplot_script(const std::vector<SweepRow>& rows, const PlotOptions&
                                                 gp_string(c.series), kColCase, gp_string(c.case_name), kColStatus);
             const std::string x = sel + x_expr + " : NaN)";
             const std::string y = sel + fmt::format("${}", metric_col) + " : NaN)";
-            const std::string title = fmt::format("{}:  slope {} vs {},  {} vs GL time", c.curve,
-                                                  slope_text(c.vs_measure[int(o.metric)]), measure,
-                                                  slope_text(c.vs_gl[int(o.metric)]));
+            const std::string title =
+                fmt::format("{}:   {} ∝ {}, {};   t ∝ {}", gp_plain(c.curve), sweep_metric_name(o.metric),
+                            power(symbol, c.vs_measure[int(o.metric)]), power("t", c.vs_gl[int(o.metric)]),
+                            power(symbol, c.gl_vs_measure));
             cmd += fmt::format("    csv every ::1 using {}:{} lt {} {}, \\\n", x, y, i + 1,
-                               with_key ? "title " + gp_string(title) + " noenhanced" : "notitle");
+                               with_key ? "title " + gp_string(title) : "notitle");
             // Each point labelled with the knob's value, alternately above and below the curve.
             cmd += fmt::format("    csv every ::1 using {}:{}:(sprintf(\"%g\", ${})) with labels offset char 0.7,{} "
-                               "font \",11\" tc rgb \"{}\" notitle{}\n",
+                               "font \",13\" tc rgb \"{}\" notitle{}\n",
                                x, y, kColValue, i % 2 ? "-0.8" : "0.8", kColours[c.series_index % std::size(kColours)],
                                i + 1 < slopes.size() ? ", \\" : "");
         }
         return cmd;
     };
     s += plot(measure_expr, false);
-    s += "set lmargin at screen 0.575\nset rmargin at screen 0.98\n";
+    s += "set lmargin at screen 0.585\nset rmargin at screen 0.975\n";
     s += "set format x \"%g\"\n";
-    s += fmt::format("set xlabel \"GL render + readback [ms, median of {}]\"\n", o.repeat);
+    s += fmt::format("set xlabel \"GL render + readback t [ms, median of {}]\"\n", o.repeat);
     s += "set ylabel \"\"\n";
     const std::string fitted =
         o.fit.from > 0.0 || std::isfinite(o.fit.to)
-            ? fmt::format(", fitted over {} {}..{}", knob_name(o.knob), o.fit.from > 0.0 ? fmt::format("{:g}", o.fit.from) : "",
+            ? fmt::format(" over {} {}..{}", knob_name(o.knob), o.fit.from > 0.0 ? fmt::format("{:g}", o.fit.from) : "",
                           std::isfinite(o.fit.to) ? fmt::format("{:g}", o.fit.to) : "")
             : std::string();
-    s += fmt::format("set key at screen 0.5,{:.4f} center top vertical maxcols 1 Left reverse samplen 3 spacing 1.1 "
-                     "box lc rgb \"#bbbbbb\" font \",14\" title {} noenhanced\n",
+    s += fmt::format("set key at screen 0.04,{:.4f} left top vertical maxcols 1 Left reverse samplen 3 spacing 1.1 "
+                     "nobox font \",17\" title {} noenhanced\n",
                      screen_y(key_h - 8),
-                     gp_string(fmt::format("least-squares slopes of log({}) against log(x){}", sweep_metric_name(o.metric), fitted)));
+                     gp_string(fmt::format("least-squares fits on log-log axes{}", fitted)));
     s += plot(fmt::format("${}", kColGlMs), true);
     s += "unset multiplot\n";
     return s;

@@ -42,7 +42,8 @@ struct CurveSlopes {
     std::string series, case_name;
     size_t series_index = 0, case_index = 0;
     size_t points = 0;      // ok points in the fit range
-    std::optional<double> vs_measure[3], vs_gl[3], vs_reference[3];  // indexed by SweepMetric
+    std::optional<double> vs_measure[3], vs_gl[3], vs_reference[3];  // error's slopes, indexed by SweepMetric
+    std::optional<double> gl_vs_measure, reference_vs_measure;        // the run times' slopes against the knob's measure
 };
 // One entry per curve (case and series) in the order the rows have them;
 // only ok points within `range` are fitted.

@@ -50,7 +50,7 @@ foreach(variant IN ITEMS blinn-phong:0 blinn-phong-view-reversed:1)
 endforeach()
 # Everything baked in, the light too: --param light.direction turns every case's
 # light into that directional light, point-light cases included.
-glint_convention_test(learnopengl/blinn-phong-directional 0 MATCH "[89] passed, 0 failed" --task blinn-phong
+glint_convention_test(learnopengl/blinn-phong-directional 0 MATCH "pass +blinn-phong/sphere-fine " --task blinn-phong
   "${conv}/learnopengl/blinn-phong-directional/shader.vert" "${conv}/learnopengl/blinn-phong-directional/shader.frag"
   ${learnopengl_binds} --param ka=0.1 --param kd=0.9 --param ks=0.5 --param shininess=16
   --param light.color=1,1,1 --param object_color=0.7,0.7,0.7 --param light.direction=-1,1,1)
@@ -130,5 +130,5 @@ glint_convention_test(param/two-lights 3 MATCH "give one of them" --task phong
 # A parameter set the same in every case still checks the reference shader's maths.
 glint_convention_test(param/reference-with-params 0 --task phong "${ref}/phong.vert" "${ref}/phong.frag"
   --param ka=0.2 --param shininess=8 --param light.color=1,0.9,0.8 --param object_color=0.2,0.6,1)
-glint_convention_test(param/reference-light-direction 0 MATCH "[89] passed, 0 failed" --task phong
+glint_convention_test(param/reference-light-direction 0 MATCH "pass +phong/sphere-fine " --task phong
   "${ref}/phong.vert" "${ref}/phong.frag" --param light.direction=-1,1,1)

@@ -10,11 +10,16 @@ if(NOT GLINT_DATA_TESTS_ONLY)
   )
 endif()
 
+# --timeout limits each submission's whole check (every case of the task), so
+# the test runs alone: beside other tests on a small machine a correct
+# submission could run out of time.
+set(GLINT_GRADE_TEST_TIMEOUT 5 CACHE STRING "glint grade --timeout in tests/grade (seconds per submission)")
 add_test(NAME grade/twenty-submissions
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/twenty -DMESHES=${GLINT_TEST_MESHES}
+                 -DTIMEOUT=${GLINT_GRADE_TEST_TIMEOUT}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_twenty.cmake)
-set_tests_properties(grade/twenty-submissions PROPERTIES TIMEOUT 600 LABELS grade)
+set_tests_properties(grade/twenty-submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS grade)
 
 function(glint_grade_usage_test name code match)
   add_test(NAME "grade/${name}"
@@ -30,3 +35,5 @@ glint_grade_usage_test(no-task 3 "--task is required" "${corpus}")
 glint_grade_usage_test(bad-jobs 3 "--jobs" "${corpus}" --task lambert --jobs 0)
 glint_grade_usage_test(out-inside-dir 3 "must not lie inside" "${corpus}" --task lambert --out "${corpus}/graded"
                        --root "${PROJECT_SOURCE_DIR}")
+glint_grade_usage_test(out-inside-dir-trailing-slash 3 "must not lie inside" "${corpus}/" --task lambert
+                       --out "${corpus}//graded/" --root "${PROJECT_SOURCE_DIR}")

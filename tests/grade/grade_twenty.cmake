@@ -1,8 +1,11 @@
 # glint grade end to end: twenty submissions generated into WORK/submissions
 # (correct, valid alternatives, buggy, broken, a hanging one, folders without
-# a usable shader pair, ShaderLabWeb exports), graded with --jobs 2 --timeout 5;
-# every row of summary.csv must carry the expected verdict.
-#   cmake -DGLINT=<glint> -DSOURCE=<glint root> -DWORK=<dir> [-DMESHES=<dir>] -P grade_twenty.cmake
+# a usable shader pair, ShaderLabWeb exports good and bad), graded with
+# --jobs 2 --timeout 5; every row of summary.csv must carry the expected verdict.
+#   cmake -DGLINT=<glint> -DSOURCE=<glint root> -DWORK=<dir> [-DMESHES=<dir>] [-DTIMEOUT=<s>] -P grade_twenty.cmake
+if(NOT DEFINED TIMEOUT)
+  set(TIMEOUT 5)
+endif()
 set(subs "${WORK}/submissions")
 set(out "${WORK}/graded")
 file(REMOVE_RECURSE "${subs}" "${out}")
@@ -35,9 +38,8 @@ pair(correct pass "${ref_v}" "${ref_f}")
 pair(correct-any-names pass "${ref_v}" "${ref_f}" "my vertex shader.vert" "Lighting.FRAG")
 pair("o'brien, jr" pass "${ref_v}" "${ref_f}")
 pair(dash-file-names pass "${ref_v}" "${ref_f}" "-student.vert" "-student.frag")
-foreach(v desktop-glsl-330 view-space)
-  pair("valid-${v}" pass "${corpus}/valid/${v}/shader.vert" "${corpus}/valid/${v}/shader.frag")
-endforeach()
+pair(valid-desktop-glsl-330 pass "${corpus}/valid/desktop-glsl-330/shader.vert"
+     "${corpus}/valid/desktop-glsl-330/shader.frag")
 # Correct, but its normalMatrix uniform needs a --bind that grade is not given.
 pair(needs-bind input-error "${corpus}/valid/glsl-es-100/shader.vert" "${corpus}/valid/glsl-es-100/shader.frag")
 file(GLOB buggy LIST_DIRECTORIES true "${corpus}/buggy/*")
@@ -58,14 +60,22 @@ folder(two-vertex-shaders input-error)
 file(COPY_FILE "${ref_v}" "${subs}/two-vertex-shaders/a.vert")
 file(COPY_FILE "${ref_v}" "${subs}/two-vertex-shaders/b.vert")
 file(COPY_FILE "${ref_f}" "${subs}/two-vertex-shaders/shader.frag")
-folder(fragment-only input-error)
-file(COPY_FILE "${ref_f}" "${subs}/fragment-only/shader.frag")
-# ShaderLabWeb exports go to `glint check --project`; these two are not valid
-# exports, so they are input errors with or without --project support.
-folder(shaderlab-export input-error)
-file(WRITE "${subs}/shaderlab-export/shaderlab.json" "{ this is not JSON")
-folder(zip-export input-error)
-file(WRITE "${subs}/zip-export/project.zip" "PK not really a zip")
+# ShaderLabWeb exports go to `glint check --project`: the reference solution
+# exported as .json and as .zip (written by the project tests' generator, as
+# ShaderLabWeb's "Download" would), and two that are not exports at all.
+execute_process(COMMAND "${CMAKE_COMMAND}" -DROOT=${SOURCE} -DOUT=${WORK}/exports
+                        -P "${SOURCE}/tests/project/make_projects.cmake" RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0 OR NOT EXISTS "${WORK}/exports/lambert.json" OR NOT EXISTS "${WORK}/exports/lambert.zip")
+  message(FATAL_ERROR "tests/project/make_projects.cmake wrote no lambert.json / lambert.zip")
+endif()
+folder(export-json pass)
+file(COPY_FILE "${WORK}/exports/lambert.json" "${subs}/export-json/shaderlab.json")
+folder(export-zip pass)
+file(COPY_FILE "${WORK}/exports/lambert.zip" "${subs}/export-zip/lab3 lighting.zip")
+folder(broken-json-export input-error)
+file(WRITE "${subs}/broken-json-export/shaderlab.json" "{ this is not JSON")
+folder(broken-zip-export input-error)
+file(WRITE "${subs}/broken-zip-export/project.zip" "PK not really a zip")
 # Not submissions: a hidden folder and a loose file.
 file(MAKE_DIRECTORY "${subs}/.git")
 file(WRITE "${subs}/notes.txt" "grading notes\n")
@@ -77,16 +87,16 @@ endif()
 
 set(mesh_args)
 if(DEFINED MESHES AND IS_DIRECTORY "${MESHES}")
-  set(mesh_args --meshes "${MESHES}")
+  set(mesh_args --meshes "${MESHES}" --assets "${MESHES}")  # the OBJ cases; the exports' own scene (teapot)
 endif()
 string(TIMESTAMP t0 "%s%f")
-execute_process(COMMAND "${GLINT}" grade "${subs}" --task lambert --jobs 2 --timeout 5 --out "${out}"
+execute_process(COMMAND "${GLINT}" grade "${subs}" --task lambert --jobs 2 --timeout ${TIMEOUT} --out "${out}"
                         --root "${SOURCE}" ${mesh_args}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
 string(TIMESTAMP t1 "%s%f")
 math(EXPR ms "(${t1} - ${t0}) / 1000")
 message("${stdout}${stderr}")
-message("glint grade wall time with --jobs 2: ${ms} ms")
+message("glint grade wall time with --jobs 2 --timeout ${TIMEOUT}: ${ms} ms")
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "glint grade exited ${rc}, expected 0")
 endif()

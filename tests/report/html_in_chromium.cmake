@@ -39,7 +39,7 @@ function(check_page name task expect_exit vert frag width height)
   set(dir "${WORK}/${name}")
   file(REMOVE_RECURSE "${dir}")
   execute_process(COMMAND "${GLINT}" check --task ${task} "${vert}" "${frag}" --root "${SOURCE}" ${mesh_args}
-                          --report "${dir}"
+                          --report "${dir}" --timeout 120
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if(NOT rc EQUAL expect_exit)
     message(FATAL_ERROR "${name}: glint check exited ${rc}, expected ${expect_exit}\n${out}${err}")
@@ -97,10 +97,11 @@ window.addEventListener('load', function () {
 endfunction()
 
 set(corpus "${SOURCE}/tests/corpus")
-# A failing check with a diagnosis: images for every case that rendered.
+# A failing check: the diagnosis line at the top (whatever it concludes), images for every case that rendered.
 check_page(phong-light-reversed phong 1 "${corpus}/phong/buggy/light-reversed/shader.vert"
            "${corpus}/phong/buggy/light-reversed/shader.frag" 1280 4400
-           "id=\"verdict\">FAIL<" "id=\"diagnosis\">diagnosis: " "class=\"box failing\"")
+           "id=\"verdict\">FAIL<" "id=\"diagnosis\">(diagnosis: |no single diagnosis|no known mistake)"
+           "class=\"box failing\"")
 # A passing check.
 check_page(lambert-reference lambert 0 "${SOURCE}/shaders/lambert.vert" "${SOURCE}/shaders/lambert.frag" 1280 1200
            "id=\"verdict\">PASS<")

@@ -187,6 +187,7 @@ TEST(Slopes, PerCurveWithinTheFitRange) {
     EXPECT_EQ(fitted[0].points, 3u);
     EXPECT_NEAR(*fitted[0].vs_measure[0], -1.0, 1e-12);  // rmse ~ vertices^-1
     EXPECT_NEAR(*fitted[0].vs_gl[0], -2.0, 1e-12);       // ~ gl_ms^-2
+    EXPECT_NEAR(*fitted[0].gl_vs_measure, 0.5, 1e-12);   // gl_ms ~ vertices^0.5
     EXPECT_EQ(fitted[1].points, 0u);
     EXPECT_FALSE(fitted[1].vs_measure[0]);
 }
@@ -215,6 +216,33 @@ TEST(Csv, ColumnsAndRows) {
     EXPECT_NE(csv.find(",128,128,,,,,,,gouraud/sphere-coarse,gouraud,phong,timeout,timed out after 1.0 s; really\n"),
               std::string::npos)
         << csv;
+}
+
+TEST(Plot, ScriptReadsTheCsvAndEscapesLabels) {
+    std::vector<SweepRow> rows{point("gouraud/sphere-coarse", 16.0), point("gouraud/sphere-coarse", 32.0)};
+    for (auto& r : rows) {
+        r.series = "my_shader vs phong";
+        r.curve = r.series;
+    }
+    PlotOptions o;
+    o.csv_name = "out.csv";
+    o.png_name = "out.png";
+    o.title = "a \"title\"";
+    o.metric = SweepMetric::max;
+    o.fit = parse_fit_range("16:");
+    const std::string s = gnuplot_script(rows, o);
+    EXPECT_NE(s.find("csv = \"out.csv\""), std::string::npos);
+    EXPECT_NE(s.find("set output \"out.png\""), std::string::npos);
+    EXPECT_NE(s.find("pngcairo"), std::string::npos);
+    EXPECT_NE(s.find("set terminal png "), std::string::npos);  // the fallback without cairo
+    EXPECT_NE(s.find("set logscale xy"), std::string::npos);
+    EXPECT_NE(s.find("\"a \\\"title\\\"\""), std::string::npos) << s;           // quoted for gnuplot
+    EXPECT_NE(s.find("strcol(1) eq \"my_shader vs phong\""), std::string::npos);  // the CSV's own text
+    EXPECT_NE(s.find("my\\\\_shader vs phong:"), std::string::npos) << s;        // no subscript in the key
+    EXPECT_NE(s.find("$9"), std::string::npos);                                    // max_lsb
+    EXPECT_NE(s.find("mesh vertices V"), std::string::npos);
+    EXPECT_NE(s.find("over tessellation 16.."), std::string::npos);
+    EXPECT_NE(s.find("with labels"), std::string::npos);                           // points labelled
 }
 
 TEST(Progress, LineShowsCounts) {
