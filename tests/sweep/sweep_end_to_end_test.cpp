@@ -118,7 +118,7 @@ TEST(SweepEndToEnd, GouraudErrorAgainstPhongFallsWithTessellation) {
     po.repeat = plan.repeat;
     const std::string script = gnuplot_script(r.rows, po);
     EXPECT_NE(script.find("set logscale xy"), std::string::npos);
-    EXPECT_NE(script.find("GL render + readback [ms"), std::string::npos);
+    EXPECT_NE(script.find("GL render + readback t [ms"), std::string::npos);
     EXPECT_NE(script.find("[LSB = 1/255]"), std::string::npos);
     write_file_atomically(dir.path() / "sweep.gp", script);
     EXPECT_EQ(run_gnuplot(dir.path() / "sweep.gp"), "");
