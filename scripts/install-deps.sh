@@ -9,7 +9,7 @@ packages=(
   glslang-dev glslang-tools  # glslang-tools: the CMake package config insists on glslangValidator
   libglm-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libpng-dev libtinyobjloader-dev libzip-dev
-  libgtest-dev libgmock-dev libbenchmark-dev librapidcheck-dev
+  libgtest-dev libgmock-dev librapidcheck-dev
   gnuplot-nox
   chromium  # tests/report: the HTML report loaded in headless Chromium
 )
