@@ -109,3 +109,8 @@ glint_cli_test(syntax-error-points-at-line 2 "shader.frag:22: error: syntax erro
 glint_cli_test(driver-link-error 2 "fragmentTint' has no matching output"
                check --task lambert "${CMAKE_CURRENT_SOURCE_DIR}/corpus/lambert/broken/unwritten-varying/shader.vert"
                "${CMAKE_CURRENT_SOURCE_DIR}/corpus/lambert/broken/unwritten-varying/shader.frag" ${glint_root_args})
+glint_cli_test(accounting-table 0 "case +verdict +max LSB +RMSE LSB +failing +GL ms +ref ms +total ms"
+               check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert ${PROJECT_SOURCE_DIR}/shaders/lambert.frag
+               --repeat 3 ${glint_root_args})
+glint_cli_test(repeat-rejects-zero 3 "repeat" check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert
+               ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --repeat 0 ${glint_root_args})

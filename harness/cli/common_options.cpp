@@ -29,6 +29,8 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
     app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
         ->check(CLI::NonNegativeNumber);
     app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
+    app->add_option("--repeat", o.repeat, "render each case N times and report the median GL time (default 1)")
+        ->check(CLI::Range(1, 1000));
 }
 
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
@@ -37,6 +39,7 @@ RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions&
     ro.mesh_dir = paths.meshes;
     if (check_references) ro.references_dir = paths.references();
     ro.image_dir = o.report;
+    ro.repeat = o.repeat;
     return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
 }
 

@@ -22,6 +22,7 @@ struct CommonOptions {
     double timeout_s = 10.0;
     double memory_limit_mib = 8192;
     bool no_isolation = false;
+    int repeat = 1;
 
     IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };

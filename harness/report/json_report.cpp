@@ -1,5 +1,8 @@
 #include "report/json_report.hpp"
 
+#include <algorithm>
+#include <vector>
+
 namespace glint {
 namespace {
 
@@ -162,6 +165,26 @@ std::string dump_json(const nlohmann::json& j, int indent) {
     return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
+namespace {
+
+// The same fields as the text report's closing table, slowest case first.
+nlohmann::json accounting_json(const RunReport& r) {
+    std::vector<const CaseOutcome*> rows;
+    for (const auto& c : r.cases)
+        if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) rows.push_back(&c);
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const CaseOutcome* a, const CaseOutcome* b) { return a->times.total_ms() > b->times.total_ms(); });
+    nlohmann::json out = nlohmann::json::array();
+    for (const auto* c : rows)
+        out.push_back({{"case", c->name}, {"verdict", std::string(verdict_name(c->verdict))},
+                       {"max_error_lsb", c->metrics.max_error}, {"rmse_lsb", c->metrics.rmse},
+                       {"failing_fraction", c->metrics.failing_fraction}, {"gl_ms", c->times.render_ms},
+                       {"reference_ms", c->times.reference_ms}, {"total_ms", c->times.total_ms()}});
+    return out;
+}
+
+}  // namespace
+
 nlohmann::json to_json(const RunReport& r) {
     nlohmann::json shaders = nlohmann::json::array();
     for (const auto& s : r.shaders) shaders.push_back(shader_to_json(s));
@@ -180,6 +203,7 @@ nlohmann::json to_json(const RunReport& r) {
             {"gl", {{"vendor", r.gl.vendor}, {"renderer", r.gl.renderer}, {"version", r.gl.version}, {"platform", r.gl.platform}}},
             {"shaders", shaders},
             {"cases", cases},
+            {"accounting", accounting_json(r)},
             {"diagnosis", diagnosis},
             {"summary",
              {{"passed", r.count(Verdict::passed)},

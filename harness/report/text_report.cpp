@@ -1,6 +1,8 @@
 #include "report/text_report.hpp"
 
+#include <algorithm>
 #include <cstdlib>
+#include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -30,6 +32,26 @@ const char* verdict_colour(Verdict v) {
 }
 
 }  // namespace
+
+void write_accounting_table(std::ostream& out, const RunReport& r) {
+    std::vector<const CaseOutcome*> rows;
+    for (const auto& c : r.cases)
+        if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) rows.push_back(&c);
+    if (rows.empty()) return;
+    // What accuracy cost what time: the slowest case first.
+    std::stable_sort(rows.begin(), rows.end(),
+                     [](const CaseOutcome* a, const CaseOutcome* b) { return a->times.total_ms() > b->times.total_ms(); });
+    size_t width = 4;
+    for (const auto* c : rows) width = std::max(width, c->name.size());
+    out << fmt::format("\n  {:<{}}  {:>7}  {:>9}  {:>9}  {:>8}  {:>8}  {:>8}  {:>8}\n", "case", width, "verdict", "max LSB",
+                       "RMSE LSB", "failing", "GL ms", "ref ms", "total ms");
+    for (const auto* c : rows)
+        out << fmt::format("  {:<{}}  {:>7}  {:>9.2f}  {:>9.2f}  {:>7.2f}%  {:>8.2f}  {:>8.2f}  {:>8.2f}\n", c->name, width,
+                           verdict_name(c->verdict), c->metrics.max_error, c->metrics.rmse,
+                           100.0 * c->metrics.failing_fraction, c->times.render_ms, c->times.reference_ms,
+                           c->times.total_ms());
+    out << "\n";
+}
 
 void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
     out << fmt::format("glint {}{}  [{}]\n", r.command, r.task.empty() ? "" : " --task " + r.task,
@@ -78,6 +100,7 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
                                    p.actual.b, p.error);
         }
     }
+    write_accounting_table(out, r);
     if (r.diagnosis) {
         const Diagnosis& d = *r.diagnosis;
         if (!d.name.empty())

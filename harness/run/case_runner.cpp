@@ -1,5 +1,7 @@
 #include "run/case_runner.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 
 #include "diagnose/judge.hpp"
@@ -85,11 +87,19 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         const Scene scene = build_scene(c, options.mesh_dir);
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
 
-        Stopwatch render_time;
-        const GlRenderer::Output rendered =
-            renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+        // --repeat N: the render's time is the median of N renders (the first
+        // one's image is judged; llvmpipe renders the same image every time).
+        std::vector<double> render_times;
+        GlRenderer::Output rendered;
+        for (int i = 0; i < std::max(1, options.repeat); ++i) {
+            Stopwatch render_time;
+            GlRenderer::Output r = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+            render_times.push_back(render_time.ms());
+            if (i == 0) rendered = std::move(r);
+        }
+        std::nth_element(render_times.begin(), render_times.begin() + long(render_times.size() / 2), render_times.end());
+        out.times.render_ms = render_times[render_times.size() / 2];
         const FloatImage& raw = rendered.raw;
-        out.times.render_ms = render_time.ms();
 
         out.raw = scan_raw(raw);
         const Rgba8Image shown = shown_image(rendered.model_pass);
