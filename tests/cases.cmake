@@ -114,3 +114,5 @@ glint_cli_test(accounting-table 0 "case +verdict +max LSB +RMSE LSB +failing +GL
                --repeat 3 ${glint_root_args})
 glint_cli_test(repeat-rejects-zero 3 "repeat" check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert
                ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --repeat 0 ${glint_root_args})
+glint_cli_test(stability-table 0 "phong/stiff/shininess-0 +pass +0 +[0-9]+ .*pow\\(x, y\\)"
+               stability ${PROJECT_SOURCE_DIR}/cases/phong/stiff ${glint_root_args})

@@ -1,6 +1,7 @@
 #include "cli/common_options.hpp"
 
 #include <iostream>
+#include <map>
 
 #include <fmt/format.h>
 
@@ -58,6 +59,18 @@ int finish(const RunReport& report, const CommonOptions& o) {
 ShaderPair reference_shaders(const DataPaths& paths, Task task) {
     const std::string stem = (paths.shaders() / task_info(task).name).string();
     return {read_shader_file(stem + ".vert"), read_shader_file(stem + ".frag")};
+}
+
+std::vector<SuiteGroup> reference_groups(const DataPaths& paths, const std::vector<CaseFile>& cases) {
+    std::map<Task, SuiteGroup> by_task;
+    for (const auto& c : cases) {
+        auto [it, inserted] = by_task.try_emplace(c.task);
+        if (inserted) it->second.shaders = reference_shaders(paths, c.task);
+        it->second.cases.push_back(&c);
+    }
+    std::vector<SuiteGroup> groups;
+    for (auto& [task, g] : by_task) groups.push_back(std::move(g));
+    return groups;
 }
 
 std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<std::string>& files) {

@@ -40,6 +40,9 @@ int finish(const RunReport& report, const CommonOptions& o);
 // The task's reference solution, shaders/<task>.vert and .frag.
 ShaderPair reference_shaders(const DataPaths& paths, Task task);
 
+// One group per task: its reference shaders and its cases (which must outlive the groups).
+std::vector<SuiteGroup> reference_groups(const DataPaths& paths, const std::vector<CaseFile>& cases);
+
 // Case files and directories from the command line; every case when empty.
 std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<std::string>& files);
 

@@ -18,14 +18,7 @@ struct RunArgs {
 int run_run(const RunArgs& a) {
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const auto cases = cases_from_args(paths, a.files);
-    std::map<Task, SuiteGroup> by_task;
-    for (const auto& c : cases) {
-        auto [it, inserted] = by_task.try_emplace(c.task);
-        if (inserted) it->second.shaders = reference_shaders(paths, c.task);
-        it->second.cases.push_back(&c);
-    }
-    std::vector<SuiteGroup> groups;
-    for (auto& [task, g] : by_task) groups.push_back(std::move(g));
+    const std::vector<SuiteGroup> groups = reference_groups(paths, cases);
     RunReport report = run_groups(groups, a.common, paths, !a.no_reference_check);
     report.command = "run";
     return finish(report, a.common);
