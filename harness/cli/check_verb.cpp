@@ -106,7 +106,7 @@ int run_check(const CheckArgs& a) {
     std::vector<std::optional<CaseOutcome>> preset(cases.size());
     for (size_t i = 0; i < cases.size(); ++i) {
         const CaseFile& c = cases[i];
-        if (substituted && c.mesh.kind == MeshKind::obj && !absolute_obj(c) && !fs::exists(paths.meshes / c.mesh.file))
+        if (substituted && c.mesh.needs_mesh_dir() && !absolute_obj(c) && !fs::exists(paths.meshes / c.mesh.file))
             preset[i] = not_applicable(c, fmt::format("needs the OBJ mesh {}: say where it is with --meshes DIR", c.mesh.file));
         else
             group.cases.push_back(&c);

@@ -10,10 +10,6 @@
 namespace glint {
 namespace {
 
-// A reference channel as the canvas would show it, 0..255 unquantised; a NaN
-// (a mistaken formulation's pow of a negative base) shows as 0, as UNORM conversion gives.
-double on_screen(double v) { return std::isnan(v) ? 0.0 : 255.0 * std::clamp(v, 0.0, 1.0); }
-
 glm::dvec3 to255(const glm::dvec4& v) { return {on_screen(v.r), on_screen(v.g), on_screen(v.b)}; }
 
 // Largest per-channel distance, in LSB, between a shown RGBA8 pixel and a reference colour.

@@ -28,5 +28,8 @@ Rgba8Image shown_image(const Rgba8Image& model_pass);
 Rgba8Image shown_image(const FloatImage& fragments);
 
 uint8_t to_unorm8(double v);
+// A reference channel as the canvas shows it, 0..255 before rounding: clamped,
+// and a NaN as 0 (what UNORM conversion gives).
+double on_screen(double v);
 
 }  // namespace glint

@@ -6,6 +6,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
+#include "compare/shown_image.hpp"
 #include "reference/lighting_model.hpp"
 #include "reference/lighting_terms.hpp"
 
@@ -134,8 +135,6 @@ private:
     std::vector<Vec3<T>> world_, normal_, colour_;
     std::vector<uint8_t> vertex_undefined_;
 };
-
-double on_screen(double v) { return std::isnan(v) ? 0.0 : 255.0 * std::clamp(v, 0.0, 1.0); }
 
 }  // namespace
 

@@ -169,13 +169,8 @@ namespace {
 
 // The same fields as the text report's closing table, slowest case first.
 nlohmann::json accounting_json(const RunReport& r) {
-    std::vector<const CaseOutcome*> rows;
-    for (const auto& c : r.cases)
-        if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) rows.push_back(&c);
-    std::stable_sort(rows.begin(), rows.end(),
-                     [](const CaseOutcome* a, const CaseOutcome* b) { return a->times.total_ms() > b->times.total_ms(); });
     nlohmann::json out = nlohmann::json::array();
-    for (const auto* c : rows)
+    for (const auto* c : r.by_total_time())
         out.push_back({{"case", c->name}, {"verdict", std::string(verdict_name(c->verdict))},
                        {"max_error_lsb", c->metrics.max_error}, {"rmse_lsb", c->metrics.rmse},
                        {"failing_fraction", c->metrics.failing_fraction}, {"gl_ms", c->times.render_ms},

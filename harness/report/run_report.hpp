@@ -32,6 +32,8 @@ struct RunReport {
     size_t count(Verdict v) const;
     bool any_rejected() const;
     int exit_code() const;  // 0 all pass, 1 a case fails, 2 a shader is rejected
+    // The rendered-and-compared cases, slowest (total time) first: what accuracy cost what time.
+    std::vector<const CaseOutcome*> by_total_time() const;
 };
 
 }  // namespace glint

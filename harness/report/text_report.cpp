@@ -34,13 +34,8 @@ const char* verdict_colour(Verdict v) {
 }  // namespace
 
 void write_accounting_table(std::ostream& out, const RunReport& r) {
-    std::vector<const CaseOutcome*> rows;
-    for (const auto& c : r.cases)
-        if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) rows.push_back(&c);
+    const std::vector<const CaseOutcome*> rows = r.by_total_time();
     if (rows.empty()) return;
-    // What accuracy cost what time: the slowest case first.
-    std::stable_sort(rows.begin(), rows.end(),
-                     [](const CaseOutcome* a, const CaseOutcome* b) { return a->times.total_ms() > b->times.total_ms(); });
     size_t width = 4;
     for (const auto* c : rows) width = std::max(width, c->name.size());
     out << fmt::format("\n  {:<{}}  {:>7}  {:>9}  {:>9}  {:>8}  {:>8}  {:>8}  {:>8}\n", "case", width, "verdict", "max LSB",

@@ -96,7 +96,7 @@ SweepRow measure(const ShaderUnderTest& shader, GlRenderer& renderer, const Swee
     SweepRow row;
     row.width = c.scene.width;
     row.height = c.scene.height;
-    if (c.mesh.kind == MeshKind::obj && plan.mesh_dir.empty())
+    if (c.mesh.needs_mesh_dir() && plan.mesh_dir.empty())
         throw InputError(fmt::format("case {} needs the OBJ mesh {}: say where it is with --meshes DIR", c.name, c.mesh.file));
     const Scene scene = build_scene(c, plan.mesh_dir);
     row.vertices = scene.mesh->vertex_count();
@@ -344,7 +344,7 @@ SweepResult run_sweep(const SweepPlan& plan, bool isolate, const IsolationLimits
             const CaseFile at = apply_knob(c, plan.vary.knob, value);
             row.width = at.scene.width;
             row.height = at.scene.height;
-            if (at.mesh.kind != MeshKind::obj || !plan.mesh_dir.empty()) {
+            if (!at.mesh.needs_mesh_dir() || !plan.mesh_dir.empty()) {
                 const auto mesh = build_mesh(at.mesh, plan.mesh_dir);
                 row.vertices = mesh->vertex_count();
                 row.triangles = mesh->triangle_count();
