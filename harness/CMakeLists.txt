@@ -28,7 +28,9 @@ add_library(glint_core STATIC
   reference/lighting_model.cpp
   isolate/supervisor.cpp
   reference/formulation.cpp
+  reference/shading_samples.cpp
   reference/reference_renderer.cpp
+  diagnose/parameter_fit.cpp
   diagnose/judge.cpp
   diagnose/diagnosis.cpp
   compare/shown_image.cpp

@@ -41,6 +41,7 @@ RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions&
     if (check_references) ro.references_dir = paths.references();
     ro.image_dir = o.report;
     ro.repeat = o.repeat;
+    ro.estimate_spread = o.estimate_spread;
     return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
 }
 

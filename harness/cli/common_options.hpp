@@ -23,6 +23,7 @@ struct CommonOptions {
     double memory_limit_mib = 8192;
     bool no_isolation = false;
     int repeat = 1;
+    bool estimate_spread = false;  // glint stability: the fp32 spread everywhere, not only where the plain tolerance fails
 
     IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };

@@ -27,7 +27,9 @@ int run_stability(const StabilityArgs& a) {
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const auto cases = cases_from_args(paths, a.files);
     const std::vector<SuiteGroup> groups = reference_groups(paths, cases);
-    RunReport report = run_groups(groups, a.common, paths, false);
+    CommonOptions common = a.common;
+    common.estimate_spread = true;
+    RunReport report = run_groups(groups, common, paths, false);
     report.command = "stability";
 
     std::vector<const CaseOutcome*> rows;

@@ -5,6 +5,8 @@
 #include <limits>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "reference/undefined_ops.hpp"
 
 namespace glint {
@@ -41,22 +43,28 @@ std::string undefined_ops_text(uint8_t ops) {
 }
 
 std::string stability_text(const CompareMetrics& m) {
-    if (!m.undefined && !m.ill_conditioned) return "stable";
-    std::string out;
-    if (m.ill_conditioned) out = std::to_string(m.ill_conditioned) + " ill-conditioned";
-    if (m.undefined) out += (out.empty() ? "" : " and ") + std::to_string(m.undefined) + " undefined";
+    // Past about an LSB of spread a correct fp32 shader's image visibly depends on its evaluation order.
+    std::string out = !m.spread_estimated ? std::string("within the plain tolerance")
+                                          : fmt::format("{} (fp32 spread up to {:.3g} LSB)",
+                                                        m.max_spread > kStiffSpreadLsb ? "stiff" : "stable", m.max_spread);
+    if (!m.undefined && !m.ill_conditioned) return out;
+    out += "; ";
+    if (m.ill_conditioned) out += std::to_string(m.ill_conditioned) + " ill-conditioned";
+    if (m.undefined) out += (m.ill_conditioned ? " and " : "") + std::to_string(m.undefined) + " undefined";
     return out + " pixels";
 }
 
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
-                             const Tolerance& tolerance, const Conditioning* conditioning, NanOutput nan_output) {
+                             const Tolerance& tolerance, const Conditioning* conditioning, NanOutput nan_output,
+                             const std::vector<uint8_t>* pixels) {
     const RasterResult& r = *reference.raster;
     const int W = reference.width(), H = reference.height();
     CompareResult out;
     out.error_map = Image<double>(W, H, 0.0);
     out.status = Image<PixelStatus>(W, H, PixelStatus::judged);
     CompareMetrics& m = out.metrics;
-    m.pixels = size_t(W) * size_t(H);
+    m.spread_estimated = conditioning != nullptr;
+    m.pixels = pixels ? size_t(std::count(pixels->begin(), pixels->end(), uint8_t(1))) : size_t(W) * size_t(H);
     std::vector<double> errors;
     errors.reserve(m.pixels);
     double sum_sq = 0.0;
@@ -77,6 +85,7 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
     for (int y = 0; y < H; ++y) {
         for (int x = 0; x < W; ++x) {
             const size_t p = r.pixel(x, y);
+            if (pixels && !(*pixels)[p]) continue;
             const Rgba8& s = shown.at(x, y);
             const glm::vec4& raw_px = raw.at(x, y);
             const Coverage cov = r.coverage.at(x, y);

@@ -39,6 +39,7 @@ struct CompareMetrics {
     uint8_t undefined_ops = 0;   // which ones (UndefinedOp bits)
     size_t ill_conditioned = 0;  // a correct fp32 evaluation may land anywhere: no verdict
     double max_spread = 0.0;     // LSB: the widest fp32 spread among judged pixels
+    bool spread_estimated = false;  // false: the plain tolerance sufficed, no spread was needed
     size_t partial_exact_differs = 0;  // partial pixels whose exact-coverage value differs but a candidate matches
     std::vector<PixelReport> first_failures;  // up to 8
     bool passed = false;
@@ -57,15 +58,20 @@ struct CompareResult {
 // undefined or ill-conditioned get no verdict and are counted instead.
 // "normalize of a zero vector, pow(...)" for the UndefinedOp bits.
 std::string undefined_ops_text(uint8_t ops);
-// "stable", or "N ill-conditioned and M undefined pixels".
+// "stable" or "stiff" (fp32 spread past kStiffSpreadLsb) — or "within the plain
+// tolerance" when no spread was needed — then "; N ill-conditioned and M undefined pixels".
+inline constexpr double kStiffSpreadLsb = 1.0;
 std::string stability_text(const CompareMetrics& m);
 
 // NaN or Inf in the output: a failure at every judged pixel (a verdict), or a
 // match where the formulation itself predicts NaN (diagnosing a mistake).
 enum class NanOutput { fails, matches_nan };
 
+// `pixels`: when given, only the pixels it marks are compared and counted (a
+// diagnosis screens its mistakes on a sample); the reference's colours
+// elsewhere need not exist.
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
                              const Tolerance& tolerance, const Conditioning* conditioning = nullptr,
-                             NanOutput nan_output = NanOutput::fails);
+                             NanOutput nan_output = NanOutput::fails, const std::vector<uint8_t>* pixels = nullptr);
 
 }  // namespace glint

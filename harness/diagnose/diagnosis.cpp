@@ -2,10 +2,27 @@
 
 #include <algorithm>
 #include <map>
+#include <set>
+
+#include <fmt/format.h>
 
 namespace glint {
+namespace {
 
-std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& cases) {
+bool counts(const CaseOutcome& c) { return c.verdict == Verdict::failed && c.reference_drift.value_or(0) == 0; }
+
+// A mistake must explain at least three quarters of the failing cases: a
+// stiff case can fail to be explained for reasons of its own (GLSL leaves
+// pow(0, 0) undefined, and a driver's answer differs from the model's there).
+size_t needed(size_t failing) { return std::max<size_t>(1, (3 * failing + 3) / 4); }
+
+double median(std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    const size_t n = v.size();
+    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::optional<Diagnosis> structural(const std::vector<CaseOutcome>& cases, size_t failing) {
     struct Tally {
         size_t cases = 0;
         double worst_rmse = 0.0, closest = 0.0;
@@ -13,10 +30,8 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& case
         std::string description;
     };
     std::map<std::string, Tally> tally;
-    size_t failing = 0;
     for (const auto& c : cases) {
-        if (c.verdict != Verdict::failed || c.reference_drift.value_or(0) > 0) continue;
-        ++failing;
+        if (!counts(c)) continue;
         for (const auto& m : c.explaining) {
             Tally& t = tally[m.name];
             ++t.cases;
@@ -28,14 +43,9 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& case
             }
         }
     }
-    if (failing == 0) return std::nullopt;
-    // A mistake must explain at least three quarters of the failing cases: a
-    // stiff case can fail to be explained for reasons of its own (GLSL leaves
-    // pow(0, 0) undefined, and a driver's answer differs from the model's there).
-    const size_t needed = std::max<size_t>(1, (3 * failing + 3) / 4);
     std::vector<std::pair<std::string, Tally>> all;
     for (auto& [name, t] : tally)
-        if (t.cases >= needed) all.emplace_back(name, t);
+        if (t.cases >= needed(failing)) all.emplace_back(name, t);
     if (all.empty()) return std::nullopt;
     // The most cases explained first, then the closest match.
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
@@ -50,8 +60,93 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& case
         for (const auto& [name, t] : all) ambiguous.also_possible.push_back(name);
         return ambiguous;  // name stays empty: no diagnosis, only the candidates
     }
-    Diagnosis d{all[0].first, all[0].second.description, all[0].second.worst_rmse, all[0].second.closest, {}};
+    Diagnosis d{all[0].first, all[0].second.description, all[0].second.worst_rmse, all[0].second.closest, {}, {}, {}};
     for (size_t i = 1; i < all.size(); ++i) d.also_possible.push_back(all[i].first);
+    return d;
+}
+
+// The parameters' fitted/case ratios, median over the cases the fit explains;
+// and whether the deviations agree from case to case.
+struct FitSummary {
+    std::map<std::string, double> ratios;
+    std::vector<std::string> deviations;
+    size_t explained = 0;
+    double worst_rmse = 0.0, closest = 0.0;
+    bool consistent = true;
+};
+
+FitSummary summarise_fits(const std::vector<CaseOutcome>& cases) {
+    FitSummary s;
+    std::map<std::string, std::vector<double>> ratios;
+    std::map<std::string, size_t> deviation_cases;
+    for (const auto& c : cases) {
+        if (!counts(c) || !c.fit || !c.fit->explains) continue;
+        ++s.explained;
+        for (const auto& p : c.fit->parameters)
+            if (p.determined && p.expected != 0.0) ratios[p.name].push_back(p.ratio());
+        for (const auto& d : c.fit->deviations) ++deviation_cases[d];
+        if (c.fit->rmse >= s.worst_rmse) {
+            s.worst_rmse = c.fit->rmse;
+            s.closest = c.closest_variant_rmse;
+        }
+    }
+    for (auto& [name, v] : ratios) {
+        s.ratios[name] = median(v);
+        // The same wrong number in every case: the spread of the ratio stays within a quarter of its median
+        // (or all near zero, a missing term).
+        const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+        const bool all_missing = *hi < 0.1;
+        if (!all_missing && *hi - *lo > 0.25 * std::max(std::abs(s.ratios[name]), 0.1)) {
+            const std::string dev = deviation_name(name, s.ratios[name]);
+            if (deviation_cases.count(dev)) s.consistent = false;
+        }
+    }
+    // A deviation must show in most of the cases where its parameter could be told apart.
+    for (const auto& [name, n] : deviation_cases)
+        if (n * 2 > s.explained) s.deviations.push_back(name);
+    return s;
+}
+
+std::string fit_description(const FitSummary& s) {
+    std::vector<std::string> parts;
+    for (const auto& d : s.deviations) {
+        const auto ratio = [&](const char* p) { return s.ratios.count(p) ? s.ratios.at(p) : 0.0; };
+        if (d == "ambient-missing") parts.push_back("the ambient term is missing (ka fitted at 0x the case's)");
+        else if (d == "diffuse-missing") parts.push_back("the diffuse term is missing");
+        else if (d == "specular-missing") parts.push_back("the specular term is missing");
+        else if (d == "ambient-scaled") parts.push_back(fmt::format("ka is {:.2f}x the case's", ratio("ka")));
+        else if (d == "diffuse-scaled") parts.push_back(fmt::format("kd is {:.2f}x the case's", ratio("kd")));
+        else if (d == "specular-scaled") parts.push_back(fmt::format("ks is {:.2f}x the case's", ratio("ks")));
+        else if (d == "shininess-off") parts.push_back(fmt::format("the exponent is {:.2f}x the case's shininess", ratio("shininess")));
+        else if (d == "specular-tinted") parts.push_back("the specular colour is tinted (not the light colour)");
+        else parts.push_back(d);
+    }
+    std::string out = "the material parameters are off: ";
+    for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+    return out;
+}
+
+}  // namespace
+
+std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& cases) {
+    const size_t failing = size_t(std::count_if(cases.begin(), cases.end(), counts));
+    if (failing == 0) return std::nullopt;
+    const FitSummary fits = summarise_fits(cases);
+    std::optional<Diagnosis> d = structural(cases, failing);
+    // A structural mistake from the catalogue is more specific than a fit with
+    // free parameters: it wins when it explains the cases.
+    const bool fit_diagnoses = fits.explained >= needed(failing) && fits.consistent && !fits.deviations.empty();
+    if (!d && fit_diagnoses) {
+        d = Diagnosis{};
+        for (const auto& dev : fits.deviations) d->name += (d->name.empty() ? "" : "+") + dev;
+        d->description = fit_description(fits);
+        d->rmse = fits.worst_rmse;
+        d->closest_variant_rmse = fits.closest;
+    }
+    if (d && fits.explained > 0) {
+        d->fit_ratios = fits.ratios;
+        if (fit_diagnoses) d->fit_text = fit_description(fits);
+    }
     return d;
 }
 

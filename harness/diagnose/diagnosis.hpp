@@ -1,6 +1,9 @@
 #pragma once
 // One diagnosis for a whole check: the known mistake that explains the
-// failing cases, when one clearly does. Silence when none or several do.
+// failing cases, when one clearly does — a structural one from the catalogue,
+// or, failing that, material parameters the fit finds consistently off.
+// Silence when none or several do.
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,9 +15,13 @@ namespace glint {
 struct Diagnosis {
     std::string name;
     std::string description;
-    double rmse = 0.0;                  // worst case's RMSE against the mistake, LSB
+    double rmse = 0.0;                  // worst case's RMSE against the mistake (or the fit), LSB
     double closest_variant_rmse = 0.0;  // that case's RMSE against the closest accepted variant
     std::vector<std::string> also_possible;  // other mistakes that explain every failing case as well
+    // Fitted / case value per parameter, median over the failing cases the fit
+    // explains (empty when the fit explains none).
+    std::map<std::string, double> fit_ratios;
+    std::string fit_text;
 };
 
 std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& cases);

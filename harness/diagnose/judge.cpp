@@ -1,6 +1,8 @@
 #include "diagnose/judge.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <map>
 
 #include "util/stopwatch.hpp"
 
@@ -13,72 +15,198 @@ namespace {
 // accepted variant, measured either way: by RMSE (when the mistake is also
 // within a few LSB in absolute terms), or by the fraction of pixels beyond
 // tolerance (when nearly all pixels match the mistake). The second form
-// catches small errors whose RMSE drowns in the 0.29 LSB quantisation noise.
+// catches small errors whose RMSE drowns in the 0.29 LSB quantisation noise,
+// but it must rest on more than a handful of pixels and still lower the RMSE
+// measurably: a stiff case's one stray pixel explains nothing.
 constexpr double kExplainRmseLsb = 3.0;
 constexpr double kExplainFailingFraction = 0.02;
 constexpr double kExplainRatio = 0.25;
+constexpr size_t kExplainMinFailingPixels = 20;
+constexpr double kMeasurablyCloser = 0.8;
+
+// The candidates of every pixel a plain comparison failed: where the fp32
+// spread could change the verdict, so the only place worth estimating it.
+std::vector<uint8_t> failing_candidates(const CompareResult& cmp, const RasterResult& r, double lsb,
+                                        std::vector<uint8_t> mask = {}) {
+    mask.resize(r.candidates.size(), 0);
+    for (size_t p = 0; p < cmp.error_map.size(); ++p) {
+        const double e = cmp.error_map.pixels[p];
+        if (cmp.status.pixels[p] != PixelStatus::judged || !(std::isnan(e) || e > lsb)) continue;
+        std::fill(mask.begin() + r.first[p], mask.begin() + r.first[p + 1], uint8_t(1));
+    }
+    return mask;
+}
+
+bool closer(const CompareMetrics& a, const CompareMetrics& b) {
+    return a.failing < b.failing || (a.failing == b.failing && a.rmse < b.rmse);
+}
 
 }  // namespace
 
 bool explains(const MistakeMatch& m, const CompareMetrics& closest) {
     const bool by_rmse = m.rmse <= kExplainRmseLsb && m.rmse <= kExplainRatio * closest.rmse;
     const bool by_pixels = m.failing_fraction <= kExplainFailingFraction &&
-                           m.failing_fraction <= kExplainRatio * closest.failing_fraction;
+                           m.failing_fraction <= kExplainRatio * closest.failing_fraction &&
+                           closest.failing >= kExplainMinFailingPixels && m.rmse <= kMeasurablyCloser * closest.rmse;
     return by_rmse || by_pixels;
 }
 
+namespace {
+
+// Pixels worth screening a mistake on: every pixel the closest accepted
+// formulation fails, and every third pixel in each direction besides.
+std::vector<uint8_t> screening_pixels(const CompareResult& closest, double lsb) {
+    const int W = closest.error_map.width, H = closest.error_map.height;
+    std::vector<uint8_t> mask(size_t(W) * size_t(H), 0);
+    for (int y = 0; y < H; ++y)
+        for (int x = 0; x < W; ++x) {
+            const size_t p = size_t(y) * size_t(W) + size_t(x);
+            const double e = closest.error_map.pixels[p];
+            mask[p] = (x % 3 == 0 && y % 3 == 0) || std::isnan(e) || e > lsb;
+        }
+    return mask;
+}
+
+std::vector<uint8_t> candidates_of(const std::vector<uint8_t>& pixels, const RasterResult& r) {
+    std::vector<uint8_t> mask(r.candidates.size(), 0);
+    for (size_t p = 0; p < pixels.size(); ++p)
+        if (pixels[p]) std::fill(mask.begin() + r.first[p], mask.begin() + r.first[p + 1], uint8_t(1));
+    return mask;
+}
+
+// A first, loose look on the sample: only mistakes that come close there are
+// shaded in full and held to explains().
+bool worth_a_full_look(const CompareMetrics& m, const CompareMetrics& closest) {
+    return m.rmse <= 0.5 * closest.rmse || m.failing_fraction <= 0.5 * closest.failing_fraction;
+}
+
+}  // namespace
+
 Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
-                bool diagnose) {
+                const JudgeOptions& options) {
     Judgement j;
-    Stopwatch raster_time;
+    Stopwatch reference_time;
     const auto raster = rasterise_scene(scene, tolerance.coverage_margin);
-    j.reference_ms += raster_time.ms();
-    bool have_closest = false;
-    // One conditioning estimate, from the reference formulation, widens the
-    // tolerance for every formulation: the variants and mistakes differ from
-    // it in what they compute, not in how well fp32 can compute it.
-    // Likewise the reference decides where GLSL leaves the result undefined: a
-    // variant or a mistake that meets an undefined operation where the reference
-    // does not must not excuse those pixels.
-    Conditioning conditioning;
-    std::vector<uint8_t> undefined;
-    for (const Formulation& f : accepted_formulations(scene.task)) {
-        Stopwatch shade_time;
-        ReferenceImage ref = shade_reference(scene, raster, f);
-        if (conditioning.spread.empty()) {
-            conditioning = estimate_conditioning(scene, ref, f);
-            undefined = ref.candidate_undefined;
-        }
-        ref.candidate_undefined = undefined;
-        j.reference_ms += shade_time.ms();
-        Stopwatch compare_time;
-        CompareResult cmp = compare_images(raw, shown, ref, tolerance, &conditioning);
-        j.compare_ms += compare_time.ms();
-        const bool better = !have_closest || cmp.metrics.failing < j.result.metrics.failing ||
-                            (cmp.metrics.failing == j.result.metrics.failing && cmp.metrics.rmse < j.result.metrics.rmse);
-        if (cmp.metrics.passed || better) {
-            j.variant = f.name;
-            j.result = std::move(cmp);
-            j.reference = std::move(ref);
-            have_closest = true;
-        }
-        if (j.result.metrics.passed) {
-            j.passed = true;
-            return j;
-        }
+    const std::vector<Formulation> accepted = accepted_formulations(scene.task);
+    const auto pass = [&](size_t i, CompareResult&& cmp, std::vector<ReferenceImage>& refs) {
+        j.passed = true;
+        j.variant = accepted[i].name;
+        j.result = std::move(cmp);
+        j.reference = std::move(refs[i]);
+        return std::move(j);
+    };
+
+    // 1. The reference alone, at the plain tolerance: most images match it,
+    //    and then no fp32 spread is needed anywhere.
+    std::vector<ReferenceImage> refs(accepted.size());
+    refs[0] = shade_reference(scene, raster, accepted[0]);
+    j.reference_ms += reference_time.ms();
+    std::vector<CompareResult> cmp(accepted.size());
+    std::vector<Conditioning> spreads(accepted.size());
+    if (options.estimate_spread) {
+        Stopwatch t;
+        spreads[0] = estimate_conditioning(scene, refs[0], accepted[0]);
+        j.reference_ms += t.ms();
     }
-    j.closest_variant_rmse = j.result.metrics.rmse;
-    if (!diagnose) return j;
+    {
+        Stopwatch c;
+        cmp[0] = compare_images(raw, shown, refs[0], tolerance, options.estimate_spread ? &spreads[0] : nullptr);
+        j.compare_ms += c.ms();
+    }
+    if (cmp[0].metrics.passed) return pass(0, std::move(cmp[0]), refs);
+
+    // 2. The accepted variants at the plain tolerance, sharing the reference's
+    //    geometry where they only reweigh its terms. Each keeps its own
+    //    undefined operations: a correct shader written as a variant deserves
+    //    what the reference gets.
+    {
+        Stopwatch t;
+        const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
+        std::vector<ReferenceImage> shaded = shade_references(scene, raster, variants);
+        std::move(shaded.begin(), shaded.end(), refs.begin() + 1);
+        j.reference_ms += t.ms();
+        Stopwatch c;
+        for (size_t i = 1; i < accepted.size(); ++i) {
+            cmp[i] = compare_images(raw, shown, refs[i], tolerance);
+            if (cmp[i].metrics.passed) {
+                j.compare_ms += c.ms();
+                return pass(i, std::move(cmp[i]), refs);
+            }
+        }
+        j.compare_ms += c.ms();
+    }
+
+    // 3. Where the plain tolerance is not enough, each formulation's own fp32
+    //    spread, estimated only at the pixels it fails — and only for the
+    //    formulations near enough for the spread to matter (a stiff case's
+    //    highlight fails a few hundred pixels, a wrong formulation most of the
+    //    object), nearest first.
+    size_t nearest_failing = cmp[0].metrics.failing;
+    for (const auto& c : cmp) nearest_failing = std::min(nearest_failing, c.metrics.failing);
+    std::vector<size_t> near;
+    for (size_t i = 0; i < accepted.size(); ++i)
+        if (cmp[i].metrics.failing <= 2 * nearest_failing + 64) near.push_back(i);
+    std::sort(near.begin(), near.end(), [&](size_t a, size_t b) { return closer(cmp[a].metrics, cmp[b].metrics); });
+    for (size_t i : near) {
+        Stopwatch t;
+        const auto mask = failing_candidates(cmp[i], *raster, tolerance.lsb);
+        spreads[i] = std::move(estimate_conditioning(scene, std::span(&refs[i], 1), std::span(&accepted[i], 1), &mask)[0]);
+        j.reference_ms += t.ms();
+        Stopwatch c;
+        cmp[i] = compare_images(raw, shown, refs[i], tolerance, &spreads[i]);
+        j.compare_ms += c.ms();
+        if (cmp[i].metrics.passed) return pass(i, std::move(cmp[i]), refs);
+    }
+
+    size_t closest = 0;
+    for (size_t i = 1; i < accepted.size(); ++i)
+        if (closer(cmp[i].metrics, cmp[closest].metrics)) closest = i;
+    j.variant = accepted[closest].name;
+    j.closest_variant = cmp[closest].metrics;
+    if (!options.diagnose) {
+        j.result = std::move(cmp[0]);
+        j.reference = std::move(refs[0]);
+        return j;
+    }
+
+    // 4. The mistake catalogue, on the same rasterisation: screened on a
+    //    sample of pixels, then the promising ones in full. The reference
+    //    decides where GLSL leaves the result undefined: a mistake that meets
+    //    an undefined operation where the reference does not must not excuse
+    //    those pixels.
     Stopwatch diagnose_time;
-    for (const Formulation& m : mistake_catalogue(scene.task)) {
-        ReferenceImage ref = shade_reference(scene, raster, m);
-        ref.candidate_undefined = undefined;
-        // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
-        const CompareResult cmp = compare_images(raw, shown, ref, tolerance, &conditioning, NanOutput::matches_nan);
-        MistakeMatch match{m.name, m.description, cmp.metrics.rmse, cmp.metrics.failing_fraction};
-        if (explains(match, j.result.metrics)) j.explaining.push_back(match);
+    const Conditioning* reference_spread = spreads[0].spread.empty() ? nullptr : &spreads[0];
+    const std::vector<uint8_t> sample = screening_pixels(cmp[closest], tolerance.lsb);
+    const std::vector<uint8_t> sample_candidates = candidates_of(sample, *raster);
+    const CompareMetrics closest_on_sample =
+        compare_images(raw, shown, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
+                       NanOutput::fails, &sample)
+            .metrics;
+    const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
+    std::vector<ReferenceImage> screened = shade_references(scene, raster, mistakes, &sample_candidates);
+    std::vector<Formulation> promising;
+    for (size_t i = 0; i < mistakes.size(); ++i) {
+        screened[i].candidate_undefined = refs[0].candidate_undefined;
+        const CompareResult m = compare_images(raw, shown, screened[i], tolerance, reference_spread,
+                                               NanOutput::matches_nan, &sample);
+        if (worth_a_full_look(m.metrics, closest_on_sample)) promising.push_back(mistakes[i]);
     }
+    std::vector<ReferenceImage> full = shade_references(scene, raster, promising);
+    std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
+    for (size_t i = 0; i < promising.size(); ++i) {
+        full[i].candidate_undefined = refs[0].candidate_undefined;
+        // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
+        const CompareResult m = compare_images(raw, shown, full[i], tolerance, reference_spread, NanOutput::matches_nan);
+        MistakeMatch match{promising[i].name, promising[i].description, m.metrics.rmse, m.metrics.failing_fraction};
+        if (!explains(match, j.closest_variant)) continue;
+        auto it = best.find(match.name);
+        if (it == best.end() || match.rmse < it->second.rmse) best[match.name] = match;
+    }
+    for (auto& [name, match] : best) j.explaining.push_back(std::move(match));
     std::sort(j.explaining.begin(), j.explaining.end(), [](const auto& a, const auto& b) { return a.rmse < b.rmse; });
+    j.result = std::move(cmp[0]);
+    j.reference = std::move(refs[0]);
+    j.fit = fit_parameters(scene, j.reference, shown, tolerance, j.closest_variant.rmse);
     j.diagnose_ms = diagnose_time.ms();
     return j;
 }

@@ -12,12 +12,8 @@ EvaluationStage evaluation_stage(Task task) {
     }
 }
 
-namespace {
-
 bool has_specular(Task t) { return t != Task::lambert; }
 bool uses_half_vector(Task t) { return t == Task::blinn_phong || t == Task::flat; }
-
-}  // namespace
 
 std::vector<Formulation> accepted_formulations(Task task) {
     std::vector<Formulation> out{Formulation{}};
@@ -27,17 +23,16 @@ std::vector<Formulation> accepted_formulations(Task task) {
     // where the transformed normals' lengths vary (non-uniform scale).
     const bool interpolated_normal = evaluation_stage(task) == EvaluationStage::per_fragment;
     const bool specular = has_specular(task);
-    for (int times_object = 0; times_object < (specular ? 2 : 1); ++times_object)
-        for (int gate = 0; gate < (specular ? 2 : 1); ++gate)
-            for (int four = 0; four < (uses_half_vector(task) ? 2 : 1); ++four)
-                for (int per_vertex_normalised = 0; per_vertex_normalised < (interpolated_normal ? 2 : 1);
-                     ++per_vertex_normalised) {
+    for (int per_vertex_normalised = 0; per_vertex_normalised < (interpolated_normal ? 2 : 1); ++per_vertex_normalised)
+        for (int times_object = 0; times_object < (specular ? 2 : 1); ++times_object)
+            for (int gate = 0; gate < (specular ? 2 : 1); ++gate)
+                for (int four = 0; four < (uses_half_vector(task) ? 2 : 1); ++four) {
                     if (!times_object && !gate && !four && !per_vertex_normalised) continue;  // the reference itself
                     Formulation f;
-                    f.specular_times_object_color = times_object;
-                    f.gate_specular_by_diffuse = gate;
-                    f.exponent_factor = four ? 4.0 : 1.0;
-                    f.normal_normalised_per_vertex = per_vertex_normalised;
+                    f.composition.specular_times_object_color = times_object;
+                    f.composition.gate_specular_by_diffuse = gate;
+                    f.composition.exponent_factor = four ? 4.0 : 1.0;
+                    f.geometry.normal_normalised_per_vertex = per_vertex_normalised;
                     std::vector<std::string> parts;
                     if (times_object) parts.push_back("specular*objectColor");
                     if (gate) parts.push_back("specular gated by <n,l>>0");
@@ -59,42 +54,96 @@ std::vector<Formulation> mistake_catalogue(Task task) {
         tweak(f);
         out.push_back(f);
     };
+    // Mistakes that leave a vector unnormalised give a different image under
+    // max(dot, 0) than under the handout's clamp: both ways of writing it count.
+    const auto add_both_clamps = [&](const char* name, const char* description, auto&& tweak) {
+        add(name, description, tweak);
+        add(name, description, [&](Formulation& f) {
+            tweak(f);
+            f.composition.dot_clamp = DotClamp::max0;
+        });
+    };
     const bool spec = has_specular(task);
     const bool flat = task == Task::flat;
+    const bool half = uses_half_vector(task);
+    const bool per_fragment = evaluation_stage(task) == EvaluationStage::per_fragment;
     if (!flat) {
         add("normal-object-space", "the normal is left in object space (no (M^-1)^T)",
-            [](Formulation& f) { f.normal_transform = NormalTransform::none; });
+            [](Formulation& f) { f.geometry.normal_transform = NormalTransform::none; });
         add("normal-model-matrix", "the normal is transformed by M instead of (M^-1)^T",
-            [](Formulation& f) { f.normal_transform = NormalTransform::model_matrix; });
-        add("normal-not-renormalised", "the normal is not renormalised after the transform / interpolation",
-            [](Formulation& f) { f.renormalise_normal = false; });
+            [](Formulation& f) { f.geometry.normal_transform = NormalTransform::model_matrix; });
+        add_both_clamps("normal-not-renormalised", "the normal is not renormalised after the transform / interpolation",
+                        [](Formulation& f) { f.geometry.renormalise_normal = false; });
     }
-    add("light-reversed", "the light vector points from the light to the surface", [](Formulation& f) { f.light_reversed = true; });
-    add("light-not-normalised", "the light vector is not normalised", [](Formulation& f) { f.light_normalised = false; });
+    if (per_fragment)
+        add("normal-normalised-in-vertex-only", "the normal is normalised in the vertex shader but not again after interpolation",
+            [](Formulation& f) {
+                f.geometry.normal_normalised_per_vertex = true;
+                f.geometry.renormalise_normal = false;
+            });
+    add("position-object-space", "the surface position is left in object space (no model matrix) for l and v",
+        [](Formulation& f) { f.geometry.position_object_space = true; });
+    add("light-reversed", "the light vector points from the light to the surface",
+        [](Formulation& f) { f.geometry.light_reversed = true; });
+    add_both_clamps("light-not-normalised", "the light vector is not normalised",
+                    [](Formulation& f) { f.geometry.light_normalised = false; });
+    add("light-position-as-direction", "the light position is used as a direction (l = normalize(lightPosition))",
+        [](Formulation& f) { f.geometry.light_position_as_direction = true; });
+    add("gamma-applied", "a gamma correction (pow(colour, 1/2.2)) is applied to the output",
+        [](Formulation& f) { f.composition.gamma_applied = true; });
     if (spec) {
-        add("view-reversed", "the view vector points from the camera to the surface", [](Formulation& f) { f.view_reversed = true; });
-        add("view-not-normalised", "the view vector is not normalised", [](Formulation& f) { f.view_normalised = false; });
-        if (!uses_half_vector(task))
+        add("view-reversed", "the view vector points from the camera to the surface",
+            [](Formulation& f) { f.geometry.view_reversed = true; });
+        add_both_clamps("view-not-normalised", "the view vector is not normalised",
+                        [](Formulation& f) { f.geometry.view_normalised = false; });
+        add("view-from-origin", "the view vector assumes the camera at the world origin (v = normalize(-p))",
+            [](Formulation& f) { f.geometry.view_from_origin = true; });
+        add("view-mixed-spaces", "the view vector mixes spaces: the world camera minus the view-space position",
+            [](Formulation& f) { f.geometry.view_mixed_spaces = true; });
+        if (!half) {
             add("reflect-wrong-sign", "the reflection uses reflect(l, n) instead of reflect(-l, n)",
-                [](Formulation& f) { f.reflect_wrong_sign = true; });
+                [](Formulation& f) { f.geometry.reflect_wrong_sign = true; });
+            add("reflect-from-clamped-dot", "the reflection is built from the clamped <n,l> (2 max(<n,l>,0) n - l)",
+                [](Formulation& f) { f.geometry.reflect_from_clamped_dot = true; });
+            if (!flat)
+                add_both_clamps("normal-normalised-in-reflect-only",
+                                "the normal is normalised only inside the reflection; I_d gets it unnormalised",
+                                [](Formulation& f) {
+                                    f.geometry.renormalise_normal = false;
+                                    f.geometry.normal_normalised_in_reflect_only = true;
+                                });
+        } else {
+            add_both_clamps("half-not-normalised", "the half vector l + v is not normalised",
+                            [](Formulation& f) { f.geometry.half_not_normalised = true; });
+        }
         add("camera-from-view-translation", "the camera position is taken from the view matrix's translation column",
-            [](Formulation& f) { f.camera_from_view_translation = true; });
-        add("phong-blinn-swapped", uses_half_vector(task) ? "Phong's <r,v> is used instead of Blinn-Phong's <n,h>"
-                                                           : "Blinn-Phong's <n,h> is used instead of Phong's <r,v>",
-            [](Formulation& f) { f.phong_blinn_swapped = true; });
+            [](Formulation& f) { f.geometry.camera_from_view_translation = true; });
+        add("phong-blinn-swapped", half ? "Phong's <r,v> is used instead of Blinn-Phong's <n,h>"
+                                        : "Blinn-Phong's <n,h> is used instead of Phong's <r,v>",
+            [](Formulation& f) { f.geometry.phong_blinn_swapped = true; });
         add("ambient-without-object-color", "the ambient term is not multiplied by the object colour",
-            [](Formulation& f) { f.ambient_without_object_color = true; });
-        add("light-color-ignored", "the light colour is ignored", [](Formulation& f) { f.light_color_ignored = true; });
+            [](Formulation& f) { f.composition.ambient_without_object_color = true; });
+        add("light-color-ignored", "the light colour is ignored", [](Formulation& f) { f.composition.light_color_ignored = true; });
         add("pow-negative-base", "pow() gets a negative base (unclamped dot product): NaN",
-            [](Formulation& f) { f.unclamped_pow_base = true; });
+            [](Formulation& f) { f.composition.unclamped_pow_base = true; });
     }
-    if (task == Task::gouraud)
+    if (task == Task::gouraud) {
         add("per-fragment", "the model is evaluated per fragment, not per vertex (Gouraud)",
-            [](Formulation& f) { f.stage = EvaluationStage::per_fragment; });
+            [](Formulation& f) { f.geometry.stage = EvaluationStage::per_fragment; });
+        add("gouraud-colour-flat", "the per-vertex colour is passed through a flat varying (the provoking vertex's colour)",
+            [](Formulation& f) { f.geometry.colour_flat = true; });
+    }
     if (task == Task::phong || task == Task::blinn_phong || task == Task::lambert)
         add("per-vertex", "the model is evaluated per vertex (Gouraud), not per fragment",
-            [](Formulation& f) { f.stage = EvaluationStage::per_vertex; });
-    if (flat) add("face-normal-flipped", "the face normal points away from the viewer", [](Formulation& f) { f.face_normal_flipped = true; });
+            [](Formulation& f) { f.geometry.stage = EvaluationStage::per_vertex; });
+    if (flat) {
+        add("face-normal-flipped", "the face normal points away from the viewer",
+            [](Formulation& f) { f.geometry.face_normal_flipped = true; });
+        add("flat-vertex-normals", "the interpolated vertex normal is used instead of the derivative face normal",
+            [](Formulation& f) { f.geometry.face_normal = FaceNormal::interpolated; });
+        add("flat-provoking-normal", "the provoking vertex's normal (a flat varying) is used instead of the face normal",
+            [](Formulation& f) { f.geometry.face_normal = FaceNormal::provoking_vertex; });
+    }
     return out;
 }
 

@@ -3,6 +3,13 @@
 // handout's reference, one of the few variants the handout allows, or one of
 // the known mistakes. The CPU reference evaluates any of them with the same
 // code, so variants and mistakes are data, not copies of the model.
+//
+// A formulation has two halves. Its geometry says how the shader arrives at
+// the vectors and the two cosines the lighting equation needs (where n, l, v
+// come from, which stage evaluates them); its composition says how the terms
+// I_a, I_d, I_s are weighted and combined into a colour. Formulations with the
+// same geometry share one evaluation of it (reference/shading_samples.hpp), so
+// a variant that only recombines the terms costs a pow per pixel, not a re-shade.
 #include <optional>
 #include <string>
 #include <vector>
@@ -16,33 +23,70 @@ EvaluationStage evaluation_stage(Task task);
 
 enum class NormalTransform { inverse_transpose, model_matrix, none };
 
-struct Formulation {
-    std::string name = "reference";
-    std::string description;   // for reports: "specular times objectColor", "normal left in object space"
+// Where the flat task's face normal comes from.
+enum class FaceNormal {
+    derivative,        // cross(dFdx(p), dFdy(p)): the reference
+    interpolated,      // the smooth vertex normal, as Phong would use it
+    provoking_vertex,  // the last vertex's normal through a `flat` varying
+};
 
+// How a shader keeps a cosine in range: the handout's clamp(x, 0, 1), or
+// max(x, 0). They agree for unit vectors; they differ once a mistake leaves a
+// vector unnormalised (an unnormalised normal brightens under max).
+enum class DotClamp { clamp01, max0 };
+
+struct Geometry {
+    std::optional<EvaluationStage> stage;  // per-vertex for per-fragment, or the reverse
+    // --- the normal ---
+    NormalTransform normal_transform = NormalTransform::inverse_transpose;
+    bool renormalise_normal = true;            // after the transform (per-vertex) or the interpolation
+    bool normal_normalised_per_vertex = false; // per-fragment tasks: normalised before interpolation too
+    bool normal_normalised_in_reflect_only = false;  // I_d gets the unnormalised normal, reflect() a normalised one
+    FaceNormal face_normal = FaceNormal::derivative;
+    bool face_normal_flipped = false;
+    // --- the surface point, the light and the camera ---
+    bool position_object_space = false;        // the object-space vertex position used for l and v
+    bool light_reversed = false;
+    bool light_normalised = true;
+    bool light_position_as_direction = false;  // l = normalize(lightPosition) for a point light
+    bool view_reversed = false;
+    bool view_normalised = true;
+    bool view_from_origin = false;             // v = normalize(-p): the camera assumed at the world origin
+    bool view_mixed_spaces = false;            // the world camera minus the view-space position
+    bool camera_from_view_translation = false; // vMatrix[3].xyz taken as the camera position
+    // --- the specular vector ---
+    bool phong_blinn_swapped = false;
+    bool reflect_wrong_sign = false;           // reflect(l, n) instead of reflect(-l, n)
+    bool reflect_from_clamped_dot = false;     // r = 2 max(<n,l>, 0) n - l
+    bool half_not_normalised = false;          // h = l + v
+    // --- interpolation ---
+    bool colour_flat = false;                  // per-vertex colour through a `flat` varying (the provoking vertex's)
+
+    bool operator==(const Geometry&) const = default;
+};
+
+struct Composition {
     // --- choices the handout leaves open (accepted variants) ---
     bool specular_times_object_color = false;  // "I_s is sometimes only multiplied with the light color"
     double exponent_factor = 1.0;              // Blinn-Phong's s' = 4s heuristic
     bool gate_specular_by_diffuse = false;     // no highlight where <n,l> <= 0
-    bool normal_normalised_per_vertex = false; // per-fragment tasks: normalised before interpolation too
-
     // --- known mistakes ---
-    NormalTransform normal_transform = NormalTransform::inverse_transpose;
-    bool renormalise_normal = true;
-    bool light_reversed = false;
-    bool light_normalised = true;
-    bool view_reversed = false;
-    bool view_normalised = true;
-    bool reflect_wrong_sign = false;            // reflect(l, n) instead of reflect(-l, n)
-    bool camera_from_view_translation = false;  // vMatrix[3].xyz taken as the camera position
-    std::optional<EvaluationStage> stage;       // per-vertex for per-fragment, or the reverse
-    bool phong_blinn_swapped = false;
-    bool face_normal_flipped = false;
+    DotClamp dot_clamp = DotClamp::clamp01;
+    bool unclamped_pow_base = false;           // pow(<r,v>, s) with a negative base: NaN
     bool ambient_without_object_color = false;
     bool light_color_ignored = false;
-    bool unclamped_pow_base = false;            // pow(<r,v>, s) with a negative base: NaN
+    bool gamma_applied = false;                // pow(colour, 1/2.2) on the output
 
-    EvaluationStage stage_for(Task task) const { return stage.value_or(evaluation_stage(task)); }
+    bool operator==(const Composition&) const = default;
+};
+
+struct Formulation {
+    std::string name = "reference";
+    std::string description;   // for reports: "specular times objectColor", "normal left in object space"
+    Geometry geometry;
+    Composition composition;
+
+    EvaluationStage stage_for(Task task) const { return geometry.stage.value_or(evaluation_stage(task)); }
 };
 
 // The reference first, then every accepted variant of the task (all
@@ -50,6 +94,11 @@ struct Formulation {
 std::vector<Formulation> accepted_formulations(Task task);
 
 // Known mistakes that can occur in this task, each on top of the reference.
+// A mistake whose image depends on how the shader clamps a cosine appears
+// once per clamp, under one name.
 std::vector<Formulation> mistake_catalogue(Task task);
+
+bool has_specular(Task task);
+bool uses_half_vector(Task task);
 
 }  // namespace glint

@@ -1,50 +1,37 @@
 #include "reference/lighting_model.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/geometric.hpp>
 
 namespace glint {
 namespace {
 
-bool uses_half_vector(Task task) { return task == Task::blinn_phong || task == Task::flat; }
-
-// Task 1: colour = objectColor * I_d with k_d = 1.
 template <typename T>
-Vec3<T> lambert(const ModelInputs<T>& in, const Formulation& f, const Vec3<T>& p, const Vec3<T>& n) {
-    const Vec3<T> l = light_vector_as_written(in, f, p);
-    return in.object_color * diffuse_term(T(1), n, l);
+T clamp_as_written(DotClamp how, T cosine) {
+    return how == DotClamp::clamp01 ? std::clamp(cosine, T(0), T(1)) : std::max(cosine, T(0));
 }
 
-// I_s with the formulation's choices: Phong's <r,v> or Blinn-Phong's <n,h>.
+// The specular vector's cosine: Phong's <r,v> or Blinn-Phong's <n,h>, as written.
 template <typename T>
-T specular(const ModelInputs<T>& in, const Formulation& f, const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v) {
-    const T s = in.shininess * T(f.exponent_factor);
-    const bool blinn = uses_half_vector(in.task) != f.phong_blinn_swapped;
-    if (f.gate_specular_by_diffuse && glm::dot(n, l) <= T(0)) return T(0);
+T specular_cosine(const ModelInputs<T>& in, const Geometry& g, const Vec3<T>& n, const Vec3<T>& l, const Vec3<T>& v) {
+    const bool blinn = uses_half_vector(in.task) != g.phong_blinn_swapped;
     if (blinn) {
-        const Vec3<T> h = half_vector(l, v);
-        if (f.unclamped_pow_base) return in.ks * glsl_pow(glm::dot(n, h), s);
-        return blinn_specular_term(in.ks, n, h, s);
+        const Vec3<T> h = g.half_not_normalised ? l + v : half_vector(l, v);
+        return glm::dot(n, h);
     }
-    Vec3<T> r = reflection_vector(n, l);
-    if (f.reflect_wrong_sign) r = -r;
-    if (f.unclamped_pow_base) return in.ks * glsl_pow(glm::dot(r, v), s);
-    return phong_specular_term(in.ks, r, v, s);
+    const Vec3<T> n_r = g.normal_normalised_in_reflect_only ? glsl_normalize(n) : n;
+    Vec3<T> r = g.reflect_from_clamped_dot ? glsl_normalize(T(2) * std::max(glm::dot(n_r, l), T(0)) * n_r - l)
+                                           : reflection_vector(n_r, l);
+    if (g.reflect_wrong_sign) r = -r;
+    return glm::dot(r, v);
 }
 
-// Tasks 2-5: (I_a + I_d) * objectColor * lightColor + I_s * lightColor.
 template <typename T>
-Vec3<T> phong_family(const ModelInputs<T>& in, const Formulation& f, const Vec3<T>& p, const Vec3<T>& n,
-                     const Vec3<T>& camera) {
-    const Vec3<T> light_color = f.light_color_ignored ? Vec3<T>(1) : in.light_color;
-    const Vec3<T> l = light_vector_as_written(in, f, p);
-    const Vec3<T> v = view_vector_as_written(f, camera, p);
-    const T I_a = ambient_term(in.ka);
-    const T I_d = diffuse_term(in.kd, n, l);
-    const T I_s = specular(in, f, n, l, v);
-    const Vec3<T> surface = in.object_color * light_color;
-    const Vec3<T> ambient = f.ambient_without_object_color ? I_a * light_color : I_a * surface;
-    const Vec3<T> specular_color = f.specular_times_object_color ? surface : light_color;
-    return ambient + I_d * surface + I_s * specular_color;
+Vec3<T> gamma_corrected(const Vec3<T>& c) {
+    const T inv = T(1) / T(2.2);
+    return {std::pow(std::max(c.r, T(0)), inv), std::pow(std::max(c.g, T(0)), inv), std::pow(std::max(c.b, T(0)), inv)};
 }
 
 }  // namespace
@@ -66,38 +53,71 @@ ModelInputs<T> model_inputs(const Scene& scene) {
 }
 
 template <typename T>
-Vec3<T> light_vector_as_written(const ModelInputs<T>& in, const Formulation& f, const Vec3<T>& p) {
-    if (!f.light_reversed && f.light_normalised) return light_vector(in.light_type, in.light, p);
-    Vec3<T> l = in.light_type == LightType::point ? in.light - p : in.light;
-    if (f.light_reversed) l = -l;
-    return f.light_normalised ? glsl_normalize(l) : l;
+Vec3<T> light_vector_as_written(const ModelInputs<T>& in, const Geometry& g, const Vec3<T>& p) {
+    const bool point = in.light_type == LightType::point;
+    if (!g.light_reversed && g.light_normalised && !(point && g.light_position_as_direction))
+        return light_vector(in.light_type, in.light, p);
+    Vec3<T> l = point && !g.light_position_as_direction ? in.light - p : in.light;
+    if (g.light_reversed) l = -l;
+    return g.light_normalised ? glsl_normalize(l) : l;
 }
 
 template <typename T>
-Vec3<T> view_vector_as_written(const Formulation& f, const Vec3<T>& camera, const Vec3<T>& p) {
-    if (!f.view_reversed && f.view_normalised) return view_vector(camera, p);
+Vec3<T> view_vector_as_written(const Geometry& g, const Vec3<T>& camera, const Vec3<T>& p) {
+    if (!g.view_reversed && g.view_normalised) return view_vector(camera, p);
     Vec3<T> v = camera - p;
-    if (f.view_reversed) v = -v;
-    return f.view_normalised ? glsl_normalize(v) : v;
+    if (g.view_reversed) v = -v;
+    return g.view_normalised ? glsl_normalize(v) : v;
 }
 
 template <typename T>
-Vec3<T> shade(const ModelInputs<T>& in, const Formulation& f, const Vec3<T>& p, const Vec3<T>& n, const Vec3<T>& camera) {
-    if (in.task == Task::lambert) return lambert(in, f, p, n);
-    return phong_family(in, f, p, n, camera);
+TermSample<T> term_sample(const ModelInputs<T>& in, const Geometry& g, const SurfacePoint<T>& at) {
+    const Vec3<T> l = light_vector_as_written(in, g, at.light_from);
+    TermSample<T> s;
+    s.n_dot_l = glm::dot(at.normal, l);
+    if (in.task == Task::lambert) return s;
+    const Vec3<T> v = view_vector_as_written(g, at.camera, at.view_from);
+    s.specular_dot = specular_cosine(in, g, at.normal, l, v);
+    return s;
+}
+
+template <typename T>
+Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample<T>& s) {
+    const T n_dot_l = clamp_as_written(c.dot_clamp, s.n_dot_l);
+    Vec3<T> colour;
+    if (in.task == Task::lambert) {
+        // Task 1: colour = objectColor * I_d with k_d = 1.
+        colour = in.object_color * diffuse_term(T(1), n_dot_l);
+    } else {
+        const Vec3<T> light_color = c.light_color_ignored ? Vec3<T>(1) : in.light_color;
+        const T shininess = in.shininess * T(c.exponent_factor);
+        const T base = c.unclamped_pow_base ? s.specular_dot : clamp_as_written(c.dot_clamp, s.specular_dot);
+        const bool blinn = uses_half_vector(in.task);
+        const T I_a = ambient_term(in.ka);
+        const T I_d = diffuse_term(in.kd, n_dot_l);
+        const T I_s = c.gate_specular_by_diffuse && s.n_dot_l <= T(0) ? T(0)
+                      : blinn ? blinn_specular_term(in.ks, base, shininess)
+                              : phong_specular_term(in.ks, base, shininess);
+        const Vec3<T> surface = in.object_color * light_color;
+        const Vec3<T> ambient = c.ambient_without_object_color ? I_a * light_color : I_a * surface;
+        const Vec3<T> specular_color = c.specular_times_object_color ? surface : light_color;
+        colour = ambient + I_d * surface + I_s * specular_color;
+    }
+    return c.gamma_applied ? gamma_corrected(colour) : colour;
 }
 
 glm::dvec3 shade(const Scene& scene, const Formulation& f, const glm::dvec3& p, const glm::dvec3& n,
                  const glm::dvec3& camera) {
-    return shade(model_inputs<double>(scene), f, p, n, camera);
+    const ModelInputs<double> in = model_inputs<double>(scene);
+    return compose(in, f.composition, term_sample(in, f.geometry, SurfacePoint<double>{p, p, n, camera}));
 }
 
-#define GLINT_INSTANTIATE_MODEL(T)                                                                          \
-    template ModelInputs<T> model_inputs<T>(const Scene&);                                                  \
-    template Vec3<T> shade<T>(const ModelInputs<T>&, const Formulation&, const Vec3<T>&, const Vec3<T>&,   \
-                              const Vec3<T>&);                                                             \
-    template Vec3<T> light_vector_as_written<T>(const ModelInputs<T>&, const Formulation&, const Vec3<T>&); \
-    template Vec3<T> view_vector_as_written<T>(const Formulation&, const Vec3<T>&, const Vec3<T>&);
+#define GLINT_INSTANTIATE_MODEL(T)                                                                           \
+    template ModelInputs<T> model_inputs<T>(const Scene&);                                                   \
+    template TermSample<T> term_sample<T>(const ModelInputs<T>&, const Geometry&, const SurfacePoint<T>&);   \
+    template Vec3<T> compose<T>(const ModelInputs<T>&, const Composition&, const TermSample<T>&);            \
+    template Vec3<T> light_vector_as_written<T>(const ModelInputs<T>&, const Geometry&, const Vec3<T>&);     \
+    template Vec3<T> view_vector_as_written<T>(const Geometry&, const Vec3<T>&, const Vec3<T>&);
 GLINT_INSTANTIATE_MODEL(float)
 GLINT_INSTANTIATE_MODEL(double)
 #undef GLINT_INSTANTIATE_MODEL

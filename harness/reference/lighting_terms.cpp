@@ -67,18 +67,18 @@ T ambient_term(T ka) {
 }
 
 template <typename T>
-T diffuse_term(T kd, const Vec3<T>& n, const Vec3<T>& l) {
-    return kd * clamped_dot(n, l);
+T diffuse_term(T kd, T n_dot_l) {
+    return kd * n_dot_l;
 }
 
 template <typename T>
-T phong_specular_term(T ks, const Vec3<T>& r, const Vec3<T>& v, T shininess) {
-    return ks * glsl_pow(clamped_dot(r, v), shininess);
+T phong_specular_term(T ks, T r_dot_v, T shininess) {
+    return ks * glsl_pow(r_dot_v, shininess);
 }
 
 template <typename T>
-T blinn_specular_term(T ks, const Vec3<T>& n, const Vec3<T>& h, T shininess) {
-    return ks * glsl_pow(clamped_dot(n, h), shininess);
+T blinn_specular_term(T ks, T n_dot_h, T shininess) {
+    return ks * glsl_pow(n_dot_h, shininess);
 }
 
 #define GLINT_INSTANTIATE_TERMS(T)                                                        \
@@ -91,9 +91,9 @@ T blinn_specular_term(T ks, const Vec3<T>& n, const Vec3<T>& h, T shininess) {
     template Vec3<T> reflection_vector<T>(const Vec3<T>&, const Vec3<T>&);                \
     template Vec3<T> half_vector<T>(const Vec3<T>&, const Vec3<T>&);                      \
     template T ambient_term<T>(T);                                                        \
-    template T diffuse_term<T>(T, const Vec3<T>&, const Vec3<T>&);                        \
-    template T phong_specular_term<T>(T, const Vec3<T>&, const Vec3<T>&, T);              \
-    template T blinn_specular_term<T>(T, const Vec3<T>&, const Vec3<T>&, T);
+    template T diffuse_term<T>(T, T);                                                     \
+    template T phong_specular_term<T>(T, T, T);                                           \
+    template T blinn_specular_term<T>(T, T, T);
 GLINT_INSTANTIATE_TERMS(float)
 GLINT_INSTANTIATE_TERMS(double)
 #undef GLINT_INSTANTIATE_TERMS

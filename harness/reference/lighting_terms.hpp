@@ -2,7 +2,7 @@
 // The handout's lighting equations, one small function per term. Each is a
 // template over the scalar type: the reference evaluates them in double, and
 // the conditioning estimate evaluates the same code in float, as a shader would.
-// Every dot product is clamped to [0, 1], as the handout's hint says.
+// The reference clamps every dot product to [0, 1], as the handout's hint says.
 #include <glm/mat3x3.hpp>
 #include <glm/vec3.hpp>
 
@@ -48,17 +48,20 @@ Vec3<T> reflection_vector(const Vec3<T>& n, const Vec3<T>& l);
 template <typename T>
 Vec3<T> half_vector(const Vec3<T>& l, const Vec3<T>& v);
 
+// The terms take their cosines already clamped (clamped_dot above, or however
+// the formulation writes it), so one evaluation of the geometry serves every
+// way of weighting the terms.
 // I_a = k_a
 template <typename T>
 T ambient_term(T ka);
 // I_d = k_d <n, l>
 template <typename T>
-T diffuse_term(T kd, const Vec3<T>& n, const Vec3<T>& l);
+T diffuse_term(T kd, T n_dot_l);
 // I_s = k_s <r, v>^s (Phong)
 template <typename T>
-T phong_specular_term(T ks, const Vec3<T>& r, const Vec3<T>& v, T shininess);
+T phong_specular_term(T ks, T r_dot_v, T shininess);
 // I_s = k_s <n, h>^s (Blinn-Phong)
 template <typename T>
-T blinn_specular_term(T ks, const Vec3<T>& n, const Vec3<T>& h, T shininess);
+T blinn_specular_term(T ks, T n_dot_h, T shininess);
 
 }  // namespace glint

@@ -1,9 +1,12 @@
 #pragma once
 // The CPU reference image of a scene. Rasterisation (coverage classes and
-// candidates) depends only on the geometry, so it runs once per case; shading
-// runs once per formulation on top of it (reference, accepted variants,
-// diagnosed mistakes), so a partial pixel knows every value it may take.
+// candidates) depends only on the geometry of the mesh, so it runs once per
+// case; a formulation's geometry (reference/shading_samples.hpp) runs once
+// per distinct geometry; composing the terms runs once per formulation
+// (reference, accepted variants, diagnosed mistakes), so a partial pixel knows
+// every value it may take.
 #include <memory>
+#include <span>
 #include <vector>
 
 #include "reference/formulation.hpp"
@@ -28,11 +31,13 @@ struct ReferenceImage {
 // How far a correct fp32 evaluation of the model can land from the fp64
 // reference, per candidate, in LSB of the shown (clamped) value: the largest
 // deviation over a plain fp32 evaluation and a few with every input nudged by
-// one ulp. NaN-free: an fp32 evaluation that meets an undefined operation the
-// fp64 one does not gives the full range.
+// one ulp and the cosines by a few (other evaluation orders, pow's error).
+// NaN-free: an fp32 evaluation that meets an undefined operation the fp64 one
+// does not gives the full range.
 struct Conditioning {
-    std::vector<float> spread;  // parallel to raster->candidates
+    std::vector<float> spread;  // parallel to raster->candidates; 0 where not estimated
     static constexpr float kIllConditioned = 127.5f;  // half the range: beyond judging
+    float max_spread() const;
 };
 
 // The scene's geometry through the vertex transform and the rasteriser.
@@ -41,6 +46,18 @@ std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double c
 // One formulation's colours for every candidate of `raster`.
 ReferenceImage shade_reference(const Scene& scene, std::shared_ptr<const RasterResult> raster, const Formulation& f);
 
+// Several formulations over one rasterisation; formulations that share a
+// geometry share its evaluation. `only`: shade just the candidates it marks
+// (the others stay black), for comparisons restricted to a sample of pixels.
+std::vector<ReferenceImage> shade_references(const Scene& scene, std::shared_ptr<const RasterResult> raster,
+                                             std::span<const Formulation> formulations,
+                                             const std::vector<uint8_t>* only = nullptr);
+
+// The spread of each formulation (parallel to `references`), estimated only
+// at the candidates `only` marks (all when null or empty).
+std::vector<Conditioning> estimate_conditioning(const Scene& scene, std::span<const ReferenceImage> references,
+                                                std::span<const Formulation> formulations,
+                                                const std::vector<uint8_t>* only = nullptr);
 Conditioning estimate_conditioning(const Scene& scene, const ReferenceImage& reference, const Formulation& f);
 
 ReferenceImage render_reference(const Scene& scene, const Formulation& f = {}, double coverage_margin = 1.0 / 16.0);

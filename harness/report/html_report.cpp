@@ -202,13 +202,16 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         if (c.verdict == Verdict::passed) {
             row(h, "matched", esc(c.variant.empty() ? "reference" : c.variant));
         } else {
-            row(h, "closest accepted", fmt::format("{} <span class=\"meta\">(RMSE {:.2f} LSB)</span>", esc(c.variant),
-                                                   c.closest_variant_rmse));
+            row(h, "closest accepted", fmt::format("{} <span class=\"meta\">(RMSE {:.2f} LSB, {:.2f}% failing; the "
+                                                   "figures below are against the reference)</span>",
+                                                   esc(c.variant), c.closest_variant_rmse,
+                                                   100.0 * c.closest_variant_failing_fraction));
             std::string explained;
             for (const auto& e : c.explaining)
                 explained += fmt::format("<div>{} <span class=\"meta\">({}, RMSE {:.2f} LSB)</span></div>",
                                          esc(e.description), esc(e.name), e.rmse);
             row(h, "explained by", explained.empty() ? "<span class=\"meta\">no known mistake</span>" : explained);
+            if (c.fit) row(h, "fitted parameters", esc(fit_line(*c.fit)));
         }
         row(h, "error (LSB)", fmt::format("max <b>{:.2f}</b> · RMSE <b>{:.2f}</b> · p99 <b>{:.2f}</b> "
                                           "<span class=\"meta\">(tolerance {:.2f})</span>",
@@ -218,8 +221,7 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         row(h, "partial coverage", fmt::format("{} pixels, {} differ from exact coverage", m.partial,
                                                m.partial_exact_differs));
         if (m.nan_inf) row(h, "NaN / Inf", fmt::format("<b>{}</b> pixels", m.nan_inf));
-        row(h, "stability", fmt::format("{} <span class=\"meta\">(fp32 spread up to {:.3g} LSB)</span>",
-                                        esc(stability_text(m)), m.max_spread));
+        row(h, "stability", esc(stability_text(m)));
         if (c.reference_drift) row(h, "reference drift", fmt::format("{} pixels", *c.reference_drift));
         const auto& t = c.times;
         std::string timing = fmt::format("render {:.1f} · reference {:.1f} · compare {:.1f}", t.render_ms,

@@ -6,6 +6,28 @@
 namespace glint {
 namespace {
 
+nlohmann::json fit_json(const ParameterFit& f) {
+    nlohmann::json params = nlohmann::json::array();
+    for (const auto& p : f.parameters)
+        params.push_back({{"name", p.name}, {"fitted", p.fitted}, {"case", p.expected}, {"determined", p.determined}});
+    return {{"parameters", params}, {"specular_tint", f.specular_tint}, {"rmse_lsb", f.rmse},
+            {"failing_fraction", f.failing_fraction}, {"pixels", f.pixels}, {"explains", f.explains},
+            {"deviations", f.deviations}, {"text", f.text()}};
+}
+
+ParameterFit fit_from_json(const nlohmann::json& j) {
+    ParameterFit f;
+    for (const auto& p : j.value("parameters", nlohmann::json::array()))
+        f.parameters.push_back({p.value("name", ""), p.value("fitted", 0.0), p.value("case", 0.0), p.value("determined", false)});
+    f.specular_tint = j.value("specular_tint", 0.0);
+    f.rmse = j.value("rmse_lsb", 0.0);
+    f.failing_fraction = j.value("failing_fraction", 0.0);
+    f.pixels = j.value("pixels", size_t(0));
+    f.explains = j.value("explains", false);
+    f.deviations = j.value("deviations", std::vector<std::string>{});
+    return f;
+}
+
 nlohmann::json diagnostic_json(const Diagnostic& d) {
     return {{"origin", d.origin}, {"file", d.file}, {"line", d.line}, {"severity", d.severity},
             {"message", d.message}, {"source", d.quoted}};
@@ -37,6 +59,8 @@ nlohmann::json case_to_json(const CaseOutcome& c) {
                                 {"actual", {p.actual.r, p.actual.g, p.actual.b}}});
         j["variant"] = c.variant;
         j["closest_variant_rmse_lsb"] = c.closest_variant_rmse;
+        j["closest_variant_failing_fraction"] = c.closest_variant_failing_fraction;
+        if (c.fit) j["fit"] = fit_json(*c.fit);
         nlohmann::json explaining = nlohmann::json::array();
         for (const auto& m : c.explaining)
             explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"rmse_lsb", m.rmse},
@@ -59,6 +83,7 @@ nlohmann::json case_to_json(const CaseOutcome& c) {
                         {"undefined_ops_bits", m.undefined_ops},
                         {"ill_conditioned_pixels", m.ill_conditioned},
                         {"max_fp32_spread_lsb", m.max_spread},
+                        {"fp32_spread_estimated", m.spread_estimated},
                         {"stability", stability_text(m)},
                         {"partial_exact_differs", m.partial_exact_differs},
                         {"first_failures", failures}};
@@ -87,6 +112,8 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
     c.warnings = j.value("warnings", std::vector<std::string>{});
     c.variant = j.value("variant", "");
     c.closest_variant_rmse = j.value("closest_variant_rmse_lsb", 0.0);
+    c.closest_variant_failing_fraction = j.value("closest_variant_failing_fraction", 0.0);
+    if (j.contains("fit") && j["fit"].is_object()) c.fit = fit_from_json(j["fit"]);
     if (j.contains("tolerance")) {
         c.tolerance.lsb = j["tolerance"].value("lsb", c.tolerance.lsb);
         c.tolerance.max_failing_pixels = j["tolerance"].value("max_failing_pixels", 0L);
@@ -118,6 +145,7 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
         c.metrics.undefined_ops = m.value("undefined_ops_bits", uint8_t(0));
         c.metrics.ill_conditioned = m.value("ill_conditioned_pixels", size_t(0));
         c.metrics.max_spread = m.value("max_fp32_spread_lsb", 0.0);
+        c.metrics.spread_estimated = m.value("fp32_spread_estimated", false);
         c.metrics.partial_exact_differs = m.value("partial_exact_differs", size_t(0));
         if (m.contains("coverage")) {
             c.metrics.full = m["coverage"].value("full", size_t(0));
@@ -191,7 +219,9 @@ nlohmann::json to_json(const RunReport& r) {
                      {"description", r.diagnosis->description},
                      {"rmse_lsb", r.diagnosis->rmse},
                      {"closest_variant_rmse_lsb", r.diagnosis->closest_variant_rmse},
-                     {"also_possible", r.diagnosis->also_possible}};
+                     {"also_possible", r.diagnosis->also_possible},
+                     {"fit", r.diagnosis->fit_ratios},
+                     {"fit_text", r.diagnosis->fit_text}};
     return {{"tool", "glint"},
             {"command", r.command},
             {"task", r.task},

@@ -16,7 +16,8 @@ std::string run_diagnosis_text(const RunReport& r) {
         if (!d.name.empty())
             return fmt::format("diagnosis: {} (RMSE {:.2f} LSB against this mistake, {:.2f} LSB against the closest "
                                "accepted formulation)",
-                               d.description, d.rmse, d.closest_variant_rmse);
+                               d.description, d.rmse, d.closest_variant_rmse) +
+                   (!d.fit_text.empty() && d.fit_text != d.description ? "; the fit: " + d.fit_text : "");
         return fmt::format("no single diagnosis; each of these mistakes explains the failing cases: {}",
                            fmt::join(d.also_possible, ", "));
     }
@@ -30,6 +31,25 @@ std::string run_counts_text(const RunReport& r) {
     std::string out = fmt::format("{} passed, {} failed", r.count(Verdict::passed), failing);
     if (const size_t na = r.count(Verdict::not_applicable)) out += fmt::format(", {} not applicable", na);
     return out;
+}
+
+std::string fit_line(const ParameterFit& fit) {
+    std::string out;
+    for (const auto& p : fit.parameters) {
+        if (!out.empty()) out += ", ";
+        out += p.name == "shininess" ? fmt::format("{} {:.3g} (case {:.3g})", p.name, p.fitted, p.expected)
+                                     : fmt::format("{} {:.3f} (case {:.3f})", p.name, p.fitted, p.expected);
+        if (!p.determined) out += " undetermined";
+    }
+    out += fmt::format("; residual {:.2f} LSB", fit.rmse);
+    if (!fit.explains) return out + "; does not explain the image";
+    const std::string what = fit.text();
+    return out + (what.empty() ? "; explains the image with the case's parameters" : "; explains the image: " + what);
+}
+
+std::string closest_variant_text(const CaseOutcome& c) {
+    return fmt::format("closest accepted formulation: {} (RMSE {:.2f} LSB, {:.2f}% failing)", c.variant,
+                       c.closest_variant_rmse, 100.0 * c.closest_variant_failing_fraction);
 }
 
 namespace {
@@ -72,10 +92,11 @@ std::string case_details(const CaseOutcome& c) {
         if (c.verdict == Verdict::passed)
             out += "matched: " + (c.variant.empty() ? std::string("reference") : c.variant) + "\n";
         else
-            out += fmt::format("closest accepted formulation: {} (RMSE {:.2f} LSB)\n", c.variant,
-                               c.closest_variant_rmse);
+            out += closest_variant_text(c) + "\n";
         for (const auto& e : c.explaining)
             out += fmt::format("explained by: {} (RMSE {:.2f} LSB)\n", e.description, e.rmse);
+        if (c.fit) out += "parameter fit: " + fit_line(*c.fit) + "\n";
+        if (c.verdict == Verdict::failed) out += "error figures below: against the reference formulation\n";
         out += fmt::format("error: max {:.2f}, RMSE {:.2f}, p99 {:.2f} LSB (tolerance {:.2f} LSB)\n", m.max_error,
                            m.rmse, m.p99_error, c.tolerance.lsb);
         out += fmt::format("failing pixels: {} of {} ({:.2f}%), {} fully covered\n", m.failing, m.pixels,
@@ -83,7 +104,7 @@ std::string case_details(const CaseOutcome& c) {
         out += fmt::format("partial-coverage pixels: {} ({} differ from exact coverage)\n", m.partial,
                            m.partial_exact_differs);
         if (m.nan_inf) out += fmt::format("NaN/Inf pixels: {}\n", m.nan_inf);
-        out += fmt::format("stability: {}; fp32 spread up to {:.3g} LSB\n", stability_text(m), m.max_spread);
+        out += "stability: " + stability_text(m) + "\n";
         if (c.reference_drift) out += fmt::format("reference drift: {} pixels\n", *c.reference_drift);
         for (const auto& p : m.first_failures)
             out += fmt::format("pixel ({}, {}) {}: expected ({:.1f}, {:.1f}, {:.1f}) got ({:.0f}, {:.0f}, {:.0f}), "

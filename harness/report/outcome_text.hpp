@@ -27,6 +27,13 @@ std::string case_headline(const CaseOutcome& c);
 // mistakes, metrics, reason, warnings, first failing pixels, timings.
 std::string case_details(const CaseOutcome& c);
 
+// The parameter fit of a failing case, one line: "ka 0.000 (case 0.100), kd 0.700 (case
+// 0.700), ...; residual 0.31 LSB; explains the image: ka fitted 0.000, case 0.100: the ambient term is missing".
+std::string fit_line(const ParameterFit& fit);
+
+// "closest accepted formulation: specular*objectColor (RMSE 3.10 LSB, 12.50% failing)".
+std::string closest_variant_text(const CaseOutcome& c);
+
 // A shader pair's diagnostics (FILE:LINE: severity: message, quoted line) and warnings.
 std::string shader_details(const ShaderReport& s);
 

@@ -8,6 +8,8 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include "report/outcome_text.hpp"
+
 namespace glint {
 
 bool colour_wanted(int fd) {
@@ -75,15 +77,14 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
         }
         out << "\n";
         if (c.verdict == Verdict::passed || c.verdict == Verdict::failed)
-            out << fmt::format("        stability: {}; fp32 spread up to {:.3g} LSB\n", stability_text(c.metrics),
-                               c.metrics.max_spread);
+            out << "        stability: " << stability_text(c.metrics) << "\n";
         if (c.verdict == Verdict::passed && c.variant != "reference")
             out << "        matched accepted variant: " << c.variant << "\n";
         if (c.verdict == Verdict::failed) {
-            out << fmt::format("        closest accepted formulation: {} (RMSE {:.2f} LSB)\n", c.variant,
-                               c.closest_variant_rmse);
+            out << "        figures against the reference; " << closest_variant_text(c) << "\n";
             for (const auto& m : c.explaining)
                 out << fmt::format("        explained by: {} (RMSE {:.2f} LSB)\n", m.description, m.rmse);
+            if (c.fit) out << "        parameter fit: " << fit_line(*c.fit) << "\n";
         }
         if (!c.reason.empty()) out << "        " << c.reason << "\n";
         for (const auto& w : c.warnings) out << "        " << paint(colour, "33", "warning: ") << w << "\n";
@@ -96,17 +97,11 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
         }
     }
     write_accounting_table(out, r);
-    if (r.diagnosis) {
-        const Diagnosis& d = *r.diagnosis;
-        if (!d.name.empty())
-            out << paint(colour, "33;1", "diagnosis: ") << d.description
-                << fmt::format("  (RMSE {:.2f} LSB against this mistake, {:.2f} LSB against the closest accepted formulation)\n",
-                               d.rmse, d.closest_variant_rmse);
-        else
-            out << "no single diagnosis; each of these mistakes explains the failing cases: "
-                << fmt::format("{}", fmt::join(d.also_possible, ", ")) << "\n";
-    } else if (r.count(Verdict::failed)) {  // only rendered-and-compared failures can be diagnosed
-        out << "no known mistake explains the failing images clearly\n";
+    if (const std::string diagnosis = run_diagnosis_text(r); !diagnosis.empty()) {
+        const bool named = r.diagnosis && !r.diagnosis->name.empty();
+        const std::string prefix = "diagnosis: ";
+        if (named) out << paint(colour, "33;1", prefix) << diagnosis.substr(prefix.size()) << "\n";
+        else out << diagnosis << "\n";
     }
     size_t failing = 0;
     for (const auto& c : r.cases) failing += is_failure(c.verdict);

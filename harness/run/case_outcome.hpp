@@ -38,10 +38,12 @@ struct CaseOutcome {
     Verdict verdict = Verdict::error;
     std::string reason;              // why not applicable, or the error
     std::string variant;             // the accepted variant matched (or, on failure, the closest one)
-    double closest_variant_rmse = 0.0;
+    double closest_variant_rmse = 0.0;            // failed: the closest accepted formulation's own figures
+    double closest_variant_failing_fraction = 0.0;
     std::vector<MistakeMatch> explaining;  // known mistakes that explain a failing image
+    std::optional<ParameterFit> fit;       // failed: the material parameters that explain the image best
     Tolerance tolerance;
-    CompareMetrics metrics;
+    CompareMetrics metrics;          // passed: against the matched formulation; failed: against the reference
     RawAnomalies raw;
     StageTimes times;
     std::vector<std::string> warnings;

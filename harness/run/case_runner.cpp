@@ -103,7 +103,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
 
         out.raw = scan_raw(raw);
         const Rgba8Image shown = shown_image(rendered.model_pass);
-        Judgement j = judge(scene, raw, shown, c.tolerance, options.diagnose);
+        Judgement j = judge(scene, raw, shown, c.tolerance, {options.diagnose, options.estimate_spread});
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;
         out.times.diagnose_ms = j.diagnose_ms;
@@ -112,8 +112,10 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
 
         out.metrics = cmp.metrics;
         out.variant = j.variant;
-        out.closest_variant_rmse = j.closest_variant_rmse;
+        out.closest_variant_rmse = j.closest_variant.rmse;
+        out.closest_variant_failing_fraction = j.closest_variant.failing_fraction;
         out.explaining = j.explaining;
+        out.fit = j.fit;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
         if (cmp.metrics.undefined)

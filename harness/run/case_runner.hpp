@@ -15,6 +15,7 @@ struct RunOptions {
     std::filesystem::path references_dir;   // when set, also check the reference against its stored image
     std::filesystem::path image_dir;        // when set, each case's PNGs are written there as it finishes
     bool diagnose = true;                   // evaluate the mistake catalogue on failing cases
+    bool estimate_spread = false;           // the fp32 spread at every pixel, even where the plain tolerance suffices
     int repeat = 1;                         // renders per case; the reported GL time is their median
     int progress_fd = -1;                   // isolated child: JSON lines about each shader and case, as they finish
 };

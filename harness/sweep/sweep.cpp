@@ -184,7 +184,7 @@ Formulation truth_formulation(Task against) {
     Formulation f;
     f.name = "truth";
     if (evaluation_stage(against) == EvaluationStage::per_vertex) {
-        f.stage = EvaluationStage::per_fragment;
+        f.geometry.stage = EvaluationStage::per_fragment;
         f.description = fmt::format("the {} model per fragment", task_info(against).name);
     } else {
         f.description = fmt::format("the {} reference", task_info(against).name);

@@ -127,9 +127,9 @@ TEST(ParseSeries, Forms) {
 }
 
 TEST(Truth, GouraudTruthIsPerFragment) {
-    EXPECT_EQ(truth_formulation(Task::gouraud).stage, EvaluationStage::per_fragment);
-    EXPECT_FALSE(truth_formulation(Task::phong).stage);
-    EXPECT_FALSE(truth_formulation(Task::flat).stage);  // flat's model is per face
+    EXPECT_EQ(truth_formulation(Task::gouraud).geometry.stage, EvaluationStage::per_fragment);
+    EXPECT_FALSE(truth_formulation(Task::phong).geometry.stage);
+    EXPECT_FALSE(truth_formulation(Task::flat).geometry.stage);  // flat's model is per face
     Scene scene;
     scene.task = Task::gouraud;
     EXPECT_EQ(truth_scene(scene, Task::blinn_phong).task, Task::blinn_phong);

@@ -74,7 +74,8 @@ TEST(ConditionedCompare, IllConditionedPixelGetsNoVerdict) {
     EXPECT_EQ(r.metrics.failing, 0u);
     EXPECT_EQ(r.metrics.judged, size_t(W * H - 1));
     EXPECT_EQ(r.status.at(1, 0), PixelStatus::ill_conditioned);
-    EXPECT_EQ(stability_text(r.metrics), "1 ill-conditioned pixels");
+    EXPECT_EQ(stability_text(r.metrics).substr(0, 6), "stable");
+    EXPECT_NE(stability_text(r.metrics).find("; 1 ill-conditioned pixels"), std::string::npos);
 }
 
 TEST(ConditionedCompare, UndefinedPixelGetsNoVerdictAndNamesTheOperation) {

@@ -102,7 +102,7 @@ TEST(ShadeBlinnPhong, FlatUsesTheBlinnPhongModel) {
 
 TEST(FormulationVariant, SpecularTimesObjectColour) {
     Formulation variant;
-    variant.specular_times_object_color = true;
+    variant.composition.specular_times_object_color = true;
     // Phong: (0.4,0.25,0.075) + 0.32*(0.8,0.5,0.15) = (0.656, 0.41, 0.123).
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), variant, kOrigin, kUp, kCamera), {0.656, 0.41, 0.123}));
     // Blinn-Phong: (0.4,0.25,0.075) + 0.45*(0.8,0.5,0.15) = (0.76, 0.475, 0.1425).
@@ -112,7 +112,7 @@ TEST(FormulationVariant, SpecularTimesObjectColour) {
 
 TEST(FormulationVariant, ExponentFactorFour) {
     Formulation variant;
-    variant.exponent_factor = 4.0;  // s' = 8
+    variant.composition.exponent_factor = 4.0;  // s' = 8
     // Phong: 0.5 * 0.8^8 = 0.08388608 -> (0.4,0.25,0.075) + 0.08388608*(0.8,1,0.6).
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), variant, kOrigin, kUp, kCamera),
                       {0.467108864, 0.33388608, 0.125331648}));
@@ -130,7 +130,7 @@ TEST(FormulationVariant, GateSpecularByDiffusePhong) {
     // Ungated: 0.1*(0.8,0.5,0.15) + 0.5*(0.8,1,0.6) = (0.48, 0.55, 0.315).
     EXPECT_TRUE(near3(shade(s, {}, kOrigin, kUp, camera), {0.48, 0.55, 0.315}));
     Formulation gated;
-    gated.gate_specular_by_diffuse = true;
+    gated.composition.gate_specular_by_diffuse = true;
     // Gated: the ambient term only.
     EXPECT_TRUE(near3(shade(s, gated, kOrigin, kUp, camera), {0.08, 0.05, 0.015}));
 }
@@ -142,13 +142,13 @@ TEST(FormulationVariant, GateSpecularByDiffuseBlinnPhong) {
     // Ungated: 0.1*(0.8,0.5,0.15) + 0.05*(0.8,1,0.6) = (0.12, 0.10, 0.045).
     EXPECT_TRUE(near3(shade(s, {}, kOrigin, kUp, kCamera), {0.12, 0.10, 0.045}));
     Formulation gated;
-    gated.gate_specular_by_diffuse = true;
+    gated.composition.gate_specular_by_diffuse = true;
     EXPECT_TRUE(near3(shade(s, gated, kOrigin, kUp, kCamera), {0.08, 0.05, 0.015}));
 }
 
 TEST(FormulationVariant, GateLeavesLitSurfaceAlone) {
     Formulation gated;
-    gated.gate_specular_by_diffuse = true;
+    gated.composition.gate_specular_by_diffuse = true;
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), gated, kOrigin, kUp, kCamera), {0.656, 0.57, 0.267}));
 }
 

@@ -64,32 +64,32 @@ TEST(AmbientTerm, IsKa) { EXPECT_EQ(ambient_term(0.15), 0.15); }
 
 TEST(DiffuseTerm, IsKdTimesCosine) {
     // <(0,0,1), (0,0.6,0.8)> = 0.8; 0.8 * 0.8 = 0.64.
-    EXPECT_NEAR(diffuse_term(0.8, {0.0, 0.0, 1.0}, {0.0, 0.6, 0.8}), 0.64, 1e-15);
+    EXPECT_NEAR(diffuse_term(0.8, clamped_dot<double>({0.0, 0.0, 1.0}, {0.0, 0.6, 0.8})), 0.64, 1e-15);
 }
 
 TEST(DiffuseTerm, LightBehindSurfaceGivesZero) {
-    EXPECT_EQ(diffuse_term(0.8, {0.0, 0.0, 1.0}, {0.0, 0.6, -0.8}), 0.0);
+    EXPECT_EQ(diffuse_term(0.8, clamped_dot<double>({0.0, 0.0, 1.0}, {0.0, 0.6, -0.8})), 0.0);
 }
 
 TEST(PhongSpecularTerm, CosineThirtyDegreesShininessEight) {
     // <r,v> = cos 30 = sqrt(3)/2; (sqrt(3)/2)^8 = (3/4)^4 = 81/256; ks 0.5 -> 81/512.
     const double c = std::cos(std::numbers::pi / 6.0), s = std::sin(std::numbers::pi / 6.0);
-    EXPECT_NEAR(phong_specular_term(0.5, {0.0, 0.0, 1.0}, {0.0, s, c}, 8.0), 81.0 / 512.0, 1e-14);
+    EXPECT_NEAR(phong_specular_term(0.5, clamped_dot<double>({0.0, 0.0, 1.0}, {0.0, s, c}), 8.0), 81.0 / 512.0, 1e-14);
 }
 
 TEST(PhongSpecularTerm, NegativeDotGivesZero) {
     // <r,v> = -0.6: clamped to 0 before the power, so no highlight (and no NaN).
-    EXPECT_EQ(phong_specular_term(0.5, {0.0, 0.0, 1.0}, {0.0, 0.8, -0.6}, 8.0), 0.0);
+    EXPECT_EQ(phong_specular_term(0.5, clamped_dot<double>({0.0, 0.0, 1.0}, {0.0, 0.8, -0.6}), 8.0), 0.0);
 }
 
 TEST(BlinnSpecularTerm, CosineSixtyDegreesShininessEight) {
     // <n,h> = cos 60 = 0.5; 0.5^8 = 1/256; ks 0.75 -> 3/1024.
     const double c = 0.5, s = std::sqrt(3.0) / 2.0;
-    EXPECT_NEAR(blinn_specular_term(0.75, {0.0, 1.0, 0.0}, {s, c, 0.0}, 8.0), 3.0 / 1024.0, 1e-15);
+    EXPECT_NEAR(blinn_specular_term(0.75, clamped_dot<double>({0.0, 1.0, 0.0}, {s, c, 0.0}), 8.0), 3.0 / 1024.0, 1e-15);
 }
 
 TEST(BlinnSpecularTerm, NegativeDotGivesZero) {
-    EXPECT_EQ(blinn_specular_term(0.75, {0.0, 1.0, 0.0}, {0.0, -0.6, 0.8}, 3.0), 0.0);
+    EXPECT_EQ(blinn_specular_term(0.75, clamped_dot<double>({0.0, 1.0, 0.0}, {0.0, -0.6, 0.8}), 3.0), 0.0);
 }
 
 TEST(GlslPow, NegativeBaseIsNaN) {

@@ -35,13 +35,13 @@ RC_GTEST_PROP(TermBounds, EachTermStaysWithinItsBounds, ()) {
     const double kd = *in_range(0.0, 1.0), ks = *in_range(0.0, 1.0), s = *in_range(1.0, 10000.0);
     const double d = clamped_dot<double>(n, l);
     RC_ASSERT(d >= 0.0 && d <= 1.0);
-    const double I_d = diffuse_term(kd, n, l);
+    const double I_d = diffuse_term(kd, clamped_dot(n, l));
     RC_ASSERT(I_d >= 0.0 && I_d <= kd);
-    const double I_phong = phong_specular_term(ks, reflection_vector(n, l), v, s);
+    const double I_phong = phong_specular_term(ks, clamped_dot(reflection_vector(n, l), v), s);
     RC_ASSERT(I_phong >= 0.0 && I_phong <= ks);
     const glm::dvec3 sum = l + v;
     RC_PRE(glm::length(sum) > 1e-6);  // h is undefined for l = -v
-    const double I_blinn = blinn_specular_term(ks, n, half_vector(l, v), s);
+    const double I_blinn = blinn_specular_term(ks, clamped_dot(n, half_vector(l, v)), s);
     RC_ASSERT(I_blinn >= 0.0 && I_blinn <= ks);
     RC_ASSERT(ambient_term(kd) == kd);
     RC_ASSERT(std::abs(glm::length(reflection_vector(n, l)) - 1.0) < 1e-12);

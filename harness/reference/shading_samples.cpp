@@ -1,0 +1,186 @@
+#include "reference/shading_samples.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include "reference/undefined_ops.hpp"
+
+namespace glint {
+
+template <typename T>
+ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster, const Formulation& f, Jitter jitter,
+                                  const std::vector<uint8_t>* only)
+    : raster_(raster), mesh_(*scene.mesh), g_(f.geometry), jitter_(jitter), in_(model_inputs<T>(scene)),
+      stage_(f.stage_for(scene.task)) {
+    // The scene's values as uploaded (cast to T), nudged in the perturbed evaluations.
+    in_.light = jitter_(in_.light, 1);
+    const glm::dvec3 camera = g_.view_from_origin               ? glm::dvec3(0.0)
+                              : g_.camera_from_view_translation ? glm::dvec3(scene.view_matrix()[3])
+                                                                : scene.camera_position();
+    camera_ = jitter_(Vec3<T>(camera), 2);
+    towards_viewer_ = Vec3<T>(scene.camera.position - scene.camera.target);
+    eye_ = Vec3<T>(scene.camera_position());
+    perspective_ = scene.camera.projection == Projection::perspective;
+    view_ = glm::mat<4, 4, T>(scene.view_matrix());
+    colour_flat_ = stage_ == EvaluationStage::per_vertex && g_.colour_flat;
+    evaluate_vertices(scene);
+    if (stage_ != EvaluationStage::per_vertex) evaluate_candidates(only);
+}
+
+template <typename T>
+void ShadingSamples<T>::evaluate_vertices(const Scene& scene) {
+    // The matrices as uploaded; (M^-1)^T computed in T, as the shader does.
+    const glm::mat<4, 4, T> model(scene.model_matrix());
+    const Mat3<T> model3(model);
+    const Mat3<T> normal_matrix = glm::transpose(glm::inverse(model3));
+    const size_t n = mesh_.vertex_count();
+    world_.resize(n);
+    object_.resize(n);
+    normal_.assign(n, Vec3<T>(0));
+    const bool per_vertex = stage_ == EvaluationStage::per_vertex;
+    if (per_vertex) {
+        samples_.resize(n);
+        undefined_.assign(n, 0);
+    }
+    for (size_t i = 0; i < n; ++i) {
+        UndefinedScope scope;
+        object_[i] = jitter_(Vec3<T>(mesh_.positions[i]), 100 + 2 * i);
+        world_[i] = Vec3<T>(model * glm::vec<4, T>(object_[i], T(1)));
+        if (mesh_.has_normals()) {
+            const Vec3<T> on = jitter_(Vec3<T>(mesh_.normals[i]), 101 + 2 * i);
+            switch (g_.normal_transform) {
+                case NormalTransform::inverse_transpose: normal_[i] = world_normal(normal_matrix, on); break;
+                case NormalTransform::model_matrix: normal_[i] = model3 * on; break;
+                case NormalTransform::none: normal_[i] = on; break;
+            }
+        }
+        if (g_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment)
+            normal_[i] = glsl_normalize(normal_[i]);
+        if (!per_vertex) continue;
+        const Vec3<T> p = g_.position_object_space ? object_[i] : world_[i];
+        const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world_[i], T(1))) : p;
+        const Vec3<T> nn = g_.renormalise_normal ? glsl_normalize(normal_[i]) : normal_[i];
+        TermSample<T> s = term_sample(in_, g_, SurfacePoint<T>{p, pv, nn, camera_});
+        s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
+        s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
+        samples_[i] = s;
+        undefined_[i] = scope.ops();
+    }
+}
+
+template <typename T>
+Vec3<T> ShadingSamples<T>::weights(const Candidate& c) const {
+    return {jitter_(T(c.weights[0]), 10 + c.triangle), jitter_(T(c.weights[1]), 11 + c.triangle),
+            jitter_(T(c.weights[2]), 12 + c.triangle)};
+}
+
+template <typename T>
+Vec3<T> ShadingSamples<T>::interpolate(const std::vector<Vec3<T>>& data, uint32_t triangle, const Vec3<T>& w) const {
+    const uint32_t* tri = &mesh_.indices[3 * size_t(triangle)];
+    return w[0] * data[tri[0]] + w[1] * data[tri[1]] + w[2] * data[tri[2]];
+}
+
+// What cross(dFdx(p), dFdy(p)) gives a flat-shading shader: the triangle's
+// geometric normal, on the side the viewer sees — or, in two mistakes, a vertex normal.
+template <typename T>
+Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, const Vec3<T>& smooth) const {
+    const uint32_t* tri = &mesh_.indices[3 * size_t(triangle)];
+    Vec3<T> n;
+    switch (g_.face_normal) {
+        case FaceNormal::interpolated: n = glsl_normalize(smooth); break;
+        case FaceNormal::provoking_vertex: n = glsl_normalize(normal_[tri[2]]); break;
+        case FaceNormal::derivative: {
+            n = glsl_normalize(glm::cross(world_[tri[1]] - world_[tri[0]], world_[tri[2]] - world_[tri[0]]));
+            // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
+            const Vec3<T> towards = perspective_ ? eye_ - p : towards_viewer_;
+            if (glm::dot(n, towards) < T(0)) n = -n;
+            break;
+        }
+    }
+    return g_.face_normal_flipped ? -n : n;
+}
+
+template <typename T>
+SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
+    const Vec3<T> w = weights(c);
+    const Vec3<T> world = interpolate(world_, c.triangle, w);
+    const Vec3<T> p = g_.position_object_space ? interpolate(object_, c.triangle, w) : world;
+    const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world, T(1))) : p;
+    Vec3<T> n;
+    if (stage_ == EvaluationStage::per_face) {
+        n = face_normal(c.triangle, world, g_.face_normal == FaceNormal::interpolated ? interpolate(normal_, c.triangle, w)
+                                                                                      : Vec3<T>(0));
+    } else {
+        n = interpolate(normal_, c.triangle, w);
+        if (g_.renormalise_normal) n = glsl_normalize(n);
+    }
+    return {p, pv, n, camera_};
+}
+
+template <typename T>
+void ShadingSamples<T>::evaluate_candidates(const std::vector<uint8_t>* only) {
+    const size_t count = raster_.candidates.size();
+    samples_.assign(count, TermSample<T>{});
+    undefined_.assign(count, 0);
+    for (size_t i = 0; i < count; ++i) {
+        if (only && !only->empty() && !(*only)[i]) continue;
+        UndefinedScope scope;
+        TermSample<T> s = term_sample(in_, g_, fragment_point(raster_.candidates[i]));
+        s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
+        s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
+        samples_[i] = s;
+        undefined_[i] = scope.ops();
+    }
+}
+
+template <typename T>
+uint8_t ShadingSamples<T>::undefined_at(size_t candidate) const {
+    if (stage_ != EvaluationStage::per_vertex) return undefined_[candidate];
+    const uint32_t* tri = &mesh_.indices[3 * size_t(raster_.candidates[candidate].triangle)];
+    if (colour_flat_) return undefined_[tri[2]];
+    return uint8_t(undefined_[tri[0]] | undefined_[tri[1]] | undefined_[tri[2]]);
+}
+
+template <typename T>
+typename ShadingSamples<T>::Shaded ShadingSamples<T>::shade(const Composition& c, const std::vector<uint8_t>* only) const {
+    const size_t count = raster_.candidates.size();
+    const bool masked = only && !only->empty();
+    Shaded out;
+    out.colour.assign(count, Vec3<T>(0));
+    out.undefined.assign(count, 0);
+    if (stage_ == EvaluationStage::per_vertex) {
+        // The vertex stage composes the colour; the rasteriser interpolates it.
+        std::vector<Vec3<T>> vertex_colour(samples_.size());
+        std::vector<uint8_t> vertex_undefined(samples_.size());
+        for (size_t v = 0; v < samples_.size(); ++v) {
+            UndefinedScope scope;
+            vertex_colour[v] = compose(in_, c, samples_[v]);
+            vertex_undefined[v] = uint8_t(scope.ops() | undefined_[v]);
+        }
+        for (size_t i = 0; i < count; ++i) {
+            if (masked && !(*only)[i]) continue;
+            const Candidate& cand = raster_.candidates[i];
+            const uint32_t* tri = &mesh_.indices[3 * size_t(cand.triangle)];
+            if (colour_flat_) {
+                out.colour[i] = vertex_colour[tri[2]];
+                out.undefined[i] = vertex_undefined[tri[2]];
+            } else {
+                out.colour[i] = interpolate(vertex_colour, cand.triangle, weights(cand));
+                out.undefined[i] = uint8_t(vertex_undefined[tri[0]] | vertex_undefined[tri[1]] | vertex_undefined[tri[2]]);
+            }
+        }
+        return out;
+    }
+    for (size_t i = 0; i < count; ++i) {
+        if (masked && !(*only)[i]) continue;
+        UndefinedScope scope;
+        out.colour[i] = compose(in_, c, samples_[i]);
+        out.undefined[i] = uint8_t(scope.ops() | undefined_[i]);
+    }
+    return out;
+}
+
+template class ShadingSamples<float>;
+template class ShadingSamples<double>;
+
+}  // namespace glint
