@@ -31,10 +31,48 @@ find_package(tinyobjloader REQUIRED CONFIG)
 pkg_check_modules(LIBZIP REQUIRED IMPORTED_TARGET libzip)  # ShaderLabWeb's .zip exports
 
 # Where a built glint finds its bundled cases, shaders and references when the
-# user gives no --root: the source tree it was built from.
+# user gives no --root and it is not installed (an installed glint finds
+# <prefix>/share/glint beside <prefix>/bin): the source tree it was built from.
 set(GLINT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}" CACHE PATH "glint data root (cases/, shaders/, references/)")
 
+# What glint --version says it was built against: libglvnd's egl.pc, and the
+# Mesa EGL driver package where dpkg knows it (Mesa ships no .pc for it).
+set(GLINT_BUILD_MESA_VERSION "")
+find_program(DPKG_QUERY dpkg-query)
+if(DPKG_QUERY)
+  execute_process(COMMAND ${DPKG_QUERY} -W "-f=\${Version}" libegl-mesa0
+                  OUTPUT_VARIABLE GLINT_BUILD_MESA_VERSION ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+endif()
+
+# The Debian 12 packages an installed glint needs at run time: the shared
+# libraries it links, and Mesa's EGL driver and llvmpipe, which libEGL loads
+# at run time (no linker sees them). One list for the .deb's Depends and for
+# the setup.sh that `glint autograder` writes.
+set(GLINT_RUNTIME_PACKAGES
+    libc6 libstdc++6 libgcc-s1 libegl1 libegl-mesa0 libgl1-mesa-dri libepoxy0 libfmt9 libpng16-16 libzip4
+    libtinyobjloader2rc10 zlib1g)
+set(GLINT_RECOMMENDED_PACKAGES gnuplot-nox chromium)  # glint sweep's plots; --cross-check browser
+
 add_subdirectory(harness)
+
+# cmake --install: glint on PATH, its data under share/glint.
+include(GNUInstallDirs)
+install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY cases shaders references DESTINATION ${CMAKE_INSTALL_DATADIR}/glint)
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+
+# cpack: a Debian package (build/release: cpack -G DEB).
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME glint)
+set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "headless conformance harness for GLSL lighting shaders (ShaderLabWeb)")
+set(CPACK_PACKAGE_CONTACT "glint maintainers <glint@localhost>")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION devel)
+string(REPLACE ";" ", " CPACK_DEBIAN_PACKAGE_DEPENDS "${GLINT_RUNTIME_PACKAGES}")
+string(REPLACE ";" ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS "${GLINT_RECOMMENDED_PACKAGES}")
+include(CPack)
 
 include(CTest)
 if(BUILD_TESTING)

@@ -49,10 +49,15 @@ add_library(glint_core STATIC
   grade/submission.cpp
   grade/grade_result.cpp
   grade/grade_runner.cpp
+  grade/autograder_script.cpp
   sweep/knob.cpp
   sweep/sweep.cpp
   sweep/sweep_output.cpp
   sweep/progress_bar.cpp
+  crosscheck/agreement.cpp
+  crosscheck/browser_page.cpp
+  crosscheck/chromium.cpp
+  crosscheck/cross_check.cpp
 )
 target_include_directories(glint_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glint_core PUBLIC
@@ -73,6 +78,7 @@ target_compile_definitions(glint_core PUBLIC GLM_FORCE_CTOR_INIT)
 add_executable(glint
   cli/main.cpp
   cli/paths.cpp
+  cli/version.cpp
   cli/common_options.cpp
   cli/check_verb.cpp
   cli/run_verb.cpp
@@ -80,6 +86,13 @@ add_executable(glint
   cli/stability_verb.cpp
   cli/grade_verb.cpp
   cli/sweep_verb.cpp
+  cli/autograder_verb.cpp
 )
-target_compile_definitions(glint PRIVATE GLINT_DATA_DIR="${GLINT_DATA_DIR}")
+string(REPLACE ";" " " glint_runtime_packages "${GLINT_RUNTIME_PACKAGES}")
+target_compile_definitions(glint PRIVATE
+  GLINT_DATA_DIR="${GLINT_DATA_DIR}"
+  GLINT_VERSION="${PROJECT_VERSION}"
+  GLINT_BUILD_EGL_VERSION="${EGL_VERSION}"
+  GLINT_BUILD_MESA_VERSION="${GLINT_BUILD_MESA_VERSION}"
+  GLINT_RUNTIME_PACKAGES="${glint_runtime_packages}")
 target_link_libraries(glint PRIVATE glint_core CLI11::CLI11)

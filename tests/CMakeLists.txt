@@ -21,3 +21,7 @@ add_subdirectory(grade)
 # ShaderLabWeb project files (--project).
 add_subdirectory(conventions)
 add_subdirectory(project)
+# cmake --install into a staging prefix and the .deb (tests/install).
+add_subdirectory(install)
+# glint autograder against a simulated /autograder (tests/autograder).
+add_subdirectory(autograder)

@@ -11,9 +11,13 @@
 #include <fmt/format.h>
 
 #include "cli/verbs.hpp"
+#include "crosscheck/cross_check.hpp"
+#include "grade/submission.hpp"
 #include "project/project_case.hpp"
 #include "project/project_file.hpp"
+#include "report/gradescope_report.hpp"
 #include "scene/param_overrides.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
 namespace glint {
@@ -24,7 +28,7 @@ namespace fs = std::filesystem;
 
 struct CheckArgs {
     CommonOptions common;
-    std::string task, vert, frag, project, assets;
+    std::string task, vert, frag, project, assets, submission, cross_check;
     std::vector<std::string> binds, params;
 };
 
@@ -55,7 +59,28 @@ CaseOutcome not_applicable(const CaseFile& c, std::string reason) {
 
 bool absolute_obj(const CaseFile& c) { return c.mesh.kind == MeshKind::obj && fs::path(c.mesh.file).is_absolute(); }
 
-int run_check(const CheckArgs& a) {
+// --submission DIR: the folder decides, as glint grade's classification does,
+// whether it holds a shader pair or a ShaderLabWeb export.
+CheckArgs with_submission(CheckArgs a) {
+    if (a.submission.empty()) return a;
+    if (!a.vert.empty() || !a.frag.empty() || !a.project.empty())
+        throw InputError("--submission DIR finds the shaders itself: give it without VERT FRAG or --project");
+    if (!fs::is_directory(a.submission)) throw InputError(fmt::format("--submission {}: not a directory", a.submission));
+    const Submission s = inspect_submission(a.submission);
+    const auto inside = [&](const fs::path& f) { return a.submission == "." ? f.string() : (fs::path(a.submission) / f).string(); };
+    switch (s.kind) {
+        case Submission::Kind::shader_pair:
+            a.vert = inside(s.vertex);
+            a.frag = inside(s.fragment);
+            break;
+        case Submission::Kind::project: a.project = inside(s.project); break;
+        case Submission::Kind::invalid: throw InputError(fmt::format("--submission {}: {}", a.submission, s.problem));
+    }
+    return a;
+}
+
+int run_check(const CheckArgs& checked) {
+    const CheckArgs a = with_submission(checked);
     const auto task = parse_task(a.task);
     if (!task) throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
     const bool shader_files = !a.vert.empty() || !a.frag.empty();
@@ -112,7 +137,15 @@ int run_check(const CheckArgs& a) {
             group.cases.push_back(&c);
     }
 
-    RunReport report = run_groups({group}, a.common, paths, false);
+    // The cross-check compares against llvmpipe's result.png of each case, so
+    // the images are written somewhere even without --report.
+    CommonOptions run_options = a.common;
+    ScratchDir images;
+    if (!a.cross_check.empty() && run_options.report.empty()) {
+        images.create();
+        run_options.report = images.path.string();
+    }
+    RunReport report = run_groups({group}, run_options, paths, false);
     report.command = "check";
     report.task = a.task;
 
@@ -154,7 +187,15 @@ int run_check(const CheckArgs& a) {
         warnings.insert(warnings.begin(), ours.begin(), ours.end());
     }
 
+    std::optional<CrossCheckSummary> cross;
+    if (a.cross_check == "browser")
+        cross = cross_check_browser(report, {group.shaders, group.binds, group.cases, paths.meshes, run_options.report,
+                                             a.common.report});
     const int code = finish(report, a.common);
+    if (cross) {
+        write_cross_check_text(std::cout, *cross);
+        if (!cross->ran) std::cerr << "glint: --cross-check browser: not run: " << cross->not_run << "\n";
+    }
     if ((params.light_position || params.light_direction) && !report.any_rejected() &&
         report.count(Verdict::not_applicable) == report.cases.size()) {
         std::cerr << fmt::format("glint: --param {} made every case's light {}, which the shader does not take: "
@@ -195,7 +236,25 @@ Verb add_check_verb(CLI::App& app) {
                     "directional ones and the reverse. A key the task's model does not read is an error")
         ->take_all();
     add_common_options(cmd, args->common, true);
-    return {cmd, [args] { return run_check(*args); }};
+    cmd->add_option("--cross-check", args->cross_check,
+                    "browser: also draw every case in headless Chromium's WebGL 2 (ANGLE on SwiftShader) and compare "
+                    "its pixels with llvmpipe's; where they differ away from edges the case gets an "
+                    "\"implementation-dependent\" warning (the verdict stays llvmpipe's). No Chromium: a message, not a failure")
+        ->check(CLI::IsMember({"browser"}));
+    cmd->add_option("--submission", args->submission,
+                    "a submission folder instead of VERT FRAG / --project: exactly one *.vert and one *.frag, or a "
+                    "shaderlab.json, or one ShaderLabWeb *.zip (as glint grade classifies them)");
+    return {cmd, [args] {
+                // An autograder reads results.json whatever happened: an input error
+                // (no shaders in the folder, an unbindable uniform) is written there too.
+                try {
+                    return run_check(*args);
+                } catch (const InputError& e) {
+                    if (!args->common.gradescope.empty())
+                        write_file_atomically(args->common.gradescope, gradescope_input_error_text("check", args->task, e.what()));
+                    throw;
+                }
+            }};
 }
 
 }  // namespace glint

@@ -18,7 +18,7 @@ namespace glint {
 namespace fs = std::filesystem;
 
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
-    app->add_option("--root", o.root, "glint data root holding cases/, shaders/, references/ (default: $GLINT_ROOT, else the source tree)");
+    app->add_option("--root", o.root, "glint data root holding cases/, shaders/, references/ (default: $GLINT_ROOT, else the installed share/glint beside bin/glint, else the source tree)");
     app->add_option("--meshes", o.meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES); OBJ cases are n/a without it");
     if (!outputs) return;
     app->add_option("--json", o.json, "write the full report as JSON to FILE");
@@ -48,7 +48,7 @@ int finish(const RunReport& report, const CommonOptions& o) {
     write_text_report(std::cout, report, colour_wanted(1));
     if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
     if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
-    if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report));
+    if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report, o.report));
     if (!o.report.empty()) {
         write_report_dir(o.report, report);
         std::cout << "report written to " << o.report << "\n";

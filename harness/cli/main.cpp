@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "cli/verbs.hpp"
+#include "cli/version.hpp"
 #include "util/error.hpp"
 
 int main(int argc, char** argv) {
@@ -13,9 +14,10 @@ int main(int argc, char** argv) {
     CLI::App app{"glint: a headless conformance harness for GLSL lighting shaders (ShaderLabWeb conventions).\n"
                  "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error."};
     app.require_subcommand(1);
-    app.set_version_flag("--version", "glint 0.1.0");
+    // The driver is asked only when --version is given.
+    app.set_version_flag("--version", [] { return version_text(); });
     const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
-                                  add_stability_verb(app)};
+                                  add_stability_verb(app), add_autograder_verb(app)};
 
     try {
         app.parse(argc, argv);

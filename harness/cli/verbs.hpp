@@ -13,5 +13,6 @@ Verb add_bless_verb(CLI::App& app);
 Verb add_grade_verb(CLI::App& app);
 Verb add_sweep_verb(CLI::App& app);
 Verb add_stability_verb(CLI::App& app);
+Verb add_autograder_verb(CLI::App& app);
 
 }  // namespace glint

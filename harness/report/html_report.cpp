@@ -183,7 +183,9 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
 
     // The images exist only where the isolated child rendered and wrote them.
     static const std::pair<const char*, const char*> kImages[] = {
-        {"result.png", "student's shader"}, {"reference.png", "CPU reference"}, {"error.png", "error map"}};
+        {"result.png", "student's shader"}, {"reference.png", "CPU reference"}, {"error.png", "error map"},
+        // --cross-check browser, where Chromium and llvmpipe disagree away from edges.
+        {"browser.png", "same shader, Chromium WebGL 2"}, {"browser-diff.png", "Chromium vs llvmpipe"}};
     std::string figures;
     if (compared(c)) {
         for (const auto& [file, caption] : kImages) {

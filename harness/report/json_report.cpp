@@ -65,6 +65,17 @@ nlohmann::json case_to_json(const CaseOutcome& c) {
         j["raw"] = {{"negative", c.raw.negative}, {"above_one", c.raw.above_one}, {"nan", c.raw.nan},
                     {"inf", c.raw.inf}, {"alpha_not_one", c.raw.alpha_not_one}};
         if (c.reference_drift) j["reference_drift_pixels"] = *c.reference_drift;
+        if (const auto& a = c.cross_check)
+            j["cross_check"] = {{"browser", a->browser},
+                                {"threshold_lsb", a->threshold_lsb},
+                                {"max_full_lsb", a->max_full_lsb},
+                                {"max_edge_lsb", a->max_edge_lsb},
+                                {"full_pixels", a->full},
+                                {"edge_pixels", a->edge},
+                                {"full_differ", a->full_differ},
+                                {"background_differ", a->background_differ},
+                                {"edge_differ", a->edge_differ},
+                                {"implementation_dependent", a->implementation_dependent()}};
     }
     return j;
 }

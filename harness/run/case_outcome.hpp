@@ -8,6 +8,7 @@
 #include "case/case_file.hpp"
 #include "compare/image_compare.hpp"
 #include "compare/shown_image.hpp"
+#include "crosscheck/agreement.hpp"
 #include "diagnose/judge.hpp"
 #include "reference/rasteriser.hpp"
 #include "util/image.hpp"
@@ -46,6 +47,7 @@ struct CaseOutcome {
     StageTimes times;
     std::vector<std::string> warnings;
     std::optional<size_t> reference_drift;  // pixels where the CPU reference no longer reproduces references/
+    std::optional<BrowserAgreement> cross_check;  // --cross-check browser: Chromium's WebGL 2 against llvmpipe
 
     // For reports (empty when the case did not render).
     Rgba8Image shown;
