@@ -25,3 +25,5 @@ add_subdirectory(project)
 add_subdirectory(install)
 # glint autograder against a simulated /autograder (tests/autograder).
 add_subdirectory(autograder)
+# --cross-check browser (tests/crosscheck).
+add_subdirectory(crosscheck)

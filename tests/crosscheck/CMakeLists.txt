@@ -1,0 +1,36 @@
+# --cross-check browser: the page, the base64 readback and the agreement
+# measure (unit tests); the five reference solutions on a sample of cases in
+# headless Chromium, which must agree with llvmpipe away from edges; a shader
+# with an uninitialised variable, which must be flagged; a missing Chromium,
+# which must be a message and not a failure.
+if(NOT GLINT_DATA_TESTS_ONLY)
+  add_executable(glint_crosscheck_tests crosscheck_test.cpp)
+  target_link_libraries(glint_crosscheck_tests PRIVATE glint_core GTest::gtest_main)
+  gtest_discover_tests(glint_crosscheck_tests
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES LABELS "unit;crosscheck"
+    DISCOVERY_TIMEOUT 30
+  )
+endif()
+
+# One Chromium launch per check; the checks run one after another.
+add_test(NAME crosscheck/browser
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_cross_check.cmake)
+set_tests_properties(crosscheck/browser PROPERTIES
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 1200 RUN_SERIAL TRUE LABELS crosscheck)
+
+add_test(NAME crosscheck/no-chromium
+         COMMAND ${CMAKE_COMMAND} -E env GLINT_CHROMIUM=/nonexistent/chromium
+                 ${CMAKE_COMMAND} -DEXPECT=0 "-DMATCH=cross-check browser: not run: .GLINT_CHROMIUM is not an executable"
+                 -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
+                 $<TARGET_FILE:glint> check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert
+                 ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --root ${PROJECT_SOURCE_DIR} --cross-check browser)
+set_tests_properties(crosscheck/no-chromium PROPERTIES LABELS crosscheck)
+add_test(NAME crosscheck/unknown-kind
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=3 "-DMATCH=--cross-check"
+                 -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
+                 $<TARGET_FILE:glint> check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert
+                 ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --root ${PROJECT_SOURCE_DIR} --cross-check firefox)
+set_tests_properties(crosscheck/unknown-kind PROPERTIES LABELS crosscheck)
