@@ -3,6 +3,7 @@
 # (submission/ holding the student's files, results/ empty) and runs the
 # generated run_autograder with AUTOGRADER_ROOT pointing there, as Gradescope
 # would with /autograder; results.json must say what the submission deserves.
+cmake_policy(SET CMP0054 NEW)  # "passed" is a word, not a variable
 file(REMOVE_RECURSE "${WORK}")
 set(source "${WORK}/source")
 execute_process(COMMAND "${GLINT}" autograder --task lambert --out "${source}" --timeout 120

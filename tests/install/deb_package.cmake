@@ -1,6 +1,7 @@
 # cmake -DBUILD_DIR=<build tree> -DWORK=<dir> -DEXPECT_DEPENDS=<pkg;...> -P deb_package.cmake
 # cpack -G DEB into WORK; the package must hold /usr/bin/glint and the data
 # under /usr/share/glint, and depend on every runtime package.
+cmake_policy(SET CMP0057 NEW)  # IN_LIST
 find_program(DPKG_DEB dpkg-deb)
 if(NOT DPKG_DEB)
   message("GLINT_SKIP: no dpkg-deb (not a Debian machine)")
@@ -21,8 +22,10 @@ endif()
 execute_process(COMMAND ${DPKG_DEB} -f "${debs}" Package Version Depends OUTPUT_VARIABLE fields RESULT_VARIABLE rc)
 execute_process(COMMAND ${DPKG_DEB} -c "${debs}" OUTPUT_VARIABLE listing)
 message("${debs}\n${fields}")
+string(REGEX MATCH "Depends: ([^\n]*)" depends_line "${fields}")
+string(REPLACE ", " ";" depends "${CMAKE_MATCH_1}")
 foreach(p IN LISTS EXPECT_DEPENDS)
-  if(NOT fields MATCHES "Depends:.*[ ,]${p}(,|\n|$)" AND NOT fields MATCHES "Depends: ${p}(,|\n|$)")
+  if(NOT p IN_LIST depends)
     message(FATAL_ERROR "the package does not depend on ${p}:\n${fields}")
   endif()
 endforeach()
