@@ -11,7 +11,7 @@ packages=(
   libpng-dev libtinyobjloader-dev libzip-dev
   libgtest-dev libgmock-dev librapidcheck-dev
   gnuplot-nox
-  chromium  # tests/report: the HTML report loaded in headless Chromium
+  chromium  # --cross-check browser (WebGL 2 on SwiftShader); tests/report and tests/crosscheck
 )
 
 missing=()

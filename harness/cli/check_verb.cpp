@@ -32,7 +32,8 @@ struct CheckArgs {
     std::vector<std::string> binds, params;
 };
 
-// A temporary directory for an uploaded mesh, removed when the check ends.
+// A temporary directory (an uploaded mesh; the images the cross-check needs
+// without --report), removed when the check ends.
 struct ScratchDir {
     fs::path path;
     void create() {

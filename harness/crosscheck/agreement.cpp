@@ -23,22 +23,6 @@ void require_same_size(const Rgba8Image& a, const Rgba8Image& b, const Image<Cov
 
 }  // namespace
 
-Image<Coverage> cross_check_classes(const RasterResult& raster, double depth_epsilon) {
-    Image<Coverage> classes = raster.coverage;
-    for (size_t p = 0; p < classes.size(); ++p) {
-        if (classes.pixels[p] != Coverage::full || !raster.has_winner[p]) continue;
-        const uint32_t first = raster.first[p], end = raster.first[p + 1];
-        const double winner = raster.candidates[first].depth;
-        for (uint32_t k = first + 1; k < end; ++k)
-            if (raster.candidates[k].triangle != raster.candidates[first].triangle &&
-                std::abs(raster.candidates[k].depth - winner) < depth_epsilon) {
-                classes.pixels[p] = Coverage::partial;
-                break;
-            }
-    }
-    return classes;
-}
-
 BrowserAgreement measure_agreement(const Rgba8Image& llvmpipe, const Rgba8Image& browser,
                                    const Image<Coverage>& coverage, double threshold_lsb) {
     require_same_size(llvmpipe, browser, coverage);

@@ -26,13 +26,6 @@ struct BrowserAgreement {
     bool implementation_dependent() const { return off_edge_differ() > 0; }
 };
 
-// The rasteriser's coverage classes with one more kind of edge: a fully
-// covered pixel whose depth test is a near tie (another candidate within
-// `depth_epsilon` of the winner's window-space depth, as where a teapot's lid
-// rests on its body) is marked partial, since two rasterisers interpolating
-// depth differently may give it to either surface.
-Image<Coverage> cross_check_classes(const RasterResult& raster, double depth_epsilon = 1e-4);
-
 // Both images bottom-up, the same size as `coverage`. `threshold_lsb`: two
 // correct implementations may each be `tolerance` from the exact value, so the
 // check uses twice the case's tolerance.

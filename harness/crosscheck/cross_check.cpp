@@ -103,7 +103,7 @@ CrossCheckSummary cross_check_browser(RunReport& report, const CrossCheckInput& 
             const Scene scene = build_scene(*file, in.mesh_dir);
             BrowserCase bc{outcome.name, scene.width, scene.height, scene.mesh, binding.attributes,
                            evaluate_uniforms(binding, scene)};
-            Planned p{&outcome, file, cross_check_classes(*rasterise_scene(scene, file->tolerance.coverage_margin)),
+            Planned p{&outcome, file, rasterise_scene(scene, file->tolerance.coverage_margin)->coverage,
                       read_rgba8(result_png)};
             planned.push_back(std::move(p));
             page_cases.push_back(std::move(bc));
