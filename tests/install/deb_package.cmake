@@ -1,0 +1,38 @@
+# cmake -DBUILD_DIR=<build tree> -DWORK=<dir> -DEXPECT_DEPENDS=<pkg;...> -P deb_package.cmake
+# cpack -G DEB into WORK; the package must hold /usr/bin/glint and the data
+# under /usr/share/glint, and depend on every runtime package.
+cmake_policy(SET CMP0057 NEW)  # IN_LIST
+find_program(DPKG_DEB dpkg-deb)
+if(NOT DPKG_DEB)
+  message("GLINT_SKIP: no dpkg-deb (not a Debian machine)")
+  return()
+endif()
+file(REMOVE_RECURSE "${WORK}")
+file(MAKE_DIRECTORY "${WORK}")
+execute_process(COMMAND cpack -G DEB -B "${WORK}" --config "${BUILD_DIR}/CPackConfig.cmake"
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "cpack failed (${rc}):\n${out}${err}")
+endif()
+file(GLOB debs "${WORK}/glint_*.deb")
+list(LENGTH debs n)
+if(NOT n EQUAL 1)
+  message(FATAL_ERROR "expected one glint_*.deb in ${WORK}, found ${n}:\n${out}")
+endif()
+execute_process(COMMAND ${DPKG_DEB} -f "${debs}" Package Version Depends OUTPUT_VARIABLE fields RESULT_VARIABLE rc)
+execute_process(COMMAND ${DPKG_DEB} -c "${debs}" OUTPUT_VARIABLE listing)
+message("${debs}\n${fields}")
+string(REGEX MATCH "Depends: ([^\n]*)" depends_line "${fields}")
+string(REPLACE ", " ";" depends "${CMAKE_MATCH_1}")
+foreach(p IN LISTS EXPECT_DEPENDS)
+  if(NOT p IN_LIST depends)
+    message(FATAL_ERROR "the package does not depend on ${p}:\n${fields}")
+  endif()
+endforeach()
+foreach(f ./usr/bin/glint ./usr/share/glint/cases/phong/sphere-fine.toml ./usr/share/glint/shaders/phong.frag
+          ./usr/share/glint/references/phong/sphere-fine.png)
+  string(FIND "${listing}" " ${f}\n" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "the package lacks ${f}")
+  endif()
+endforeach()
