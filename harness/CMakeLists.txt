@@ -27,6 +27,8 @@ add_library(glint_core STATIC
   reference/lighting_terms.cpp
   reference/lighting_model.cpp
   isolate/supervisor.cpp
+  isolate/worker_pool.cpp
+  export/piglit_export.cpp
   reference/formulation.cpp
   reference/reference_renderer.cpp
   diagnose/judge.cpp
@@ -74,11 +76,16 @@ add_executable(glint
   cli/main.cpp
   cli/paths.cpp
   cli/common_options.cpp
+  cli/check_job.cpp
   cli/check_verb.cpp
+  cli/check_batch.cpp
+  cli/batch_verb.cpp
+  cli/export_verb.cpp
   cli/run_verb.cpp
   cli/bless_verb.cpp
   cli/stability_verb.cpp
   cli/grade_verb.cpp
+  cli/grade_in_workers.cpp
   cli/sweep_verb.cpp
 )
 target_compile_definitions(glint PRIVATE GLINT_DATA_DIR="${GLINT_DATA_DIR}")

@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev
   gnuplot-nox
   chromium  # tests/report: the HTML report loaded in headless Chromium
+  piglit    # glint export --piglit: its shader_runner checks the exported files (tests/piglit, bench/)
 )
 
 missing=()

@@ -12,20 +12,59 @@ endif()
 set(glint_root_args --root "${PROJECT_SOURCE_DIR}")
 set(expect_exit ${CMAKE_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --)
 
+set(batch_entry ${CMAKE_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+
+# One glint process serves many tests: a fixture test per task runs all of its
+# cases (or all of its corpus shaders) in one process, the GL work in
+# long-lived isolated workers, and one test per case or shader reads what it
+# wrote (so a failure still names the case or shader, and costs no start-up).
+# A hostile shader ends its own worker, never its neighbours' results.
+
 # 1. Each case: its task's reference shader against the CPU reference, and the
-#    CPU reference against the expected image in references/.
+#    CPU reference against the expected image in references/ (as `glint run
+#    CASE` exiting 0: the case passes, or is not applicable without its mesh).
 file(GLOB_RECURSE glint_case_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/cases/*.toml")
+set(case_reports "${CMAKE_CURRENT_BINARY_DIR}/case-reports")
+set(case_dirs)
 foreach(case_file IN LISTS glint_case_files)
   file(RELATIVE_PATH rel "${PROJECT_SOURCE_DIR}/cases" "${case_file}")
   string(REGEX REPLACE "\\.toml$" "" name "${rel}")
-  add_test(NAME "case/${name}" COMMAND glint run "${case_file}" ${glint_root_args} ${glint_mesh_args})
+  string(REGEX REPLACE "/.*" "" dir "${rel}")
+  list(APPEND case_dirs "${dir}")
+  add_test(NAME "case/${name}"
+           COMMAND ${CMAKE_COMMAND} -DJSON=${case_reports}/${dir}.json -DPASSES=${name}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+  set_tests_properties("case/${name}" PROPERTIES FIXTURES_REQUIRED "cases-${dir}")
+endforeach()
+list(REMOVE_DUPLICATES case_dirs)
+foreach(dir IN LISTS case_dirs)
+  # Exit 1 (a case fails) is that case's test's failure, not the fixture's.
+  add_test(NAME "cases-run/${dir}"
+           COMMAND ${CMAKE_COMMAND} "-DEXPECT=0|1" -DREMOVE=${case_reports}/${dir}.json
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+                   $<TARGET_FILE:glint> run "${PROJECT_SOURCE_DIR}/cases/${dir}" --json ${case_reports}/${dir}.json
+                   ${glint_root_args} ${glint_mesh_args})
+  set_tests_properties("cases-run/${dir}" PROPERTIES FIXTURES_SETUP "cases-${dir}")
 endforeach()
 
 # 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken,hostile}/<name>/shader.{vert,frag},
 #    optional args.txt (one extra argument per line). valid must pass (exit 0),
 #    buggy must fail (1), broken must be rejected (2), hostile (endless loops,
 #    huge allocations) must end as a verdict within its time limit (1).
+#    buggy/<name>/diagnosis.txt: the mistake glint must name (where it is
+#    unambiguous); fails.txt: cases (one per line) that must fail, e.g. the stiff
+#    cases that exercise a mistake only extreme regimes show; fit.txt: lines
+#    "PARAM MIN MAX" (ka, kd, ks, shininess): the diagnosis's fitted value over
+#    the case's must lie in [MIN, MAX].
+#    All of a task's shaders are entries of one `glint batch` (corpus-batch/<task>).
+function(json_string out value)
+  string(REPLACE "\\" "\\\\" value "${value}")
+  string(REPLACE "\"" "\\\"" value "${value}")
+  set(${out} "\"${value}\"" PARENT_SCOPE)
+endfunction()
+set(corpus_results "${CMAKE_CURRENT_BINARY_DIR}/corpus-results")
 file(GLOB glint_corpus_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*/*/*")
+set(corpus_tasks)
 foreach(dir IN LISTS glint_corpus_dirs)
   if(NOT IS_DIRECTORY "${dir}")
     continue()
@@ -43,42 +82,68 @@ foreach(dir IN LISTS glint_corpus_dirs)
   elseif(category STREQUAL "hostile")
     set(code 1)
   else()
-    message(FATAL_ERROR "corpus category must be valid, buggy or broken: ${dir}")
+    message(FATAL_ERROR "corpus category must be valid, buggy, broken or hostile: ${dir}")
   endif()
   set(extra)
   if(EXISTS "${dir}/args.txt")
     file(STRINGS "${dir}/args.txt" extra)
   endif()
-  # buggy/<name>/diagnosis.txt: the mistake glint must name (where it is unambiguous);
-  # fails.txt: cases (one per line) that must fail, e.g. the stiff cases that
-  # exercise a mistake only extreme regimes show.
-  set(diagnosis_args)
-  string(REPLACE "/" "_" json_name "${rel}")
-  set(json "${CMAKE_CURRENT_BINARY_DIR}/corpus-reports/${json_name}.json")
+  set(expect_args)
   if(EXISTS "${dir}/diagnosis.txt")
     file(STRINGS "${dir}/diagnosis.txt" mistake LIMIT_COUNT 1)
-    list(APPEND diagnosis_args "-DDIAGNOSIS=${mistake}")
+    list(APPEND expect_args "-DDIAGNOSIS=${mistake}")
   endif()
   if(EXISTS "${dir}/fails.txt")
     file(STRINGS "${dir}/fails.txt" must_fail)
     string(REPLACE ";" "," must_fail "${must_fail}")
-    list(APPEND diagnosis_args "-DFAILS=${must_fail}")
+    list(APPEND expect_args "-DFAILS=${must_fail}")
   endif()
-  if(diagnosis_args)
-    list(APPEND diagnosis_args "-DJSON=${json}")
-    list(APPEND extra --json "${json}")
+  if(EXISTS "${dir}/fit.txt")
+    file(STRINGS "${dir}/fit.txt" fit_lines REGEX "[^ ]")
+    set(fit)
+    foreach(line IN LISTS fit_lines)
+      string(STRIP "${line}" line)
+      string(REGEX REPLACE "[ \t]+" ":" bound "${line}")
+      if(NOT bound MATCHES "^(ka|kd|ks|shininess):[-+0-9.eE]+:[-+0-9.eE]+$")
+        message(FATAL_ERROR "${dir}/fit.txt: '${line}' is not 'PARAM MIN MAX' (PARAM: ka, kd, ks, shininess)")
+      endif()
+      list(APPEND fit "${bound}")
+    endforeach()
+    string(REPLACE ";" "," fit "${fit}")
+    list(APPEND expect_args "-DFIT=${fit}")
   endif()
-  set(match_args)
   if(category STREQUAL "hostile")
     # The verdict must name what happened, and the harness must come back on its own.
-    set(match_args "-DMATCH=(TIMEOUT|CRASH|FAIL)")
+    list(APPEND expect_args "-DMATCH=(TIMEOUT|CRASH|FAIL)")
     list(APPEND extra --timeout 4)
   endif()
+  set(args --task ${task} "${dir}/shader.vert" "${dir}/shader.frag" ${extra} ${glint_root_args} ${glint_mesh_args})
+  set(json_args)
+  foreach(a IN LISTS args)
+    json_string(quoted "${a}")
+    list(APPEND json_args "${quoted}")
+  endforeach()
+  string(JOIN ", " json_args ${json_args})
+  json_string(quoted_name "${rel}")
+  list(APPEND corpus_tasks "${task}")
+  string(REPLACE "-" "_" var "${task}")
+  list(APPEND corpus_entries_${var} "{\"name\": ${quoted_name}, \"args\": [${json_args}]}")
   add_test(NAME "corpus/${rel}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} ${diagnosis_args} ${match_args}
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
-                   $<TARGET_FILE:glint> check --task ${task} "${dir}/shader.vert" "${dir}/shader.frag"
-                   ${extra} ${glint_root_args} ${glint_mesh_args})
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} -DRESULT=${corpus_results}/${rel} ${expect_args}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+  set_tests_properties("corpus/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-${task}")
+endforeach()
+list(REMOVE_DUPLICATES corpus_tasks)
+foreach(task IN LISTS corpus_tasks)
+  string(REPLACE "-" "_" var "${task}")
+  string(JOIN ",\n " entries ${corpus_entries_${var}})
+  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.json")
+  file(WRITE "${list_file}.new" "[${entries}]\n")
+  file(COPY_FILE "${list_file}.new" "${list_file}" ONLY_IF_DIFFERENT)
+  add_test(NAME "corpus-batch/${task}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+                   $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
+  set_tests_properties("corpus-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-${task}")
 endforeach()
 
 # 3. The CLI's contract.

@@ -1,11 +1,13 @@
-# Runs a command and checks its exit code (and optionally its output, and the
-# diagnosis glint wrote to a JSON report).
+# Runs a command and checks its exit code (and optionally its output, and what
+# glint wrote to a JSON report; see expectations.cmake for every option).
 #   cmake -DEXPECT=<code> [-DMATCH=<regex>] [-DJSON=<file> [-DDIAGNOSIS=<mistake>]
-#         [-DFAILS=<case>,<case>...]] -P expect_exit.cmake -- <command> <args>...
-# FAILS names cases whose verdict in the JSON report must be FAIL.
+#         [-DFAILS=<case>,...] [-DFIT=<param>:<min>:<max>,...] [-DPASSES=<case>]]
+#         [-DREMOVE=<file>] -P expect_exit.cmake -- <command> <args>...
+# REMOVE is deleted first, so a report the command fails to write is never a stale one.
 # ctest's WILL_FAIL accepts any non-zero exit; glint's exit codes mean
 # different things (1 fails a case, 2 rejects a shader, 3 bad input), so the
 # test pins the exact one.
+include("${CMAKE_CURRENT_LIST_DIR}/expectations.cmake")
 set(cmd)
 set(after_dashes FALSE)
 foreach(i RANGE 1 ${CMAKE_ARGC})
@@ -18,36 +20,9 @@ foreach(i RANGE 1 ${CMAKE_ARGC})
     set(after_dashes TRUE)
   endif()
 endforeach()
+if(DEFINED REMOVE)
+  file(REMOVE "${REMOVE}")
+endif()
 execute_process(COMMAND ${cmd} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
-if(NOT "${rc}" STREQUAL "${EXPECT}")
-  message(FATAL_ERROR "expected exit code ${EXPECT}, got ${rc}")
-endif()
-if(DEFINED MATCH AND NOT "${out}${err}" MATCHES "${MATCH}")
-  message(FATAL_ERROR "output does not match: ${MATCH}")
-endif()
-if(DEFINED FAILS)
-  file(READ "${JSON}" report)
-  string(REPLACE "," ";" must_fail "${FAILS}")
-  string(JSON count LENGTH "${report}" cases)
-  foreach(name IN LISTS must_fail)
-    set(found "")
-    math(EXPR last "${count} - 1")
-    foreach(i RANGE ${last})
-      string(JSON case_name GET "${report}" cases ${i} name)
-      if(case_name STREQUAL name)
-        string(JSON found GET "${report}" cases ${i} verdict)
-      endif()
-    endforeach()
-    if(NOT found STREQUAL "FAIL")
-      message(FATAL_ERROR "case ${name} must fail, its verdict is '${found}'")
-    endif()
-  endforeach()
-endif()
-if(DEFINED DIAGNOSIS)
-  file(READ "${JSON}" report)
-  string(JSON got ERROR_VARIABLE json_error GET "${report}" diagnosis mistake)
-  if(json_error OR NOT "${got}" STREQUAL "${DIAGNOSIS}")
-    message(FATAL_ERROR "expected the diagnosis ${DIAGNOSIS}, got '${got}' ${json_error}")
-  endif()
-endif()
+glint_check_expectations("${rc}" "${out}${err}")

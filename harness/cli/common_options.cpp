@@ -30,28 +30,40 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
     app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
         ->check(CLI::NonNegativeNumber);
     app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
+    app->add_option("--images", o.images,
+                    "which cases get result/reference/error PNGs in --report: all (default) or failing (the ones a "
+                    "person will look at; much less to write for a class)")
+        ->check(CLI::IsMember({"all", "failing"}));
     app->add_option("--repeat", o.repeat, "render each case N times and report the median GL time (default 1)")
         ->check(CLI::Range(1, 1000));
 }
 
-RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
-                     bool check_references) {
+RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool check_references) {
     RunOptions ro;
     ro.mesh_dir = paths.meshes;
     if (check_references) ro.references_dir = paths.references();
     ro.image_dir = o.report;
+    ro.images_of_failures_only = o.images == "failing";
     ro.repeat = o.repeat;
+    return ro;
+}
+
+RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
+                     bool check_references) {
+    const RunOptions ro = run_options(o, paths, check_references);
     return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
 }
 
-int finish(const RunReport& report, const CommonOptions& o) {
-    write_text_report(std::cout, report, colour_wanted(1));
+int finish(const RunReport& report, const CommonOptions& o) { return finish(report, o, std::cout, colour_wanted(1)); }
+
+int finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour) {
+    write_text_report(out, report, colour);
     if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
     if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
     if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report));
     if (!o.report.empty()) {
         write_report_dir(o.report, report);
-        std::cout << "report written to " << o.report << "\n";
+        out << "report written to " << o.report << "\n";
     }
     return report.exit_code();
 }

@@ -23,6 +23,7 @@ struct CommonOptions {
     double memory_limit_mib = 8192;
     bool no_isolation = false;
     int repeat = 1;
+    std::string images = "all";  // --images: which cases get PNGs in --report
 
     IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };
@@ -30,12 +31,16 @@ struct CommonOptions {
 // --root and --meshes; with `outputs` also --json, --report, --junit, --gradescope, --timeout, --memory-limit, --no-isolation.
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 
+// What a run of cases needs from the flags: meshes, references, --report's images, --repeat.
+RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool check_references);
+
 // Runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
                      bool check_references);
 
 // Prints the text report and writes --json / --report; returns the exit code.
 int finish(const RunReport& report, const CommonOptions& o);
+int finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour);
 
 // The task's reference solution, shaders/<task>.vert and .frag.
 ShaderPair reference_shaders(const DataPaths& paths, Task task);

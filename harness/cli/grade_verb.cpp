@@ -1,5 +1,6 @@
-// glint grade DIR --task T: every submission in DIR (one sub-folder each) by a
-// `glint check` child process, in parallel; per-submission reports and one
+// glint grade DIR --task T: every submission in DIR (one sub-folder each),
+// checked in long-lived isolated workers (or, with --per-process, each by a
+// `glint check` child process), in parallel; per-submission reports and one
 // summary CSV in OUTDIR.
 #include <algorithm>
 #include <atomic>
@@ -13,6 +14,7 @@
 #include <unistd.h>
 
 #include "cli/verbs.hpp"
+#include "cli/grade_in_workers.hpp"
 #include "grade/grade_runner.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
@@ -32,6 +34,8 @@ struct GradeArgs {
     double timeout_s = 10.0;
     double memory_limit_mib = -1;
     std::vector<std::string> binds;
+    std::string images = "failing";
+    bool per_process = false;
 };
 
 std::atomic<bool> g_stop{false};
@@ -127,6 +131,7 @@ int run_grade(const GradeArgs& a) {
     o.out_dir = out;
     o.jobs = a.jobs;
     o.timeout_s = a.timeout_s;
+    o.images = a.images;
     o.extra = {"--root", fs::absolute(paths.root).string()};
     if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
     if (!a.assets.empty()) {
@@ -155,7 +160,9 @@ int run_grade(const GradeArgs& a) {
 
     Stopwatch wall;
     ProgressBar bar;
-    const auto results = grade_submissions(submissions, o, [&](const GradeProgress& p) { bar.draw(p); }, &g_stop);
+    const auto draw = [&](const GradeProgress& p) { bar.draw(p); };
+    const auto results = a.per_process ? grade_submissions(submissions, o, draw, &g_stop)
+                                       : grade_in_workers(submissions, o, draw, &g_stop);
     bar.clear();
     ::sigaction(SIGINT, &old_int, nullptr);
     ::sigaction(SIGTERM, &old_term, nullptr);
@@ -199,6 +206,12 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_option("--assets", args->assets,
                     "ShaderLabWeb's public/assets (teapot.obj, sphere.obj) for the scenes of exported projects, as for check");
     cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE for every submission, as for check")->take_all();
+    cmd->add_option("--images", args->images,
+                    "which cases of each report get PNGs: failing (default; the ones a person looks at) or all")
+        ->check(CLI::IsMember({"all", "failing"}));
+    cmd->add_flag("--per-process", args->per_process,
+                  "run each submission as its own `glint check` process (slower; the default shares long-lived "
+                  "isolated workers, a fresh one after any crash or timeout)");
     add_common_options(cmd, args->common, false);
     return {cmd, [args] { return run_grade(*args); }};
 }

@@ -15,7 +15,7 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     app.set_version_flag("--version", "glint 0.1.0");
     const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
-                                  add_stability_verb(app)};
+                                  add_stability_verb(app), add_batch_verb(app), add_export_verb(app)};
 
     try {
         app.parse(argc, argv);

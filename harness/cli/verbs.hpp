@@ -13,5 +13,7 @@ Verb add_bless_verb(CLI::App& app);
 Verb add_grade_verb(CLI::App& app);
 Verb add_sweep_verb(CLI::App& app);
 Verb add_stability_verb(CLI::App& app);
+Verb add_batch_verb(CLI::App& app);
+Verb add_export_verb(CLI::App& app);
 
 }  // namespace glint

@@ -37,7 +37,9 @@ std::string read_prefix(const fs::path& file, size_t limit) {
     return out;
 }
 
-std::optional<nlohmann::json> read_report(const fs::path& file) {
+}  // namespace
+
+std::optional<nlohmann::json> read_check_report(const fs::path& file) {
     std::ifstream in(file, std::ios::binary);
     if (!in) return std::nullopt;
     std::ostringstream text;
@@ -46,6 +48,8 @@ std::optional<nlohmann::json> read_report(const fs::path& file) {
     if (j.is_discarded()) return std::nullopt;
     return j;
 }
+
+namespace {
 
 struct Running {
     size_t index;
@@ -105,10 +109,21 @@ std::vector<std::string> check_arguments(const Submission& s, const GradeOptions
         a.push_back(file_argument(s.vertex));
         a.push_back(file_argument(s.fragment));
     }
-    a.insert(a.end(), {"--json", (out / "check.json").string(), "--report", (out / "report").string(), "--timeout",
-                       fmt::format("{}", o.timeout_s)});
+    a.insert(a.end(), {"--json", (out / "check.json").string(), "--report", (out / "report").string(), "--images",
+                       o.images, "--timeout", fmt::format("{}", o.timeout_s)});
     a.insert(a.end(), o.extra.begin(), o.extra.end());
     return a;
+}
+
+// A fresh OUT/<submission>/; an invalid submission's result right away.
+std::optional<GradeResult> start_submission(const Submission& s, const GradeOptions& o) {
+    const fs::path out = o.out_dir / s.name;
+    std::error_code ec;
+    fs::remove_all(out, ec);  // nothing stale from an earlier run
+    fs::create_directories(out);
+    if (s.kind != Submission::Kind::invalid) return std::nullopt;
+    std::ofstream(out / "output.txt") << "glint grade: " << s.problem << "\n";
+    return invalid_submission(s);
 }
 
 std::vector<GradeResult> grade_submissions(const std::vector<Submission>& subs, const GradeOptions& o,
@@ -136,12 +151,7 @@ std::vector<GradeResult> grade_submissions(const std::vector<Submission>& subs, 
             const size_t i = next++;
             const Submission& s = subs[i];
             const fs::path out = o.out_dir / s.name;
-            std::error_code ec;
-            fs::remove_all(out, ec);  // nothing stale from an earlier run
-            fs::create_directories(out);
-            if (s.kind == Submission::Kind::invalid) {
-                results[i] = invalid_submission(s);
-                std::ofstream(out / "output.txt") << "glint grade: " << s.problem << "\n";
+            if ((results[i] = start_submission(s, o))) {
                 ++done;
                 continue;
             }
@@ -188,7 +198,7 @@ std::vector<GradeResult> grade_submissions(const std::vector<Submission>& subs, 
                 exit.code = got > 0 ? WEXITSTATUS(status) : 4;
             }
             const fs::path out = o.out_dir / s.name;
-            GradeResult g = classify_check(s, exit, read_report(out / "check.json"),
+            GradeResult g = classify_check(s, exit, read_check_report(out / "check.json"),
                                            read_prefix(out / "output.txt", 1 << 20));
             g.wall_s = age;
             results[r.index] = std::move(g);

@@ -14,6 +14,7 @@ struct RunOptions {
     std::filesystem::path mesh_dir;         // where OBJ meshes are found
     std::filesystem::path references_dir;   // when set, also check the reference against its stored image
     std::filesystem::path image_dir;        // when set, each case's PNGs are written there as it finishes
+    bool images_of_failures_only = false;   // PNGs only for the cases that fail (where a person will look)
     bool diagnose = true;                   // evaluate the mistake catalogue on failing cases
     int repeat = 1;                         // renders per case; the reported GL time is their median
     int progress_fd = -1;                   // isolated child: JSON lines about each shader and case, as they finish

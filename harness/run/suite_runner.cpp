@@ -38,7 +38,8 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     for (const CaseFile* c : g.cases) {
         emit(options, {{"event", "case_start"}, {"name", c->name}});
         CaseOutcome outcome = run_case(*shader, *c, renderer, options);
-        if (!options.image_dir.empty()) write_case_images(options.image_dir, outcome);
+        if (!options.image_dir.empty() && (!options.images_of_failures_only || is_failure(outcome.verdict)))
+            write_case_images(options.image_dir, outcome);
         emit(options, {{"event", "case"}, {"case", case_to_json(outcome)}});
         report.cases.push_back(std::move(outcome));
     }
@@ -107,27 +108,75 @@ RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& opt
 
 RunReport run_suite_isolated(const std::vector<SuiteGroup>& groups, const RunOptions& options,
                              const IsolationLimits& limits) {
-    Stopwatch wall;
-    RunReport report;
-    for (const auto& g : groups) {
-        const ChildOutcome child = run_isolated(
-            [&](int fd) {
-                RunOptions child_options = options;
-                child_options.progress_fd = fd;
-                RunReport partial;
-                try {
-                    run_group(g, child_options, partial);
-                } catch (const InputError& e) {
-                    send_progress(fd, dump_json(nlohmann::json{{"event", "input_error"}, {"message", e.what()}}));
-                }
-                return 0;
-            },
-            limits);
-        collect_group(g, child, report);
+    SuiteResult result;
+    run_suites_in_workers({SuiteJob{groups, options, limits}}, {}, [&](size_t, SuiteResult r) { result = std::move(r); });
+    if (!result.input_error.empty()) throw InputError(result.input_error);
+    return std::move(result.report);
+}
+
+void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOptions& pool,
+                           const std::function<void(size_t, SuiteResult)>& done, const std::atomic<bool>* stop) {
+    // One worker job per group; each group's part of its report is kept apart
+    // until the job's last group is in, so parallel workers cannot reorder it.
+    struct Slot {
+        size_t job, group;
+    };
+    std::vector<Slot> slots;
+    for (size_t j = 0; j < jobs.size(); ++j)
+        for (size_t g = 0; g < jobs[j].groups.size(); ++g) slots.push_back({j, g});
+    std::vector<std::vector<RunReport>> parts(jobs.size());
+    std::vector<std::string> input_errors(jobs.size());
+    std::vector<size_t> left(jobs.size());
+    std::vector<double> wall_s(jobs.size(), 0.0);
+    for (size_t j = 0; j < jobs.size(); ++j) {
+        parts[j].resize(jobs[j].groups.size());
+        left[j] = jobs[j].groups.size();
     }
-    report.diagnosis = combined_diagnosis(report.cases);
-    report.wall_ms = wall.ms();
-    return report;
+    const auto finish_job = [&](size_t j) {
+        SuiteResult result;
+        result.input_error = input_errors[j];
+        if (result.input_error.empty()) {
+            RunReport& report = result.report;
+            for (RunReport& part : parts[j]) {
+                if (!part.gl.renderer.empty()) report.gl = part.gl;
+                for (auto& s : part.shaders) report.shaders.push_back(std::move(s));
+                for (auto& c : part.cases) report.cases.push_back(std::move(c));
+            }
+            report.diagnosis = combined_diagnosis(report.cases);
+            report.wall_ms = 1000.0 * wall_s[j];
+        }
+        parts[j].clear();
+        done(j, std::move(result));
+    };
+    // A job without groups has nothing to run but still ends.
+    for (size_t j = 0; j < jobs.size(); ++j)
+        if (jobs[j].groups.empty()) finish_job(j);
+
+    run_in_workers(
+        slots.size(), [&](size_t k) { return jobs[slots[k].job].limits; },
+        [&](size_t k, int fd) {
+            const SuiteJob& job = jobs[slots[k].job];
+            RunOptions child_options = job.options;
+            child_options.progress_fd = fd;
+            RunReport partial;
+            try {
+                run_group(job.groups[slots[k].group], child_options, partial);
+            } catch (const InputError& e) {
+                send_progress(fd, dump_json(nlohmann::json{{"event", "input_error"}, {"message", e.what()}}));
+            }
+            return 0;
+        },
+        [&](size_t k, ChildOutcome child) {
+            const auto [j, g] = slots[k];
+            try {
+                collect_group(jobs[j].groups[g], child, parts[j][g]);
+            } catch (const InputError& e) {
+                if (input_errors[j].empty()) input_errors[j] = e.what();
+            }
+            wall_s[j] += child.wall_s;
+            if (--left[j] == 0) finish_job(j);
+        },
+        pool, stop);
 }
 
 }  // namespace glint

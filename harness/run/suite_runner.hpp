@@ -2,10 +2,13 @@
 // Runs groups of cases, each group against one shader pair that is compiled
 // once, on one GL context per process, into one report. Isolated, each group
 // runs in its own child process under a time and memory limit.
+#include <atomic>
+#include <functional>
 #include <vector>
 
 #include "case/case_file.hpp"
 #include "isolate/supervisor.hpp"
+#include "isolate/worker_pool.hpp"
 #include "report/run_report.hpp"
 #include "run/case_runner.hpp"
 
@@ -24,5 +27,24 @@ RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& opt
 // case it happened in. Input errors in a child come back as InputError.
 RunReport run_suite_isolated(const std::vector<SuiteGroup>& groups, const RunOptions& options,
                              const IsolationLimits& limits);
+
+// One of many independent runs (a check in a batch, a submission of a class).
+struct SuiteJob {
+    std::vector<SuiteGroup> groups;
+    RunOptions options;
+    IsolationLimits limits;  // for each group
+};
+struct SuiteResult {
+    RunReport report;
+    std::string input_error;  // set when a child found an input it cannot bind; the report is then empty
+};
+
+// Every group of every job in long-lived workers (worker_pool.hpp): a group
+// that hangs or crashes gets the verdict run_suite_isolated gives it, and the
+// groups after it a fresh worker. `done(job, result)` is called in this process
+// as each job's last group ends.
+void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOptions& pool,
+                           const std::function<void(size_t job, SuiteResult result)>& done,
+                           const std::atomic<bool>* stop = nullptr);
 
 }  // namespace glint

@@ -1,0 +1,163 @@
+"""The measurements behind bench/run.sh; see that file. Every number is a median
+over --repeats runs of whole processes (wall time), taken in this run."""
+import argparse, json, os, platform, shutil, statistics, subprocess, sys, tempfile, time
+
+RUNNER_DIR = "/usr/lib/x86_64-linux-gnu/piglit/bin"
+
+
+def run(cmd, env=None, cwd=None, ok=(0,)):
+    """Runs cmd; returns (wall seconds, peak RSS in MiB of it or any child it waited for)."""
+    t = time.perf_counter()
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, cwd=cwd)
+    _, status, usage = os.wait4(p.pid, 0)
+    wall = time.perf_counter() - t
+    code = os.waitstatus_to_exitcode(status)
+    err = p.stderr.read().decode(errors="replace")
+    p.stderr.close()
+    if code not in ok:
+        sys.exit(f"bench: {' '.join(cmd)} exited {code}\n{err[-2000:]}")
+    return wall, usage.ru_maxrss / 1024.0
+
+
+def median_wall(cmd, repeats, **kw):
+    return statistics.median(run(cmd, **kw)[0] for _ in range(repeats))
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--root", required=True)
+    ap.add_argument("--glint", default=None)
+    ap.add_argument("--repeats", type=int, default=5)
+    ap.add_argument("--submissions", type=int, default=20)
+    ap.add_argument("--task", default="phong")
+    ap.add_argument("--buggy", default="light-reversed", help="tests/corpus/TASK/buggy/NAME for the failing check")
+    a = ap.parse_args()
+    root = a.root
+    glint = a.glint or os.path.join(root, "build/release/harness/glint")
+    task, R = a.task, a.repeats
+    meshes = os.path.join(root, "../shared/meshes")
+    common = ["--root", root] + (["--meshes", meshes] if os.path.isdir(meshes) else [])
+    ref_v, ref_f = f"{root}/shaders/{task}.vert", f"{root}/shaders/{task}.frag"
+    bug = f"{root}/tests/corpus/{task}/buggy/{a.buggy}"
+    work = tempfile.mkdtemp(prefix="glint-bench-")
+    rows = []
+
+    def say(name, value, unit="", note=""):
+        rows.append((name, value, unit, note))
+        v = f"{value:.3f}" if isinstance(value, float) else str(value)
+        print(f"{name:<52} {v:>10} {unit:<6} {note}", flush=True)
+
+    # Machine.
+    cpu = "?"
+    for line in open("/proc/cpuinfo"):
+        if line.startswith("model name"):
+            cpu = line.split(":", 1)[1].strip()
+            break
+    report = os.path.join(work, "check.json")
+    run([glint, "check", "--task", task, ref_v, ref_f, "--json", report] + common)
+    rep = json.load(open(report))
+    cases = [c for c in rep["cases"] if c["verdict"] in ("pass", "FAIL")]
+    print(f"machine: {platform.node()} {platform.machine()}, {cpu}, {os.cpu_count()} cores")
+    print(f"GL: {rep['gl']['renderer']} / {rep['gl']['version']}")
+    load = os.getloadavg()
+    print(f"load average at start: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} (other work on the machine skews walls)")
+    print(f"task {task}: {len(cases)} rendered cases; medians of {R} runs\n")
+
+    # 1. glint check vs piglit.
+    check = [glint, "check", "--task", task, ref_v, ref_f] + common
+    t_check = median_wall(check, R)
+    say("glint check (solution), wall", t_check, "s")
+    runner = shutil.which("shader_runner_gles3") or os.path.join(RUNNER_DIR, "shader_runner_gles3")
+    exported = os.path.join(work, "piglit")
+    run([glint, "export", "--piglit", "--task", task, "--out", exported] + common)
+    files = sorted(os.path.join(d, f) for d, _, fs in os.walk(exported) for f in fs if f.endswith(".shader_test"))
+    env = dict(os.environ, PIGLIT_PLATFORM="surfaceless_egl")
+    have_piglit = os.path.exists(runner)
+    if have_piglit and files:
+        one_each = statistics.median(sum(run([runner, f, "-auto", "-fbo"], env=env)[0] for f in files) for _ in range(R))
+        batch = median_wall([runner] + files + ["-auto", "-fbo"], R, env=env)
+        batch1 = median_wall([runner, files[0], "-auto", "-fbo"], R, env=env)
+        say(f"piglit, {len(files)} files one process each, wall", one_each, "s")
+        say(f"piglit, {len(files)} files batch mode, wall", batch, "s")
+        say("glint check / piglit one-per-process", t_check / one_each, "x")
+        say("glint check / piglit batch", t_check / batch, "x")
+        per_file = (batch - batch1) / max(1, len(files) - 1)
+    else:
+        print("piglit's shader_runner_gles3 not found: apt-get install piglit (scripts/install-deps.sh)")
+        per_file = None
+
+    # 2. Marginal cost per case: a task's cases in one run against one of them.
+    one_case = f"{root}/cases/{task}/sphere-fine.toml"
+    t_all = median_wall([glint, "run", "--no-reference-check", f"{root}/cases/{task}"] + common, R, ok=(0, 1))
+    t_one = median_wall([glint, "run", "--no-reference-check", one_case] + common, R, ok=(0, 1))
+    n_run = len([c for c in os.listdir(f"{root}/cases/{task}") if c.endswith(".toml")])
+    n_run += len([c for c in os.listdir(f"{root}/cases/{task}/stiff")]) if os.path.isdir(f"{root}/cases/{task}/stiff") else 0
+    marginal = (t_all - t_one) / max(1, n_run - 1)
+    say("glint run, one case (fixed cost + 1 case), wall", t_one, "s")
+    say(f"glint marginal cost per case ({n_run} cases)", marginal * 1000, "ms")
+    if per_file is not None:
+        say("piglit batch marginal cost per file", per_file * 1000, "ms")
+        say("glint per case / piglit per file", marginal / per_file if per_file > 0 else float("nan"), "x")
+
+    # 3. CPU reference vs GL render by size (glint's own per-case accounting).
+    for size in (128, 256, 512):
+        tmp = os.path.join(work, f"size{size}")
+        os.makedirs(f"{tmp}/cases/{task}", exist_ok=True)
+        shutil.copytree(f"{root}/shaders", f"{tmp}/shaders", dirs_exist_ok=True)
+        if os.path.isdir(f"{root}/cases/meshes"):
+            shutil.copytree(f"{root}/cases/meshes", f"{tmp}/cases/meshes", dirs_exist_ok=True)
+        for f in os.listdir(f"{root}/cases/{task}"):
+            if not f.endswith(".toml"):
+                continue
+            # Drop the [image] table (if any) and give every case this size.
+            kept, in_image = [], False
+            for line in open(f"{root}/cases/{task}/{f}").read().splitlines():
+                if line.strip().startswith("["):
+                    in_image = line.strip() == "[image]"
+                if not in_image:
+                    kept.append(line)
+            kept += ["", "[image]", f"width = {size}", f"height = {size}"]
+            open(f"{tmp}/cases/{task}/{f}", "w").write("\n".join(kept) + "\n")
+        # The sizes differ from references/, which check does not read.
+        js = os.path.join(tmp, "r.json")
+        run([glint, "check", "--task", task, ref_v, ref_f, "--root", tmp, "--json", js]
+            + (["--meshes", meshes] if os.path.isdir(meshes) else []), ok=(0, 1))
+        cs = [c for c in json.load(open(js))["cases"] if c["verdict"] in ("pass", "FAIL")]
+        ratios = [c["timings_ms"]["reference"] / c["timings_ms"]["render_readback"] for c in cs if c["timings_ms"]["render_readback"] > 0]
+        ref_ms = statistics.median(c["timings_ms"]["reference"] for c in cs)
+        gl_ms = statistics.median(c["timings_ms"]["render_readback"] for c in cs)
+        say(f"{size}x{size}: CPU reference / GL render per case (median)", statistics.median(ratios), "x",
+            f"ref {ref_ms:.1f} ms, GL {gl_ms:.1f} ms")
+
+    # 4. Failing vs passing check.
+    t_fail = median_wall([glint, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag"] + common, R, ok=(1,))
+    say(f"glint check, buggy {a.buggy}, wall", t_fail, "s")
+    say("failing check / passing check", t_fail / t_check, "x")
+
+    # 5. grade throughput.
+    subs = os.path.join(work, "subs")
+    for i in range(a.submissions):
+        d = os.path.join(subs, f"s{i:03}")
+        os.makedirs(d)
+        src = (ref_v, ref_f) if i % 4 else (f"{bug}/shader.vert", f"{bug}/shader.frag")
+        shutil.copy(src[0], f"{d}/shader.vert")
+        shutil.copy(src[1], f"{d}/shader.frag")
+    modes = [("before: --per-process --images all", ["--per-process", "--images", "all"]),
+             ("workers --images all", ["--images", "all"]),
+             ("after: workers --images failing", ["--images", "failing"])]
+    rates = {}
+    for name, extra in modes:
+        w = median_wall([glint, "grade", subs, "--task", task, "--jobs", "2", "--out", os.path.join(work, "graded")]
+                        + common + extra, max(1, R // 2 + 1))
+        rates[name] = a.submissions / w
+        say(f"grade {a.submissions} submissions, {name}", rates[name], "sub/s", f"{w:.2f} s")
+    say("grade throughput after / before", rates[modes[2][0]] / rates[modes[0][0]], "x")
+
+    # 6. Peak RSS (the largest of glint and its GL child).
+    rss = max(run(check)[1] for _ in range(3))
+    say("peak RSS of a check (GL child), MiB", rss, "MiB", "target < 150")
+    shutil.rmtree(work, ignore_errors=True)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,162 @@
+#include "export/piglit_export.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "compare/shown_image.hpp"
+#include "reference/reference_renderer.hpp"
+
+namespace glint {
+namespace {
+
+// What GL receives: glint converts to float32 once, at the upload.
+std::string f32(double v) { return fmt::format("{:.9g}", double(float(v))); }
+
+// shader_runner's `uniform TYPE` names; booleans go in as integers (glUniform1i
+// sets a bool uniform). Samplers have no value to give.
+const char* runner_type(GlslType t) {
+    switch (t) {
+        case GlslType::float_: return "float";
+        case GlslType::vec2: return "vec2";
+        case GlslType::vec3: return "vec3";
+        case GlslType::vec4: return "vec4";
+        case GlslType::int_: case GlslType::bool_: return "int";
+        case GlslType::ivec2: case GlslType::bvec2: return "ivec2";
+        case GlslType::ivec3: case GlslType::bvec3: return "ivec3";
+        case GlslType::ivec4: case GlslType::bvec4: return "ivec4";
+        case GlslType::uint_: return "uint";
+        case GlslType::mat2: return "mat2";
+        case GlslType::mat3: return "mat3";
+        case GlslType::mat4: return "mat4";
+        default: return nullptr;
+    }
+}
+
+bool integer_type(GlslType t) {
+    return t == GlslType::int_ || t == GlslType::bool_ || t == GlslType::ivec2 || t == GlslType::ivec3 ||
+           t == GlslType::ivec4 || t == GlslType::bvec2 || t == GlslType::bvec3 || t == GlslType::bvec4 ||
+           t == GlslType::uint_;
+}
+
+std::string require_section(const GlslVersion& v, const Scene& scene) {
+    std::string r = "[require]\n";
+    if (v.es) {
+        r += "GL ES >= 3.0\n";
+        r += fmt::format("GLSL ES >= {}.{:02}\n", v.number / 100, v.number % 100);
+    } else {
+        r += fmt::format("GLSL >= {}.{:02}\n", v.number / 100, v.number % 100);
+    }
+    r += fmt::format("SIZE {} {}\n", scene.width, scene.height);
+    return r;
+}
+
+// The mesh as a triangle list (shader_runner draws arrays): only the active
+// attributes the mesh has; a missing one stays disabled, as in ShaderLabWeb.
+std::string vertex_data(const Binding& binding, const Mesh& mesh, size_t& vertices) {
+    struct Column {
+        std::string header;
+        AttributeSemantic semantic;
+    };
+    std::vector<Column> columns;
+    for (const auto& a : binding.attributes) {
+        const bool has = a.semantic == AttributeSemantic::position                ? true
+                         : a.semantic == AttributeSemantic::normal                ? mesh.has_normals()
+                         : a.semantic == AttributeSemantic::texture_coordinates ? mesh.has_uvs()
+                                                                                  : false;
+        if (!has) continue;
+        const bool uv = a.semantic == AttributeSemantic::texture_coordinates;
+        columns.push_back({fmt::format("{}/float/{}", a.name, uv ? "vec2" : "vec3"), a.semantic});
+    }
+    std::string s = "[vertex data]\n";
+    for (size_t i = 0; i < columns.size(); ++i) s += (i ? " " : "") + columns[i].header;
+    s += "\n";
+    for (uint32_t index : mesh.indices) {
+        std::string row;
+        for (const auto& col : columns) {
+            if (!row.empty()) row += "  ";
+            if (col.semantic == AttributeSemantic::texture_coordinates) {
+                const auto& t = mesh.uvs[index];
+                row += f32(t.x) + " " + f32(t.y);
+            } else {
+                const auto& p = col.semantic == AttributeSemantic::position ? mesh.positions[index] : mesh.normals[index];
+                row += f32(p.x) + " " + f32(p.y) + " " + f32(p.z);
+            }
+        }
+        s += row + "\n";
+    }
+    vertices = mesh.indices.size();
+    return s;
+}
+
+}  // namespace
+
+PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& version, const Binding& binding,
+                              const CaseFile& c, const Scene& scene, const PiglitExportOptions& options) {
+    PiglitTest out;
+    std::string& t = out.text;
+    t += fmt::format("# glint export --piglit: case {} ({})\n", c.name, c.description);
+    t += "# Probes: the CPU reference (fp64) at fully covered pixels, tolerance = glint's per-case tolerance\n"
+         "# plus the pixel's fp32 spread, in 1/255. Uniforms: the values glint uploads.\n";
+    t += require_section(version, scene) + "\n";
+    t += "[vertex shader]\n" + shaders.vertex.text + (shaders.vertex.text.ends_with('\n') ? "" : "\n") + "\n";
+    t += "[fragment shader]\n" + shaders.fragment.text + (shaders.fragment.text.ends_with('\n') ? "" : "\n") + "\n";
+    size_t vertices = 0;
+    t += vertex_data(binding, *scene.mesh, vertices) + "\n";
+
+    t += "[test]\n";
+    // ShaderLabWeb's Model pass (gl/gl_renderer.cpp): depth test LESS, no culling,
+    // over an opaque black clear, into an RGBA8 target. shader_runner cannot set
+    // its alpha blending, which changes nothing where alpha is 1 (the probes
+    // are rgb only; glint warns of any other alpha).
+    t += "clear color 0.0 0.0 0.0 1.0\nclear depth 1.0\nclear\n";
+    t += "enable GL_DEPTH_TEST\ndepthfunc GL_LESS\n";
+    for (const UniformValue& u : evaluate_uniforms(binding, scene)) {
+        const char* type = runner_type(u.value.type);
+        if (!type) continue;
+        std::string values;
+        for (double d : u.value.data) {
+            values += ' ';  // (appending, not " " + ...: GCC 12 misreads that as an overlapping copy)
+            values += integer_type(u.value.type) ? fmt::format("{}", (long long)std::llround(d)) : f32(d);
+        }
+        t += fmt::format("uniform {} {}{}\n", type, u.name, values);
+    }
+    t += fmt::format("draw arrays GL_TRIANGLES 0 {}\n", vertices);
+
+    // Probes: fully covered pixels with one defined, well-conditioned value, on an even stride.
+    const ReferenceImage ref = render_reference(scene, Formulation{}, c.tolerance.coverage_margin);
+    const Conditioning cond = estimate_conditioning(scene, ref, Formulation{});
+    const RasterResult& raster = *ref.raster;
+    struct Probe {
+        int x, y;
+        glm::dvec3 colour;
+        double spread;
+    };
+    std::vector<Probe> eligible;
+    for (int y = 0; y < raster.height; ++y)
+        for (int x = 0; x < raster.width; ++x) {
+            const size_t p = raster.pixel(x, y);
+            if (raster.coverage.at(x, y) != Coverage::full || !raster.has_winner[p]) continue;
+            const uint32_t k = raster.first[p];
+            if (ref.candidate_undefined[k] || cond.spread[k] > options.max_spread_lsb) continue;
+            const glm::dvec4 v = ref.candidate_colour[k];
+            eligible.push_back({x, y, {on_screen(v.r) / 255.0, on_screen(v.g) / 255.0, on_screen(v.b) / 255.0},
+                                double(cond.spread[k])});
+        }
+    const size_t n = std::min(eligible.size(), size_t(std::max(0, options.max_probes)));
+    double spread = 0.0;
+    std::vector<const Probe*> chosen;
+    for (size_t i = 0; i < n; ++i) {
+        chosen.push_back(&eligible[i * eligible.size() / n]);
+        spread = std::max(spread, chosen.back()->spread);
+    }
+    const double tol = (c.tolerance.lsb + spread) / 255.0;
+    if (!chosen.empty()) t += fmt::format("tolerance {0:.6f} {0:.6f} {0:.6f} 1.0\n", tol);
+    for (const Probe* p : chosen)
+        t += fmt::format("probe rgb {} {} {:.6f} {:.6f} {:.6f}\n", p->x, p->y, p->colour.r, p->colour.g, p->colour.b);
+    out.probes = chosen.size();
+    return out;
+}
+
+}  // namespace glint
