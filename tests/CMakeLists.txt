@@ -21,3 +21,5 @@ add_subdirectory(grade)
 # ShaderLabWeb project files (--project).
 add_subdirectory(conventions)
 add_subdirectory(project)
+# glint export --piglit under piglit's shader_runner.
+add_subdirectory(piglit)

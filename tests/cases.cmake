@@ -181,3 +181,18 @@ glint_cli_test(repeat-rejects-zero 3 "repeat" check --task lambert ${PROJECT_SOU
                ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --repeat 0 ${glint_root_args})
 glint_cli_test(stability-table 0 "phong/stiff/shininess-0 +pass +0 +[0-9]+ .*pow\\(x, y\\)"
                stability ${PROJECT_SOURCE_DIR}/cases/phong/stiff ${glint_root_args})
+
+# expect_exit.cmake's FIT (fit.txt): diagnosis.fit.PARAM within [MIN, MAX]; out
+# of range or missing fails the test (a hand-written report, no glint run).
+function(glint_fit_test name fit)
+  add_test(NAME "cli/fit-${name}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DJSON=${data}/fit-report.json "-DFIT=${fit}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" -- ${CMAKE_COMMAND} -E true)
+  if(ARGC GREATER 2)  # must fail, saying why
+    set_tests_properties("cli/fit-${name}" PROPERTIES PASS_REGULAR_EXPRESSION "${ARGV2}")
+  endif()
+endfunction()
+glint_fit_test(within "ka:1.9:2.1,shininess:0.95:1.05")
+glint_fit_test(below "ka:2.05:3" "diagnosis.fit.ka = 2.04, outside \\[2.05, 3\\]")
+glint_fit_test(above "shininess:0.5:0.99" "diagnosis.fit.shininess = 1.0, outside \\[0.5, 0.99\\]")
+glint_fit_test(missing "kd:0:10" "the report has no number diagnosis.fit.kd")

@@ -2,10 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "compare/shown_image.hpp"
+#include "reference/rasteriser.hpp"
 #include "reference/reference_renderer.hpp"
 
 namespace glint {
@@ -54,7 +56,7 @@ std::string require_section(const GlslVersion& v, const Scene& scene) {
 
 // The mesh as a triangle list (shader_runner draws arrays): only the active
 // attributes the mesh has; a missing one stays disabled, as in ShaderLabWeb.
-std::string vertex_data(const Binding& binding, const Mesh& mesh, size_t& vertices) {
+std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vector<uint32_t>& order, size_t& vertices) {
     struct Column {
         std::string header;
         AttributeSemantic semantic;
@@ -72,7 +74,9 @@ std::string vertex_data(const Binding& binding, const Mesh& mesh, size_t& vertic
     std::string s = "[vertex data]\n";
     for (size_t i = 0; i < columns.size(); ++i) s += (i ? " " : "") + columns[i].header;
     s += "\n";
-    for (uint32_t index : mesh.indices) {
+    for (uint32_t tri : order)
+      for (int corner = 0; corner < 3; ++corner) {
+        const uint32_t index = mesh.indices[3 * size_t(tri) + size_t(corner)];
         std::string row;
         for (const auto& col : columns) {
             if (!row.empty()) row += "  ";
@@ -85,9 +89,56 @@ std::string vertex_data(const Binding& binding, const Mesh& mesh, size_t& vertic
             }
         }
         s += row + "\n";
-    }
-    vertices = mesh.indices.size();
+      }
+    vertices = 3 * order.size();
     return s;
+}
+
+// shader_runner_gles3 cannot clear a depth buffer (its `clear depth` calls
+// desktop GL's glClearDepth), so the file draws without the depth test, far
+// triangles first (painter's order by their farthest vertex).
+std::vector<uint32_t> painter_order(const Scene& scene, std::vector<glm::dvec4>& clip) {
+    const Mesh& mesh = *scene.mesh;
+    const glm::dmat4 clip_from_object = scene.projection_matrix() * scene.view_matrix() * scene.model_matrix();
+    clip.clear();
+    for (const auto& p : mesh.positions) clip.push_back(clip_from_object * glm::dvec4(p, 1.0));
+    std::vector<double> far(mesh.triangle_count());
+    for (size_t t = 0; t < far.size(); ++t) {
+        double d = -std::numeric_limits<double>::infinity();
+        for (int k = 0; k < 3; ++k) {
+            const glm::dvec4& c = clip[mesh.indices[3 * t + size_t(k)]];
+            d = std::max(d, c.w > 0 ? c.z / c.w : std::numeric_limits<double>::infinity());
+        }
+        far[t] = d;
+    }
+    std::vector<uint32_t> order(far.size());
+    for (uint32_t t = 0; t < order.size(); ++t) order[t] = t;
+    std::stable_sort(order.begin(), order.end(), [&](uint32_t a, uint32_t b) { return far[a] > far[b]; });
+    return order;
+}
+
+// Per pixel, the triangle (original index) that painting in `order` leaves on
+// top: GL's rules with each triangle at a constant depth, later ones nearer.
+Image<int32_t> painted_triangles(const Scene& scene, const std::vector<glm::dvec4>& clip,
+                                 const std::vector<uint32_t>& order) {
+    const Mesh& mesh = *scene.mesh;
+    RasterInput in;
+    in.width = scene.width;
+    in.height = scene.height;
+    const double n = double(order.size()) + 1.0;
+    for (size_t i = 0; i < order.size(); ++i) {
+        const double d = 0.9 - 1.8 * double(i + 1) / n;
+        for (int k = 0; k < 3; ++k) {
+            glm::dvec4 c = clip[mesh.indices[3 * size_t(order[i]) + size_t(k)]];
+            c.z = d * c.w;
+            in.indices.push_back(uint32_t(in.clip.size()));
+            in.clip.push_back(c);
+        }
+    }
+    Image<int32_t> painted = exact_coverage(in);
+    for (auto& t : painted.pixels)
+        if (t >= 0) t = int32_t(order[size_t(t)]);
+    return painted;
 }
 
 }  // namespace
@@ -102,16 +153,18 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
     t += require_section(version, scene) + "\n";
     t += "[vertex shader]\n" + shaders.vertex.text + (shaders.vertex.text.ends_with('\n') ? "" : "\n") + "\n";
     t += "[fragment shader]\n" + shaders.fragment.text + (shaders.fragment.text.ends_with('\n') ? "" : "\n") + "\n";
+    std::vector<glm::dvec4> clip;
+    const std::vector<uint32_t> order = painter_order(scene, clip);
     size_t vertices = 0;
-    t += vertex_data(binding, *scene.mesh, vertices) + "\n";
+    t += vertex_data(binding, *scene.mesh, order, vertices) + "\n";
 
     t += "[test]\n";
-    // ShaderLabWeb's Model pass (gl/gl_renderer.cpp): depth test LESS, no culling,
-    // over an opaque black clear, into an RGBA8 target. shader_runner cannot set
-    // its alpha blending, which changes nothing where alpha is 1 (the probes
+    // ShaderLabWeb's Model pass (gl/gl_renderer.cpp): no culling, an opaque
+    // black clear, an RGBA8 target; its depth test is the painter's order above
+    // (only pixels where both agree are probed). shader_runner cannot set its
+    // alpha blending either, which changes nothing where alpha is 1 (the probes
     // are rgb only; glint warns of any other alpha).
-    t += "clear color 0.0 0.0 0.0 1.0\nclear depth 1.0\nclear\n";
-    t += "enable GL_DEPTH_TEST\ndepthfunc GL_LESS\n";
+    t += "clear color 0.0 0.0 0.0 1.0\nclear\n";
     for (const UniformValue& u : evaluate_uniforms(binding, scene)) {
         const char* type = runner_type(u.value.type);
         if (!type) continue;
@@ -124,7 +177,9 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
     }
     t += fmt::format("draw arrays GL_TRIANGLES 0 {}\n", vertices);
 
-    // Probes: fully covered pixels with one defined, well-conditioned value, on an even stride.
+    // Probes: fully covered pixels with one defined, well-conditioned value
+    // whose triangle the painter's order leaves on top, on an even stride.
+    const Image<int32_t> painted = painted_triangles(scene, clip, order);
     const ReferenceImage ref = render_reference(scene, Formulation{}, c.tolerance.coverage_margin);
     const Conditioning cond = estimate_conditioning(scene, ref, Formulation{});
     const RasterResult& raster = *ref.raster;
@@ -140,6 +195,7 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
             if (raster.coverage.at(x, y) != Coverage::full || !raster.has_winner[p]) continue;
             const uint32_t k = raster.first[p];
             if (ref.candidate_undefined[k] || cond.spread[k] > options.max_spread_lsb) continue;
+            if (painted.at(x, y) != int32_t(raster.candidates[k].triangle)) continue;
             const glm::dvec4 v = ref.candidate_colour[k];
             eligible.push_back({x, y, {on_screen(v.r) / 255.0, on_screen(v.g) / 255.0, on_screen(v.b) / 255.0},
                                 double(cond.spread[k])});

@@ -2,7 +2,8 @@
 # (correct, valid alternatives, buggy, broken, a hanging one, folders without
 # a usable shader pair, ShaderLabWeb exports good and bad), graded with
 # --jobs 2 --timeout 5; every row of summary.csv must carry the expected verdict.
-#   cmake -DGLINT=<glint> -DSOURCE=<glint root> -DWORK=<dir> [-DMESHES=<dir>] [-DTIMEOUT=<s>] -P grade_twenty.cmake
+#   cmake -DGLINT=<glint> -DSOURCE=<glint root> -DWORK=<dir> [-DMESHES=<dir>] [-DTIMEOUT=<s>]
+#         [-DIMAGES=failing|all] [-DEXTRA=<grade arguments>] -P grade_twenty.cmake
 if(NOT DEFINED TIMEOUT)
   set(TIMEOUT 5)
 endif()
@@ -90,8 +91,11 @@ if(DEFINED MESHES AND IS_DIRECTORY "${MESHES}")
   set(mesh_args --meshes "${MESHES}" --assets "${MESHES}")  # the OBJ cases; the exports' own scene (teapot)
 endif()
 string(TIMESTAMP t0 "%s%f")
+if(NOT DEFINED IMAGES)
+  set(IMAGES failing)
+endif()
 execute_process(COMMAND "${GLINT}" grade "${subs}" --task lambert --jobs 2 --timeout ${TIMEOUT} --out "${out}"
-                        --root "${SOURCE}" ${mesh_args}
+                        --root "${SOURCE}" ${mesh_args} --images ${IMAGES} ${EXTRA}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE stdout ERROR_VARIABLE stderr)
 string(TIMESTAMP t1 "%s%f")
 math(EXPR ms "(${t1} - ${t0}) / 1000")
@@ -166,6 +170,14 @@ foreach(e IN LISTS expected)
   endif()
   if(verdict MATCHES "pass|fail" AND NOT EXISTS "${out}/${name}/report/index.html")
     list(APPEND failures "${name}: no report/index.html")
+  endif()
+  # --images failing: PNGs only for the failing cases; all: for every rendered case.
+  file(GLOB_RECURSE pngs "${out}/${name}/report/*/result.png")
+  if(verdict STREQUAL "pass" AND IMAGES STREQUAL "failing" AND pngs)
+    list(APPEND failures "${name}: passes, yet --images failing wrote ${pngs}")
+  endif()
+  if(verdict MATCHES "^(pass|fail)$" AND NOT pngs AND (IMAGES STREQUAL "all" OR verdict STREQUAL "fail"))
+    list(APPEND failures "${name}: no result.png with --images ${IMAGES}")
   endif()
 endforeach()
 if(failures)
