@@ -21,11 +21,12 @@ add_test(NAME grade/twenty-submissions
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_twenty.cmake)
 set_tests_properties(grade/twenty-submissions PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS grade)
 # The same twenty, one `glint check` process each (the old way) and every
-# case's images: the same verdicts as the shared workers give.
+# case's images: the same verdicts as the shared workers give. Each process
+# also pays its own start-up inside the time limit, hence the longer one.
 add_test(NAME grade/twenty-submissions-per-process
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/twenty-per-process -DMESHES=${GLINT_TEST_MESHES}
-                 -DTIMEOUT=${GLINT_GRADE_TEST_TIMEOUT} -DIMAGES=all -DEXTRA=--per-process
+                 -DTIMEOUT=10 -DIMAGES=all -DEXTRA=--per-process
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_twenty.cmake)
 set_tests_properties(grade/twenty-submissions-per-process PROPERTIES TIMEOUT 600 RUN_SERIAL TRUE LABELS grade)
 
