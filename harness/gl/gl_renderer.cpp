@@ -1,5 +1,6 @@
 #include "gl/gl_renderer.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <tuple>
 
@@ -158,16 +159,20 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
                                       const std::shared_ptr<const Mesh>& mesh, int width, int height) {
     ensure_targets(width, height);
     const GpuMesh& g = upload(mesh);
-    Output out{FloatImage(width, height), Rgba8Image(width, height)};
+    Output out{FloatImage(width, height), Rgba8Image()};
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
-
-    glBindFramebuffer(GL_FRAMEBUFFER, unorm_fbo_);
-    draw(program, binding, uniforms, g, mesh->indices.size(), true);
-    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.model_pass.pixels.data());
 
     glBindFramebuffer(GL_FRAMEBUFFER, float_fbo_);
     draw(program, binding, uniforms, g, mesh->indices.size(), false);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.raw.pixels.data());
+    check_gl("draw and readback");
+    const bool opaque = std::all_of(out.raw.pixels.begin(), out.raw.pixels.end(), [](const auto& p) { return p.a == 1.0f; });
+    if (opaque) return out;
+
+    out.model_pass = Rgba8Image(width, height);
+    glBindFramebuffer(GL_FRAMEBUFFER, unorm_fbo_);
+    draw(program, binding, uniforms, g, mesh->indices.size(), true);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.model_pass.pixels.data());
     check_gl("draw and readback");
     return out;
 }

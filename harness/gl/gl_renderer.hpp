@@ -26,7 +26,11 @@ public:
 
     struct Output {
         FloatImage raw;         // visible surface's fragColor, unclamped
-        Rgba8Image model_pass;  // ShaderLabWeb's Model pass target
+        // ShaderLabWeb's Model pass target (alpha-blended RGBA8); empty when every
+        // fragment's alpha is exactly 1, where blending is the identity and the
+        // target holds the float render quantised: that second draw (and
+        // llvmpipe's compile of its blend variant) is skipped.
+        Rgba8Image model_pass;
     };
     // Throws std::runtime_error on a GL failure (incomplete framebuffer, GL error).
     Output render(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,

@@ -102,7 +102,8 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         const FloatImage& raw = rendered.raw;
 
         out.raw = scan_raw(raw);
-        const Rgba8Image shown = shown_image(rendered.model_pass);
+        // Opaque fragments: the RGBA8 target would hold the float render quantised.
+        const Rgba8Image shown = rendered.model_pass.width ? shown_image(rendered.model_pass) : shown_image(raw);
         Judgement j = judge(scene, raw, shown, c.tolerance, options.diagnose);
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;

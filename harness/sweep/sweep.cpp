@@ -113,7 +113,7 @@ SweepRow measure(const ShaderUnderTest& shader, GlRenderer& renderer, const Swee
             out = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
             gl_ms.push_back(t.ms());
         }
-        const Rgba8Image shown = shown_image(out.model_pass);
+        const Rgba8Image shown = out.model_pass.width ? shown_image(out.model_pass) : shown_image(out.raw);
         const Scene truth = truth_scene(scene, s.against);
         const Formulation f = truth_formulation(s.against);
         ReferenceImage ref;
