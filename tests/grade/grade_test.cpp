@@ -210,7 +210,7 @@ TEST(CheckArguments, PairProjectAndPassThrough) {
     const auto a = check_arguments(s, o);
     const std::vector<std::string> want{"check", "--task", "lambert", "./-x.vert", "shader.frag",
                                         "--json", "/tmp/out/amy/check.json", "--report", "/tmp/out/amy/report",
-                                        "--timeout", "5", "--root", "/r"};
+                                        "--images", "failing", "--timeout", "5", "--root", "/r"};
     EXPECT_EQ(a, want);
     s.kind = Submission::Kind::project;
     s.project = "shaderlab.json";
