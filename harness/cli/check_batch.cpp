@@ -92,7 +92,7 @@ void run_check_batch(const std::vector<BatchEntry>& entries, const WorkerPoolOpt
                 std::ostringstream out;
                 try {
                     WorkingDirectory here(entries[i].cwd);
-                    result.exit_code = checks[i]->finish(std::move(r.report), out, false);
+                    result.exit_code = checks[i]->finish(std::move(r.report), out, out, false);
                 } catch (const InputError& err) {
                     out << "glint: " << err.what() << "\n";
                     result.exit_code = 3;

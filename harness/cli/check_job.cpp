@@ -62,7 +62,7 @@ struct CheckJob::State {
     std::vector<std::optional<CaseOutcome>> preset;
 
     void prepare();
-    int finish(RunReport report, std::ostream& out, bool colour);
+    int finish(RunReport report, std::ostream& out, std::ostream& err, bool colour);
 };
 
 void CheckJob::State::prepare() {
@@ -118,7 +118,7 @@ void CheckJob::State::prepare() {
 
 }
 
-int CheckJob::State::finish(RunReport report, std::ostream& out, bool colour) {
+int CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
     report.command = "check";
     report.task = a.task;
 
@@ -163,7 +163,7 @@ int CheckJob::State::finish(RunReport report, std::ostream& out, bool colour) {
     const int code = glint::finish(report, a.common, out, colour);
     if ((params.light_position || params.light_direction) && !report.any_rejected() &&
         report.count(Verdict::not_applicable) == report.cases.size()) {
-        out << fmt::format("glint: --param {} made every case's light {}, which the shader does not take: "
+        err << fmt::format("glint: --param {} made every case's light {}, which the shader does not take: "
                                  "nothing was checked\n",
                                  params.light_position ? "light.position" : "light.direction",
                                  params.light_position ? "a point light" : "a directional light");
@@ -213,6 +213,8 @@ SuiteJob CheckJob::suite() const {
     return {{s_->group}, run_options(s_->a.common, s_->paths, false), s_->a.common.limits()};
 }
 
-int CheckJob::finish(RunReport report, std::ostream& out, bool colour) { return s_->finish(std::move(report), out, colour); }
+int CheckJob::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
+    return s_->finish(std::move(report), out, err, colour);
+}
 
 }  // namespace glint

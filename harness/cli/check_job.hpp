@@ -37,9 +37,10 @@ public:
     SuiteJob suite() const;
     const CommonOptions& common() const;
 
-    // The whole check's report from what the GL work produced: text to `out`,
-    // --json, --report, --junit, --gradescope written; returns the exit code.
-    int finish(RunReport report, std::ostream& out, bool colour);
+    // The whole check's report from what the GL work produced: text to `out`
+    // (warnings to `err`), --json, --report, --junit, --gradescope written;
+    // returns the exit code.
+    int finish(RunReport report, std::ostream& out, std::ostream& err, bool colour);
 
 private:
     struct State;

@@ -16,7 +16,7 @@ int run_check(const CheckArgs& a) {
     const SuiteJob suite = job.suite();
     RunReport report = a.common.no_isolation ? run_suite(suite.groups, suite.options)
                                              : run_suite_isolated(suite.groups, suite.options, suite.limits);
-    return job.finish(std::move(report), std::cout, colour_wanted(1));
+    return job.finish(std::move(report), std::cout, std::cerr, colour_wanted(1));
 }
 
 }  // namespace
