@@ -12,6 +12,7 @@ packages=(
   libgtest-dev libgmock-dev librapidcheck-dev
   gnuplot-nox
   chromium  # --cross-check browser (WebGL 2 on SwiftShader); tests/report and tests/crosscheck
+  piglit    # glint export --piglit: its shader_runner checks the exported files (tests/piglit, bench/)
 )
 
 missing=()

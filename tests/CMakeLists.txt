@@ -27,3 +27,5 @@ add_subdirectory(install)
 add_subdirectory(autograder)
 # --cross-check browser (tests/crosscheck).
 add_subdirectory(crosscheck)
+# glint export --piglit under piglit's shader_runner.
+add_subdirectory(piglit)

@@ -17,7 +17,8 @@ int main(int argc, char** argv) {
     // The driver is asked only when --version is given.
     app.set_version_flag("--version", [] { return version_text(); });
     const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
-                                  add_stability_verb(app), add_autograder_verb(app)};
+                                  add_stability_verb(app), add_autograder_verb(app), add_batch_verb(app),
+                                  add_export_verb(app)};
 
     try {
         app.parse(argc, argv);
