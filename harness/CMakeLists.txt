@@ -11,6 +11,7 @@ add_library(glint_core STATIC
   scene/value.cpp
   scene/semantics.cpp
   scene/binding.cpp
+  scene/bind_expression.cpp
   scene/param_overrides.cpp
   project/project_file.cpp
   project/project_case.cpp
@@ -19,6 +20,8 @@ add_library(glint_core STATIC
   mesh/mesh_spec.cpp
   shader/shader_source.cpp
   shader/glslang_validator.cpp
+  shader/convention.cpp
+  shader/precision.cpp
   gl/egl_context.cpp
   gl/gl_program.cpp
   gl/gl_renderer.cpp

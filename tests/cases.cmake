@@ -21,10 +21,11 @@ foreach(case_file IN LISTS glint_case_files)
   add_test(NAME "case/${name}" COMMAND glint run "${case_file}" ${glint_root_args} ${glint_mesh_args})
 endforeach()
 
-# 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken,hostile}/<name>/shader.{vert,frag},
+# 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken,hostile,unbound}/<name>/shader.{vert,frag},
 #    optional args.txt (one extra argument per line). valid must pass (exit 0),
 #    buggy must fail (1), broken must be rejected (2), hostile (endless loops,
-#    huge allocations) must end as a verdict within its time limit (1).
+#    huge allocations) must end as a verdict within its time limit (1), unbound
+#    (a texture sampler nothing binds) must be "cannot check" (5), never FAIL.
 file(GLOB glint_corpus_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*/*/*")
 foreach(dir IN LISTS glint_corpus_dirs)
   if(NOT IS_DIRECTORY "${dir}")
@@ -42,8 +43,10 @@ foreach(dir IN LISTS glint_corpus_dirs)
     set(code 2)
   elseif(category STREQUAL "hostile")
     set(code 1)
+  elseif(category STREQUAL "unbound")
+    set(code 5)
   else()
-    message(FATAL_ERROR "corpus category must be valid, buggy or broken: ${dir}")
+    message(FATAL_ERROR "corpus category must be valid, buggy, broken, hostile or unbound: ${dir}")
   endif()
   set(extra)
   if(EXISTS "${dir}/args.txt")
@@ -69,6 +72,9 @@ foreach(dir IN LISTS glint_corpus_dirs)
     list(APPEND extra --json "${json}")
   endif()
   set(match_args)
+  if(category STREQUAL "unbound")
+    set(match_args "-DMATCH=cannot check: .*--bind [A-Za-z_]+=1,1,1.*verdict: CANNOT CHECK")
+  endif()
   if(category STREQUAL "hostile")
     # The verdict must name what happened, and the harness must come back on its own.
     set(match_args "-DMATCH=(TIMEOUT|CRASH|FAIL)")

@@ -25,6 +25,7 @@ namespace fs = std::filesystem;
 struct CheckArgs {
     CommonOptions common;
     std::string task, vert, frag, project, assets;
+    std::string precision = "browser", convention = "shaderlab";
     std::vector<std::string> binds, params;
 };
 
@@ -68,6 +69,11 @@ int run_check(const CheckArgs& a) {
 
     DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const ParamOverrides params = parse_param_flags(a.params, *task);
+    const auto precision = parse_precision_mode(a.precision);
+    if (!precision) throw InputError(fmt::format("--precision {}: not one of browser, as-written", a.precision));
+    const auto convention = parse_convention(a.convention);
+    if (!convention)
+        throw InputError(fmt::format("--convention {}: not one of shaderlab, three, three-raw", a.convention));
     const BindOverrides user_binds = parse_bind_flags(a.binds);
 
     std::vector<CaseFile> cases;
@@ -76,6 +82,7 @@ int run_check(const CheckArgs& a) {
     if (cases.empty()) throw InputError(fmt::format("no cases for task {} in {}", a.task, paths.cases().string()));
 
     SuiteGroup group;
+    group.options = {*convention, *precision};
     std::optional<Project> project;
     ProjectBinding project_binding;
     ProjectCase project_scene;
@@ -116,7 +123,7 @@ int run_check(const CheckArgs& a) {
     report.command = "check";
     report.task = a.task;
 
-    if (!report.any_rejected()) {
+    if (report.ran_cases()) {
         // Every case in its order, with those decided here.
         std::vector<CaseOutcome> ran = std::move(report.cases);
         report.cases.clear();
@@ -155,7 +162,7 @@ int run_check(const CheckArgs& a) {
     }
 
     const int code = finish(report, a.common);
-    if ((params.light_position || params.light_direction) && !report.any_rejected() &&
+    if ((params.light_position || params.light_direction) && report.ran_cases() &&
         report.count(Verdict::not_applicable) == report.cases.size()) {
         std::cerr << fmt::format("glint: --param {} made every case's light {}, which the shader does not take: "
                                  "nothing was checked\n",
@@ -184,8 +191,10 @@ Verb add_check_verb(CLI::App& app) {
     cmd->add_option("--bind", args->binds,
                     "NAME=SEMANTIC binds a shader variable to a scene quantity (ShaderLabWeb's attachment names, "
                     "e.g. \"Model Matrix\", \"Light Position\", case-insensitive); NAME=VALUE binds a constant "
-                    "(true, 0.5, 1,0.5,0). NAME is the GLSL name: aPos, light.position, weights (every element) "
-                    "or weights[1]")
+                    "(true, 0.5, 1,0.5,0); NAME=EXPRESSION a product of semantics and numbers with an optional "
+                    "leading '-' and components (\"Light Position.x\", \"255*Object Color\", \"-Light Direction\", "
+                    "\"Ambient*Object Color*Light Color\"); a sampler takes a 1x1 texture's colour R,G,B[,A]. "
+                    "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
         ->take_all();
     cmd->add_option("--param", args->params,
                     "KEY=VALUE sets a scene parameter in every case (and the project's scene), for shaders that bake "
@@ -194,6 +203,17 @@ Verb add_check_verb(CLI::App& app) {
                     "point / directional light (direction: towards the light), so point-light cases become "
                     "directional ones and the reverse. A key the task's model does not read is an error")
         ->take_all();
+    cmd->add_option("--precision", args->precision,
+                    "browser (default): mediump and lowp run at highp, as desktop browsers run them, and a shader "
+                    "that asks for them is also run as written and told whether it would pass at 16 bits (as phones "
+                    "run it); as-written: the driver gets the shader unmodified (this llvmpipe evaluates mediump "
+                    "and lowp at 16 bits)");
+    cmd->add_option("--convention", args->convention,
+                    "shaderlab (default): the sources as written; three: three.js ShaderMaterial, whose prelude "
+                    "(modelMatrix, modelViewMatrix, projectionMatrix, viewMatrix, normalMatrix, cameraPosition, "
+                    "isOrthographic; position, normal, uv; the GLSL ES 3.00 defines for attribute, varying, "
+                    "gl_FragColor, texture2D) goes before each stage; three-raw: RawShaderMaterial, nothing added. "
+                    "Under both, three.js's names bind to their scene quantities by default");
     add_common_options(cmd, args->common, true);
     return {cmd, [args] { return run_check(*args); }};
 }

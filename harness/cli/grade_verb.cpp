@@ -80,7 +80,7 @@ const char* verdict_colour(GradeVerdict v) {
         case GradeVerdict::fail: return "31;1";
         case GradeVerdict::rejected: return "31";
         case GradeVerdict::input_error: return "33";
-        case GradeVerdict::timed_out: case GradeVerdict::crashed: return "35;1";
+        case GradeVerdict::timed_out: case GradeVerdict::crashed: case GradeVerdict::cannot_check: return "35;1";
     }
     return "0";
 }

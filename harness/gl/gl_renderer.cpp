@@ -1,5 +1,6 @@
 #include "gl/gl_renderer.hpp"
 
+#include <cmath>
 #include <stdexcept>
 #include <tuple>
 
@@ -44,6 +45,26 @@ void upload_uniform(GLint location, const Value& v) {
         case GlslType::mat4: glUniformMatrix4fv(location, 1, GL_FALSE, f.data()); break;
         default: break;
     }
+}
+
+// --bind SAMPLER=R,G,B[,A]: a 1x1 RGBA8 texture of that colour (a cube map:
+// each face), sampled the same everywhere, as a constant image a browser loads.
+GLuint make_constant_texture(const TextureBinding& t) {
+    GLubyte texel[4];
+    for (int i = 0; i < 4; ++i) texel[i] = GLubyte(std::lround(t.rgba[size_t(i)] * 255.0));
+    const GLenum target = t.type == GlslType::sampler_cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+    GLuint texture = 0;
+    glGenTextures(1, &texture);
+    glBindTexture(target, texture);
+    if (target == GL_TEXTURE_2D) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    } else {
+        for (GLenum face = 0; face < 6; ++face)
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+    }
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    return texture;
 }
 
 }  // namespace
@@ -105,7 +126,7 @@ void GlRenderer::ensure_targets(int width, int height) {
 }
 
 void GlRenderer::draw(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
-                      const GpuMesh& g, size_t index_count, bool blend) {
+                      const GpuMesh& g, size_t index_count, bool blend, const std::vector<unsigned>& textures) {
     glViewport(0, 0, width_, height_);
     // ShaderLabWeb's Model pass state (shaderlabweb.md section 6).
     glEnable(GL_DEPTH_TEST);
@@ -129,6 +150,14 @@ void GlRenderer::draw(const GlProgram& program, const Binding& binding, const st
         const GLint location = glGetUniformLocation(program.id(), u.name.c_str());
         if (location >= 0) upload_uniform(location, u.value);  // the driver may drop what glslang kept
     }
+    for (size_t i = 0; i < binding.textures.size(); ++i) {
+        const TextureBinding& t = binding.textures[i];
+        glActiveTexture(GLenum(GL_TEXTURE0 + i));
+        glBindTexture(t.type == GlslType::sampler_cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D, textures[i]);
+        const GLint location = glGetUniformLocation(program.id(), t.name.c_str());
+        if (location >= 0) glUniform1i(location, GLint(i));
+    }
+    glActiveTexture(GL_TEXTURE0);
     glBindVertexArray(g.vao);
     GLint max_attribs = 0;
     glGetIntegerv(GL_MAX_VERTEX_ATTRIBS, &max_attribs);
@@ -161,13 +190,17 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
     Output out{FloatImage(width, height), Rgba8Image(width, height)};
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
 
+    std::vector<unsigned> textures;
+    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t));
+
     glBindFramebuffer(GL_FRAMEBUFFER, unorm_fbo_);
-    draw(program, binding, uniforms, g, mesh->indices.size(), true);
+    draw(program, binding, uniforms, g, mesh->indices.size(), true, textures);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out.model_pass.pixels.data());
 
     glBindFramebuffer(GL_FRAMEBUFFER, float_fbo_);
-    draw(program, binding, uniforms, g, mesh->indices.size(), false);
+    draw(program, binding, uniforms, g, mesh->indices.size(), false, textures);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.raw.pixels.data());
+    if (!textures.empty()) glDeleteTextures(GLsizei(textures.size()), textures.data());
     check_gl("draw and readback");
     return out;
 }

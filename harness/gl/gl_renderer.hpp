@@ -40,7 +40,7 @@ private:
     GpuMesh& upload(const std::shared_ptr<const Mesh>& mesh);
     void ensure_targets(int width, int height);
     void draw(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
-              const GpuMesh& g, size_t index_count, bool blend);
+              const GpuMesh& g, size_t index_count, bool blend, const std::vector<unsigned>& textures);
 
     std::map<const Mesh*, GpuMesh> meshes_;
     unsigned float_fbo_ = 0, unorm_fbo_ = 0, float_colour_ = 0, unorm_colour_ = 0, depth_ = 0;

@@ -17,6 +17,7 @@ std::string_view grade_verdict_name(GradeVerdict v) {
         case GradeVerdict::input_error: return "input-error";
         case GradeVerdict::timed_out: return "timed-out";
         case GradeVerdict::crashed: return "crashed";
+        case GradeVerdict::cannot_check: return "cannot-check";
     }
     return "?";
 }
@@ -169,6 +170,11 @@ GradeResult classify_check(const Submission& s, const CheckExit& exit, const std
                 case 3:
                     r.verdict = GradeVerdict::input_error;
                     r.diagnosis = export_prefix + error_line(output);
+                    break;
+                case 5:  // e.g. a texture the task does not provide: not the student's fault, nor a pass
+                    r.verdict = GradeVerdict::cannot_check;
+                    r.diagnosis = have ? report->value("cannot_check", "") : "";
+                    if (r.diagnosis.empty()) r.diagnosis = "cannot check: " + error_line(output);
                     break;
                 default:
                     r.verdict = GradeVerdict::crashed;

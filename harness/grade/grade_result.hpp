@@ -12,8 +12,9 @@
 
 namespace glint {
 
-enum class GradeVerdict { pass, fail, rejected, input_error, timed_out, crashed };
-std::string_view grade_verdict_name(GradeVerdict v);  // "pass", "fail", "rejected", "input-error", "timed-out", "crashed"
+enum class GradeVerdict { pass, fail, rejected, input_error, timed_out, crashed, cannot_check };
+// "pass", "fail", "rejected", "input-error", "timed-out", "crashed", "cannot-check"
+std::string_view grade_verdict_name(GradeVerdict v);
 
 // How a `glint check` child ended.
 struct CheckExit {

@@ -159,8 +159,10 @@ ProjectCase project_case(const Project& project, Task task, const BindOverrides&
         if (!u.value || !u.attachment.empty()) continue;
         const Semantic* s = bound_semantic(u, user);
         if (!s || !is_scene_parameter(s->name)) continue;
-        const std::vector<double>& v = *u.value;
+        std::vector<double> v = *u.value;
         const size_t want = s->type == GlslType::vec3 ? 3 : 1;
+        // A vec4 uniform for a vec3 quantity (a position with w = 1, a colour with alpha): its xyz.
+        if (want == 3 && v.size() == 4 && vec4_w(*s)) v.resize(3);
         if (v.size() != want) {
             problems.push_back(fmt::format("uniform {} = {} does not fit \"{}\" ({})", u.name, value_json(v), s->name,
                                            glsl_type_name(s->type)));
@@ -197,7 +199,7 @@ ProjectCase project_case(const Project& project, Task task, const BindOverrides&
     scene.height = 256;
 
     std::vector<std::string> missing;
-    if (params.light_position || params.light_direction) {
+    if (params.moves_light()) {
         // --param sets the light; apply_param_overrides puts it in.
     } else if (found.directional.value_or(!found.light_position && found.light_direction)) {
         if (!found.light_direction) missing.push_back("lightDirection (directionalLight is true)");

@@ -18,6 +18,9 @@ nlohmann::json to_gradescope_json(const RunReport& r) {
         for (const auto& s : r.shaders) details += shader_details(s);
         tests.push_back({{"name", "shaders"}, {"score", 0}, {"max_score", 0}, {"status", "failed"},
                          {"output", sanitise_text("The shaders were rejected, so no case could run.\n" + details)}});
+    } else if (r.any_cannot_check()) {
+        tests.push_back({{"name", "shaders"}, {"score", 0}, {"max_score", 0}, {"status", "failed"},
+                         {"output", sanitise_text("glint " + cannot_check_text(r) + "\n")}});
     }
     for (const auto& c : r.cases) {
         if (c.verdict == Verdict::not_applicable) continue;
@@ -35,6 +38,8 @@ nlohmann::json to_gradescope_json(const RunReport& r) {
     if (const size_t na = r.count(Verdict::not_applicable)) output += fmt::format(" ({} not applicable)", na);
     output += "\n";
     if (const std::string d = run_diagnosis_text(r); !d.empty()) output += d + "\n";
+    if (const std::string c = cannot_check_text(r); !c.empty()) output += c + "\n";
+    if (const std::string note = sixteen_bit_text(r); !note.empty()) output += note + "\n";
     if (r.any_rejected())
         for (const auto& s : r.shaders) output += shader_details(s);
     return {{"score", score},

@@ -265,11 +265,15 @@ std::string html_report(const RunReport& r, const fs::path& dir) {
     if (r.any_rejected())
         h += "<p class=\"diagnosis\" id=\"diagnosis\">The shaders were rejected, so no case ran: " +
              esc(first_shader_error(r)) + "</p>\n";
+    else if (r.any_cannot_check())
+        h += "<p class=\"diagnosis\" id=\"diagnosis\">No case ran: " + esc(cannot_check_text(r)) + "</p>\n";
     else if (!diagnosis.empty())
         h += fmt::format("<p class=\"diagnosis{}\" id=\"diagnosis\">{}</p>\n", r.diagnosis ? "" : " none",
                          esc(diagnosis));
     h += fmt::format("<p class=\"meta\">{} · {:.0f} ms · {}</p>\n", esc(run_counts_text(r)), r.wall_ms,
                      esc(r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version));
+    if (const std::string note = sixteen_bit_text(r); !note.empty())
+        h += "<p class=\"meta\" id=\"at-16-bits\">" + esc(note) + "</p>\n";
     h += "</header>\n<main>\n";
 
     write_shaders(h, r);

@@ -1,5 +1,7 @@
 #include "report/json_report.hpp"
 
+#include "report/outcome_text.hpp"
+
 #include <algorithm>
 #include <vector>
 
@@ -65,6 +67,9 @@ nlohmann::json case_to_json(const CaseOutcome& c) {
         j["raw"] = {{"negative", c.raw.negative}, {"above_one", c.raw.above_one}, {"nan", c.raw.nan},
                     {"inf", c.raw.inf}, {"alpha_not_one", c.raw.alpha_not_one}};
         if (c.reference_drift) j["reference_drift_pixels"] = *c.reference_drift;
+        if (c.at_16_bits)
+            j["at_16_bits"] = {{"passed", c.at_16_bits->passed}, {"max_error_lsb", c.at_16_bits->max_error},
+                               {"failing_pixels", c.at_16_bits->failing}};
     }
     return j;
 }
@@ -74,6 +79,8 @@ nlohmann::json shader_to_json(const ShaderReport& s) {
     for (const auto& d : s.diagnostics) diags.push_back(diagnostic_json(d));
     return {{"vertex", s.vertex}, {"fragment", s.fragment}, {"glsl_version", s.version},
             {"rejected", s.rejected}, {"diagnostics", diags}, {"warnings", s.warnings},
+            {"cannot_check", s.cannot_check}, {"asks_reduced_precision", s.asks_reduced_precision},
+            {"rejected_as_written", s.rejected_as_written},
             {"timings_ms", {{"glslang", s.glslang_ms}, {"driver_compile_link", s.driver_ms}}}};
 }
 
@@ -93,6 +100,10 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
         c.tolerance.coverage_margin = j["tolerance"].value("coverage_margin_px", c.tolerance.coverage_margin);
     }
     if (j.contains("reference_drift_pixels")) c.reference_drift = j["reference_drift_pixels"].get<size_t>();
+    if (j.contains("at_16_bits")) {
+        const auto& h = j["at_16_bits"];
+        c.at_16_bits = SixteenBitRun{h.value("passed", false), h.value("max_error_lsb", 0.0), h.value("failing_pixels", size_t(0))};
+    }
     if (j.contains("raw")) {
         const auto& r = j["raw"];
         c.raw = {r.value("negative", size_t(0)), r.value("above_one", size_t(0)), r.value("nan", size_t(0)),
@@ -151,6 +162,9 @@ ShaderReport shader_from_json(const nlohmann::json& j) {
     s.version = j.value("glsl_version", "");
     s.rejected = j.value("rejected", false);
     s.warnings = j.value("warnings", std::vector<std::string>{});
+    s.cannot_check = j.value("cannot_check", "");
+    s.asks_reduced_precision = j.value("asks_reduced_precision", false);
+    s.rejected_as_written = j.value("rejected_as_written", "");
     for (const auto& d : j.value("diagnostics", nlohmann::json::array()))
         s.diagnostics.push_back({d.value("origin", ""), d.value("file", ""), d.value("line", 0), d.value("severity", ""),
                                  d.value("message", ""), d.value("source", "")});
@@ -192,6 +206,11 @@ nlohmann::json to_json(const RunReport& r) {
                      {"rmse_lsb", r.diagnosis->rmse},
                      {"closest_variant_rmse_lsb", r.diagnosis->closest_variant_rmse},
                      {"also_possible", r.diagnosis->also_possible}};
+    nlohmann::json sixteen = nullptr;
+    if (const auto s = r.sixteen_bit())
+        sixteen = {{"cases", s->cases}, {"would_fail", s->would_fail}, {"worst_lsb", s->worst_lsb},
+                   {"worst_case", s->worst_case}, {"rejected_as_written", s->rejected},
+                   {"text", sixteen_bit_text(r)}};
     return {{"tool", "glint"},
             {"command", r.command},
             {"task", r.task},
@@ -200,6 +219,8 @@ nlohmann::json to_json(const RunReport& r) {
             {"cases", cases},
             {"accounting", accounting_json(r)},
             {"diagnosis", diagnosis},
+            {"cannot_check", cannot_check_text(r)},
+            {"at_16_bits", sixteen},
             {"summary",
              {{"passed", r.count(Verdict::passed)},
               {"failed", r.count(Verdict::failed)},
@@ -208,6 +229,7 @@ nlohmann::json to_json(const RunReport& r) {
               {"not_applicable", r.count(Verdict::not_applicable)},
               {"errors", r.count(Verdict::error)},
               {"exit_code", r.exit_code()},
+              {"verdict", std::string(run_verdict_word(r))},
               {"wall_ms", r.wall_ms}}}};
 }
 

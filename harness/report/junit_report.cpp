@@ -41,8 +41,10 @@ std::string to_junit_xml(const RunReport& r) {
         else if (is_failure(c.verdict)) ++failures;
     }
     const bool rejected = r.any_rejected();
-    const size_t tests = r.cases.size() + (rejected ? 1 : 0);
+    const bool unchecked = !rejected && r.any_cannot_check();
+    const size_t tests = r.cases.size() + (rejected || unchecked ? 1 : 0);
     failures += rejected ? 1 : 0;
+    errors += unchecked ? 1 : 0;
     const std::string suite = "glint " + r.command + (r.task.empty() ? "" : " --task " + r.task);
 
     std::string x = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
@@ -57,6 +59,7 @@ std::string to_junit_xml(const RunReport& r) {
     property("verdict", run_verdict_word(r));
     if (const std::string d = run_diagnosis_text(r); !d.empty()) property("diagnosis", d);
     if (r.diagnosis && !r.diagnosis->name.empty()) property("mistake", r.diagnosis->name);
+    if (const std::string note = sixteen_bit_text(r); !note.empty()) property("at_16_bits", note);
     if (!r.task.empty()) property("task", r.task);
     if (!r.gl.renderer.empty()) property("gl", r.gl.renderer + " | " + r.gl.version);
     for (const auto& s : r.shaders) {
@@ -76,6 +79,13 @@ std::string to_junit_xml(const RunReport& r) {
         x += "    <testcase" + attr("classname", task) + attr("name", "shaders") + attr("time", seconds(ms)) + ">\n";
         x += "      <failure" + attr("type", "rejected") + attr("message", "shader rejected: " + first_shader_error(r)) +
              ">" + escape_markup(details) + "</failure>\n";
+        x += "    </testcase>\n";
+    } else if (r.any_cannot_check()) {
+        const std::string why = cannot_check_text(r);
+        x += "    <testcase" + attr("classname", r.task.empty() ? "shaders" : r.task) + attr("name", "shaders") +
+             attr("time", "0.000") + ">\n";
+        x += "      <error" + attr("type", "cannot-check") + attr("message", why) + ">" + escape_markup(why) +
+             "</error>\n";
         x += "    </testcase>\n";
     }
     for (const auto& c : r.cases) {

@@ -18,6 +18,21 @@ struct ShaderReport {
     std::vector<Diagnostic> diagnostics;  // glslang's and the driver's
     std::vector<std::string> warnings;    // binding
     double glslang_ms = 0.0, driver_ms = 0.0;
+    // Why the pair could not be judged (an unbound sampler); no case runs. "" when it could.
+    std::string cannot_check;
+    bool asks_reduced_precision = false;  // mediump or lowp anywhere: the check runs it at 16 bits too
+    std::string rejected_as_written;      // the driver's error for the as-written pair, when it rejects only that
+};
+
+inline constexpr int kExitCannotCheck = 5;
+
+// The 16-bit run of every case, summed up (shaders that ask for mediump or lowp).
+struct SixteenBitSummary {
+    size_t cases = 0;
+    size_t would_fail = 0;
+    double worst_lsb = 0.0;
+    std::string worst_case;
+    std::string rejected;  // the driver rejects the pair as written: no case ran so
 };
 
 struct RunReport {
@@ -31,9 +46,14 @@ struct RunReport {
 
     size_t count(Verdict v) const;
     bool any_rejected() const;
-    int exit_code() const;  // 0 all pass, 1 a case fails, 2 a shader is rejected
+    bool any_cannot_check() const;
+    // No shader pair was rejected or beyond checking: its cases ran.
+    bool ran_cases() const { return !any_rejected() && !any_cannot_check(); }
+    // 0 all pass, 1 a case fails, 2 a shader is rejected, 5 a shader cannot be checked (an unbound sampler)
+    int exit_code() const;
     // The rendered-and-compared cases, slowest (total time) first: what accuracy cost what time.
     std::vector<const CaseOutcome*> by_total_time() const;
+    std::optional<SixteenBitSummary> sixteen_bit() const;  // nullopt: no shader asks for mediump or lowp
 };
 
 }  // namespace glint

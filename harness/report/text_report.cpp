@@ -8,6 +8,8 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include "report/outcome_text.hpp"
+
 namespace glint {
 
 bool colour_wanted(int fd) {
@@ -57,6 +59,7 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
                            s.rejected ? paint(colour, "31;1", "  -> shader rejected") : "");
         for (const auto& d : s.diagnostics) out << "  " << d.format() << "\n";
         for (const auto& w : s.warnings) out << "  " << paint(colour, "33", "warning: ") << w << "\n";
+        if (!s.cannot_check.empty()) out << "  " << paint(colour, "35;1", "cannot check: ") << s.cannot_check << "\n";
     }
     size_t width = 4;
     for (const auto& c : r.cases) width = std::max(width, c.name.size());
@@ -108,14 +111,15 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
     } else if (r.count(Verdict::failed)) {  // only rendered-and-compared failures can be diagnosed
         out << "no known mistake explains the failing images clearly\n";
     }
+    if (const std::string note = sixteen_bit_text(r); !note.empty()) out << note << "\n";
     size_t failing = 0;
     for (const auto& c : r.cases) failing += is_failure(c.verdict);
     const size_t passed = r.count(Verdict::passed), na = r.count(Verdict::not_applicable);
     const int code = r.exit_code();
-    const char* word = code == 0 ? "PASS" : code == 2 ? "SHADER REJECTED" : "FAIL";
+    const std::string_view word = run_verdict_word(r);
     out << fmt::format("{} passed, {} failed", passed, failing);
     if (na) out << fmt::format(", {} not applicable", na);
-    out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == 0 ? "32;1" : "31;1", word));
+    out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == 0 ? "32;1" : code == kExitCannotCheck ? "35;1" : "31;1", word));
 }
 
 }  // namespace glint

@@ -31,6 +31,15 @@ struct StageTimes {
     double total_ms() const { return render_ms + reference_ms + compare_ms + diagnose_ms; }
 };
 
+// The second run of a shader that asks for mediump or lowp: as written, which
+// this llvmpipe evaluates at 16 bits as a phone or tablet does (desktop
+// browsers, and the check's verdict, use fp32). It never changes the verdict.
+struct SixteenBitRun {
+    bool passed = false;
+    double max_error = 0.0;  // LSB
+    size_t failing = 0;      // pixels beyond tolerance
+};
+
 struct CaseOutcome {
     std::string name;
     std::string description;
@@ -45,7 +54,8 @@ struct CaseOutcome {
     RawAnomalies raw;
     StageTimes times;
     std::vector<std::string> warnings;
-    std::optional<size_t> reference_drift;  // pixels where the CPU reference no longer reproduces references/
+    std::optional<size_t> reference_drift;
+    std::optional<SixteenBitRun> at_16_bits;  // pixels where the CPU reference no longer reproduces references/
 
     // For reports (empty when the case did not render).
     Rgba8Image shown;

@@ -8,6 +8,7 @@
 #include "reference/reference_renderer.hpp"
 #include "report/png_io.hpp"
 #include "run/reference_images.hpp"
+#include "scene/param_overrides.hpp"
 #include "util/error.hpp"
 #include "util/stopwatch.hpp"
 
@@ -56,6 +57,17 @@ std::string raw_warning(const RawAnomalies& a) {
     return w.empty() ? w : "raw fragColor: " + w;
 }
 
+// The same case with the pair as written (mediump and lowp at 16 bits on
+// llvmpipe): judged against the same tolerance, with no diagnosis; its result
+// is a note beside the verdict, never the verdict.
+SixteenBitRun sixteen_bit_run(const ShaderUnderTest& shader, const Scene& scene, const std::vector<UniformValue>& uniforms,
+                              const CaseFile& c, GlRenderer& renderer) {
+    const GlRenderer::Output r =
+        renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+    const Judgement j = judge(scene, r.raw, shown_image(r.model_pass), c.tolerance, false);
+    return {j.passed, j.result.metrics.max_error, j.result.metrics.failing};
+}
+
 }  // namespace
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
@@ -84,8 +96,10 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         return out;
     }
     try {
-        const Scene scene = build_scene(c, options.mesh_dir);
-        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
+        Scene scene = build_scene(c, options.mesh_dir);
+        // A headlight shader: the case's light moves to its camera, for the GL upload and the reference alike.
+        if (shader.binding.headlight()) move_light_to_camera(scene);
+        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene, &out.warnings);
 
         // --repeat N: the render's time is the median of N renders (the first
         // one's image is judged; llvmpipe renders the same image every time).
@@ -116,6 +130,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         out.explaining = j.explaining;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
+        if (shader.as_written) out.at_16_bits = sixteen_bit_run(shader, scene, uniforms, c, renderer);
         if (cmp.metrics.undefined)
             out.warnings.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",
                                                cmp.metrics.undefined, undefined_ops_text(cmp.metrics.undefined_ops)));

@@ -13,22 +13,58 @@ std::vector<Diagnostic> ShaderUnderTest::errors() const {
     return out;
 }
 
-std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides) {
+namespace {
+
+ShaderPair promoted(const ShaderPair& p) {
+    ShaderPair out = p;
+    out.vertex.text = promote_precision(p.vertex.text);
+    out.fragment.text = promote_precision(p.fragment.text);
+    return out;
+}
+
+// The driver saw the promoted text: quote the student's own line.
+void quote_student_lines(std::vector<Diagnostic>& diagnostics, const ShaderPair& compiled) {
+    for (auto& d : diagnostics) {
+        if (d.line <= 0) continue;
+        for (const ShaderFile* f : {&compiled.vertex, &compiled.fragment})
+            if (d.file == f->name) d.quoted = student_line(*f, d.line);
+    }
+}
+
+}  // namespace
+
+std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides,
+                                                const ShaderOptions& options) {
     auto s = std::make_unique<ShaderUnderTest>();
     s->sources = std::move(sources);
+    s->compiled = apply_convention(options.convention, s->sources);
     Stopwatch glslang_time;
-    s->validation = validate_with_glslang(s->sources);
+    s->validation = validate_with_glslang(s->compiled);
     s->glslang_ms = glslang_time.ms();
 
     // The driver compiles even when glslang rejects: its log is reported too,
     // and the two disagree sometimes.
     GlContext& context = GlContext::acquire(api_for(s->validation.version));
     s->gl = context.info();
+    s->asks_reduced_precision = asks_for_reduced_precision(s->sources.vertex.text) ||
+                                asks_for_reduced_precision(s->sources.fragment.text);
+    const bool promote = options.precision == PrecisionMode::browser && s->asks_reduced_precision;
     Stopwatch driver_time;
-    s->program = std::make_unique<GlProgram>(s->sources);
+    s->program = std::make_unique<GlProgram>(promote ? promoted(s->compiled) : s->compiled);
     s->driver_ms = driver_time.ms();
     s->driver_diagnostics = s->program->diagnostics();
-    if (!s->rejected()) s->binding = resolve_binding(s->validation.reflection, overrides);
+    if (promote) quote_student_lines(s->driver_diagnostics, s->compiled);
+    if (s->rejected()) return s;
+    if (promote) {
+        s->as_written = std::make_unique<GlProgram>(s->compiled);
+        if (!s->as_written->ok()) {
+            for (const auto& d : s->as_written->diagnostics())
+                if (d.severity == "error" && s->rejected_as_written.empty()) s->rejected_as_written = d.format();
+            if (s->rejected_as_written.empty()) s->rejected_as_written = "it does not compile or link";
+            s->as_written.reset();
+        }
+    }
+    s->binding = resolve_binding(s->validation.reflection, overrides, options.convention);
     return s;
 }
 

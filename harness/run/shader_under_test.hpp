@@ -1,6 +1,8 @@
 #pragma once
-// A shader pair made ready once, for all the cases it runs: glslang's compile,
-// link and reflection; the driver's compile and link; the binding of its inputs.
+// A shader pair made ready once, for all the cases it runs: the convention's
+// prelude; glslang's compile, link and reflection of the student's text; the
+// driver's compile and link of the text a desktop browser would run (mediump
+// and lowp promoted, unless --precision as-written); the binding of its inputs.
 #include <memory>
 #include <string>
 #include <vector>
@@ -8,15 +10,28 @@
 #include "gl/egl_context.hpp"
 #include "gl/gl_program.hpp"
 #include "scene/binding.hpp"
+#include "shader/convention.hpp"
 #include "shader/glslang_validator.hpp"
+#include "shader/precision.hpp"
 
 namespace glint {
 
+struct ShaderOptions {
+    Convention convention = Convention::shaderlab;
+    PrecisionMode precision = PrecisionMode::browser;
+};
+
 struct ShaderUnderTest {
-    ShaderPair sources;
+    ShaderPair sources;   // as the student wrote them
+    ShaderPair compiled;  // with the convention's prelude: what glslang sees
     ValidationResult validation;
-    std::unique_ptr<GlProgram> program;
+    std::unique_ptr<GlProgram> program;  // what the verdict is on
     std::vector<Diagnostic> driver_diagnostics;
+    // A pair that asks for mediump or lowp, checked with them promoted: the
+    // same pair as written, which llvmpipe runs at 16 bits (null when it does not apply).
+    bool asks_reduced_precision = false;
+    std::unique_ptr<GlProgram> as_written;
+    std::string rejected_as_written;  // the driver's first error, when only the as-written pair fails
     Binding binding;
     GlInfo gl;
     double glslang_ms = 0.0;
@@ -28,6 +43,7 @@ struct ShaderUnderTest {
 
 // Validates and compiles; binds only when both compilers accept the pair.
 // Throws InputError when an active input cannot be bound.
-std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides);
+std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides,
+                                                const ShaderOptions& options = {});
 
 }  // namespace glint

@@ -23,17 +23,23 @@ GlRenderer& renderer_for(GlApi api) {
 void emit(const RunOptions& o, const nlohmann::json& event) { send_progress(o.progress_fd, dump_json(event)); }
 
 void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report) {
-    auto shader = prepare_shader(g.shaders, g.binds);
+    auto shader = prepare_shader(g.shaders, g.binds, g.options);
     report.gl = shader->gl;
     emit(options, {{"event", "gl"}, {"vendor", report.gl.vendor}, {"renderer", report.gl.renderer},
                    {"version", report.gl.version}, {"platform", report.gl.platform}});
     ShaderReport sr{g.shaders.vertex.name, g.shaders.fragment.name, shader->validation.version.str(),
                     shader->rejected(), shader->validation.diagnostics, shader->binding.warnings,
-                    shader->glslang_ms, shader->driver_ms};
+                    shader->glslang_ms, shader->driver_ms, "", false, ""};
     sr.diagnostics.insert(sr.diagnostics.end(), shader->driver_diagnostics.begin(), shader->driver_diagnostics.end());
+    if (!shader->rejected()) {
+        sr.cannot_check = shader->binding.cannot_check_reason();
+        sr.asks_reduced_precision = g.options.precision == PrecisionMode::browser && shader->asks_reduced_precision;
+        sr.rejected_as_written = shader->rejected_as_written;
+    }
+    const bool runs_cases = !shader->rejected() && sr.cannot_check.empty();
     emit(options, {{"event", "shader"}, {"shader", shader_to_json(sr)}});
     report.shaders.push_back(std::move(sr));
-    if (shader->rejected()) return;
+    if (!runs_cases) return;
     GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
     for (const CaseFile* c : g.cases) {
         emit(options, {{"event", "case_start"}, {"name", c->name}});
@@ -68,7 +74,9 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
     const bool finished = child.kind == ChildOutcome::Kind::exited && child.exit_code == 0;
     const Verdict interrupted = child.kind == ChildOutcome::Kind::timed_out ? Verdict::timed_out : Verdict::crashed;
     const std::string why = child.describe() + (child_error.empty() ? "" : ": " + child_error);
-    const bool rejected = !report.shaders.empty() && report.shaders.back().rejected && current.empty() && done.empty();
+    const bool rejected = !report.shaders.empty() &&
+                          (report.shaders.back().rejected || !report.shaders.back().cannot_check.empty()) &&
+                          current.empty() && done.empty();
     bool reached = false;
     for (const CaseFile* c : g.cases) {
         auto it = std::find_if(done.begin(), done.end(), [&](const auto& o) { return o.name == c->name; });

@@ -14,6 +14,7 @@ namespace glint {
 struct SuiteGroup {
     ShaderPair shaders;
     BindOverrides binds;
+    ShaderOptions options;  // convention, precision
     std::vector<const CaseFile*> cases;
 };
 

@@ -9,8 +9,25 @@
 namespace glint {
 
 bool Binding::binds(std::string_view semantic_name) const {
-    return std::any_of(uniforms.begin(), uniforms.end(),
-                       [&](const auto& u) { return u.semantic && u.semantic->name == semantic_name; });
+    return std::any_of(uniforms.begin(), uniforms.end(), [&](const auto& u) {
+        if (u.semantic && u.semantic->name == semantic_name) return true;
+        if (!u.expression) return false;
+        const auto used = u.expression->semantics();
+        return std::any_of(used.begin(), used.end(), [&](const Semantic* s) { return s->name == semantic_name; });
+    });
+}
+
+std::string Binding::cannot_check_reason() const {
+    if (unbound_samplers.empty()) return "";
+    std::string names, flags;
+    for (const auto& s : unbound_samplers) {
+        names += fmt::format("{}{}", names.empty() ? "" : ", ", s);
+        flags += fmt::format("{}--bind {}=1,1,1", flags.empty() ? "" : " ", s);
+    }
+    return fmt::format("the shader samples {} {}, which no --bind gives a texture, so its image depends on data glint "
+                       "does not have; bind a 1x1 constant texture with {} (white makes a diffuse map plain "
+                       "lighting; the reference does not see the texture)",
+                       unbound_samplers.size() == 1 ? "texture" : "textures", names, flags);
 }
 
 bool Binding::needs(AttributeSemantic a) const {
@@ -33,8 +50,40 @@ namespace {
 std::string semantics_of_type(GlslType type, SemanticKind kind) {
     std::string list;
     for (const auto& s : all_semantics())
-        if (s.type == type && s.kind == kind) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", s.name);
+        if (s.kind == kind && (kind == SemanticKind::uniform ? provides(s, type) : s.type == type))
+            list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", s.name);
     return list.empty() ? "(none of this type)" : list;
+}
+
+bool is_sampler(GlslType t) { return t == GlslType::sampler2d || t == GlslType::sampler_cube; }
+
+// --bind SAMPLER=R,G,B[,A] with each channel in 0..1.
+std::optional<std::array<double, 4>> texture_colour(const std::string& spec) {
+    std::optional<Value> v = parse_value(spec, GlslType::vec4);
+    if (!v || std::count(spec.begin(), spec.end(), ',') < 2) {
+        v = parse_value(spec, GlslType::vec3);
+        if (!v || std::count(spec.begin(), spec.end(), ',') != 2) return std::nullopt;
+        v->data.push_back(1.0);
+    }
+    std::array<double, 4> rgba{};
+    for (size_t i = 0; i < 4; ++i) {
+        if (!(v->data[i] >= 0.0 && v->data[i] <= 1.0)) return std::nullopt;
+        rgba[i] = v->data[i];
+    }
+    return rgba;
+}
+
+// The uniform type an expression's result fills, or why it does not.
+std::optional<std::string> expression_mismatch(const BindExpression& e, GlslType type) {
+    const int n = e.size();
+    const bool fits = (n == 1 && type == GlslType::float_) || (n == 2 && type == GlslType::vec2) ||
+                      (n == 3 && type == GlslType::vec3) || (n == 4 && type == GlslType::vec4) ||
+                      (n == 3 && type == GlslType::vec4 && e.vec4_w());
+    if (fits) return std::nullopt;
+    if (n == 3 && type == GlslType::vec4)
+        return std::string("gives a vec3 whose w is not known: its vector semantics are not all points (w = 1), "
+                           "directions (w = 0) or colours (alpha 1)");
+    return fmt::format("gives a {} for a {} uniform", n == 1 ? "float" : fmt::format("vec{}", n), glsl_type_name(type));
 }
 
 // "weights[0]" is how GL names the first element of an array; the user writes
@@ -64,21 +113,32 @@ const std::string* find_override(const BindOverrides& overrides, const std::stri
 
 }  // namespace
 
-Binding resolve_binding(const Reflection& reflection, const BindOverrides& overrides) {
+Binding resolve_binding(const Reflection& reflection, const BindOverrides& overrides, Convention convention) {
     Binding binding;
     std::vector<std::string> problems;
     std::vector<std::string> used;
 
     for (const auto& u : reflection.uniforms) {
-        if (u.type == GlslType::sampler2d || u.type == GlslType::sampler_cube) {
-            binding.warnings.push_back(fmt::format("uniform {} ({}) is left at texture unit 0 with no texture bound",
-                                                   u.name, glsl_type_name(u.type)));
+        if (is_sampler(u.type)) {
+            const std::string* spec = find_override(overrides, u.name);
+            if (!spec) {
+                binding.unbound_samplers.push_back(base_name(u.name));
+                continue;
+            }
+            const std::string key = overrides.find(u.name) != overrides.end() ? u.name : base_name(u.name);
+            used.push_back(key);
+            if (const auto rgba = texture_colour(*spec))
+                binding.textures.push_back({u.name, u.type, *rgba});
+            else
+                problems.push_back(fmt::format("--bind {}={}: a sampler takes the colour of a 1x1 texture, R,G,B or "
+                                               "R,G,B,A with each channel in 0..1 (e.g. --bind {}=1,1,1)",
+                                               key, *spec, key));
             continue;
         }
         const std::vector<std::string> names = element_names(u);
         std::vector<std::string> unbound;
         for (const std::string& name : names) {
-            UniformBinding b{name, u.type, nullptr, std::nullopt};
+            UniformBinding b{name, u.type, nullptr, nullptr, std::nullopt};
             const std::string* spec = find_override(overrides, name);
             const std::string key = overrides.find(name) != overrides.end() ? name : base_name(name);
             if (spec) used.push_back(key);
@@ -88,19 +148,33 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
                 } else if (auto v = parse_value(*spec, u.type)) {
                     b.constant = *v;
                 } else {
-                    problems.push_back(fmt::format("--bind {}={}: not a semantic, nor a {} constant; semantics of type {}: {}",
-                                                   key, *spec, glsl_type_name(u.type), glsl_type_name(u.type),
-                                                   semantics_of_type(u.type, SemanticKind::uniform)));
-                    continue;
+                    // Not a name nor a constant: an expression of semantics, or a mistake it points at.
+                    const std::string label = fmt::format("--bind {}={}", key, *spec);
+                    try {
+                        auto e = std::make_shared<const BindExpression>(BindExpression::parse(*spec, label));
+                        if (auto why = expression_mismatch(*e, u.type)) {
+                            problems.push_back(fmt::format("{}: uniform {} is {}, but the expression {}", label, name,
+                                                           glsl_type_name(u.type), *why));
+                            continue;
+                        }
+                        b.expression = std::move(e);
+                    } catch (const InputError& e) {
+                        problems.push_back(fmt::format("{}\n  (not a semantic, nor a {} constant, nor an expression; "
+                                                       "semantics of type {}: {})",
+                                                       e.what(), glsl_type_name(u.type), glsl_type_name(u.type),
+                                                       semantics_of_type(u.type, SemanticKind::uniform)));
+                        continue;
+                    }
                 }
             } else {
-                b.semantic = default_semantic_for(base_name(name));
+                b.semantic = default_semantic_for(base_name(name), convention);
+                b.by_name = b.semantic != nullptr;
             }
-            if (!b.semantic && !b.constant) {
+            if (!b.semantic && !b.constant && !b.expression) {
                 unbound.push_back(name);
                 continue;
             }
-            if (b.semantic && b.semantic->type != u.type) {
+            if (b.semantic && !provides(*b.semantic, u.type)) {
                 problems.push_back(fmt::format("uniform {} is {} but \"{}\" is {}; semantics of type {}: {}", name,
                                                glsl_type_name(u.type), b.semantic->name, glsl_type_name(b.semantic->type),
                                                glsl_type_name(u.type), semantics_of_type(u.type, SemanticKind::uniform)));
@@ -125,7 +199,7 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
     for (const auto& a : reflection.attributes) {
         const std::string* spec = find_override(overrides, a.name);
         if (spec) used.push_back(a.name);
-        const Semantic* s = spec ? find_semantic(*spec) : default_semantic_for(a.name);
+        const Semantic* s = spec ? find_semantic(*spec) : default_semantic_for(a.name, convention);
         if (!s || s->kind != SemanticKind::attribute) {
             problems.push_back(fmt::format("active attribute {} {} has no binding; use --bind {}=SEMANTIC with one of: {}",
                                            glsl_type_name(a.type), a.name, a.name,
@@ -156,6 +230,7 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
 }
 
 LightSupport light_support(const Binding& binding) {
+    if (binding.headlight()) return LightSupport::headlight;
     const bool point = binding.binds("Light Position");
     const bool directional = binding.binds("Light Direction");
     if (point && directional) return LightSupport::both;
@@ -166,33 +241,65 @@ LightSupport light_support(const Binding& binding) {
 
 bool supports(LightSupport support, LightType type) {
     switch (support) {
-        case LightSupport::both: case LightSupport::hard_coded: return true;
+        case LightSupport::both: case LightSupport::hard_coded: case LightSupport::headlight: return true;
         case LightSupport::point: return type == LightType::point;
         case LightSupport::directional: return type == LightType::directional;
     }
     return false;
 }
 
-std::vector<UniformValue> evaluate_uniforms(const Binding& binding, const Scene& scene) {
+namespace {
+
+std::optional<Value> evaluate_one(const UniformBinding& u, const Scene& scene) {
+    if (u.constant) return u.constant;
+    if (u.semantic) return evaluate_as(*u.semantic, u.type, scene);
+    std::optional<std::vector<double>> v = u.expression->evaluate(scene);
+    if (!v) return std::nullopt;
+    if (u.type == GlslType::vec4 && v->size() == 3) v->push_back(*u.expression->vec4_w());
+    return Value{u.type, std::move(*v)};
+}
+
+// What the binding names, for messages: "Specular" or the expression's text.
+std::string bound_to(const UniformBinding& u) {
+    return u.semantic ? fmt::format("\"{}\"", u.semantic->name) : fmt::format("\"{}\"", u.expression->text());
+}
+
+// The scene lacks it only because its light is the other kind.
+bool other_light_only(const UniformBinding& u, const Scene& scene) {
+    std::vector<const Semantic*> used = u.semantic ? std::vector<const Semantic*>{u.semantic} : u.expression->semantics();
+    return std::all_of(used.begin(), used.end(), [&](const Semantic* s) {
+        return s->evaluate(scene) || s->name == "Light Position" || s->name == "Light Direction";
+    });
+}
+
+}  // namespace
+
+std::vector<UniformValue> evaluate_uniforms(const Binding& binding, const Scene& scene, std::vector<std::string>* warnings) {
     std::vector<UniformValue> out;
+    std::string zeroed;
     for (const auto& u : binding.uniforms) {
-        if (u.constant) {
-            out.push_back({u.name, *u.constant});
-            continue;
-        }
-        if (auto v = u.semantic->evaluate(scene)) {
+        if (auto v = evaluate_one(u, scene)) {
             out.push_back({u.name, std::move(*v)});
             continue;
         }
-        const bool other_light = u.semantic->name == "Light Position" || u.semantic->name == "Light Direction";
-        if (other_light) {
-            out.push_back({u.name, Value{u.type, std::vector<double>(size_t(component_count(u.type)), 0.0)}});
+        const Value zero{u.type, std::vector<double>(size_t(component_count(u.type)), 0.0)};
+        if (other_light_only(u, scene)) {
+            out.push_back({u.name, zero});
             continue;
         }
-        throw InputError(fmt::format("uniform {} is bound to \"{}\", which task {}'s scene does not define; "
+        if (u.by_name) {
+            out.push_back({u.name, zero});
+            zeroed += fmt::format("{}{} ({})", zeroed.empty() ? "" : ", ", u.name, u.semantic->name);
+            continue;
+        }
+        throw InputError(fmt::format("uniform {} is bound to {}, which task {}'s scene does not define; "
                                      "bind it to a constant with --bind {}=VALUE",
-                                     u.name, u.semantic->name, task_info(scene.task).name, u.name));
+                                     u.name, bound_to(u), task_info(scene.task).name, u.name));
     }
+    if (warnings && !zeroed.empty())
+        warnings->push_back(fmt::format("task {} does not define {}: left at 0, as ShaderLabWeb leaves a uniform "
+                                        "nothing is attached to",
+                                        task_info(scene.task).name, zeroed));
     return out;
 }
 

@@ -69,7 +69,8 @@ std::string format_vec(const glm::dvec3& v) { return fmt::format("({:g}, {:g}, {
 }  // namespace
 
 bool ParamOverrides::empty() const {
-    return !ka && !kd && !ks && !shininess && !object_color && !light_color && !light_position && !light_direction;
+    return !ka && !kd && !ks && !shininess && !object_color && !light_color && !light_position && !light_direction &&
+           !light_at_camera;
 }
 
 std::string ParamOverrides::describe() const {
@@ -84,6 +85,7 @@ std::string ParamOverrides::describe() const {
     if (object_color) add("object_color", format_vec(*object_color));
     if (light_color) add("light.color", format_vec(*light_color));
     if (light_position) add("light.position", format_vec(*light_position));
+    if (light_at_camera) add("light.position", "camera");
     if (light_direction) add("light.direction", format_vec(*light_direction));
     return out;
 }
@@ -105,10 +107,16 @@ ParamOverrides parse_param_flags(const std::vector<std::string>& flags, Task tas
             throw InputError(fmt::format("--param {}: task {} does not use {}", flag, task_info(task).name, info->name));
         if (!seen.insert(info->key).second)
             throw InputError(fmt::format("--param {}: {} is given twice", flag, info->name));
+        if (info->key == Key::light_position && trim(text) == "camera") {
+            out.light_at_camera = true;
+            continue;
+        }
         const auto numbers = parse_numbers(text);
         if (!numbers || int(numbers->size()) != info->arity)
             throw InputError(fmt::format("--param {}: {} takes {}", flag, info->name,
-                                         info->arity == 1 ? "one finite number" : "three finite numbers, X,Y,Z"));
+                                         info->arity == 1                     ? "one finite number"
+                                         : info->key == Key::light_position ? "three finite numbers, X,Y,Z, or camera"
+                                                                            : "three finite numbers, X,Y,Z"));
         const auto& n = *numbers;
         switch (info->key) {
             case Key::ka: out.ka = n[0]; break;
@@ -125,7 +133,7 @@ ParamOverrides parse_param_flags(const std::vector<std::string>& flags, Task tas
                 break;
         }
     }
-    if (out.light_position && out.light_direction)
+    if ((out.light_position || out.light_at_camera) && out.light_direction)
         throw InputError("--param light.position and light.direction: a scene has one light, give one of them");
     return out;
 }
@@ -147,6 +155,13 @@ void apply_param_overrides(const ParamOverrides& p, Scene& scene) {
         scene.light.direction = *p.light_direction;
         scene.light.position = glm::dvec3(0.0);
     }
+    if (p.light_at_camera) move_light_to_camera(scene);
+}
+
+void move_light_to_camera(Scene& scene) {
+    scene.light.type = LightType::point;
+    scene.light.position = scene.camera.position;
+    scene.light.direction = glm::dvec3(0.0);
 }
 
 }  // namespace glint

@@ -8,7 +8,9 @@
 // material.kd, material.ks, material.shininess, material.object_color (or
 // object_color), light.color, light.position, light.direction. light.position
 // turns every case's light into that point light, light.direction into that
-// directional light (the vector towards the light), whatever the case had.
+// directional light (the vector towards the light), whatever the case had;
+// light.position=camera makes it a headlight: each case's light moves to that
+// case's camera (a point light there).
 #include <optional>
 #include <string>
 #include <vector>
@@ -22,6 +24,9 @@ namespace glint {
 struct ParamOverrides {
     std::optional<double> ka, kd, ks, shininess;
     std::optional<glm::dvec3> object_color, light_color, light_position, light_direction;
+    bool light_at_camera = false;  // light.position=camera
+
+    bool moves_light() const { return light_position || light_direction || light_at_camera; }
 
     bool empty() const;
     // "ka=0.1, light.direction=(-1, 1, 1)": for reports.
@@ -34,5 +39,8 @@ struct ParamOverrides {
 ParamOverrides parse_param_flags(const std::vector<std::string>& flags, Task task);
 
 void apply_param_overrides(const ParamOverrides& params, Scene& scene);
+
+// A headlight: the scene's light becomes a point light at its camera, keeping its colour.
+void move_light_to_camera(Scene& scene);
 
 }  // namespace glint

@@ -59,6 +59,9 @@ const std::array kSemantics{
     Semantic{"Model View Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.view_matrix() * s.model_matrix()); }},
     Semantic{"Model View Projection Matrix", U, GlslType::mat4, [](const S& s) -> std::optional<Value> { return of(s.projection_matrix() * s.view_matrix() * s.model_matrix()); }},
     Semantic{"View Normal Matrix", U, GlslType::mat3, [](const S& s) -> std::optional<Value> { return of(glm::transpose(glm::inverse(upper3(s.view_matrix() * s.model_matrix())))); }},
+    // A headlight: a shader that puts its light at the camera. Binding it moves
+    // each case's light there (a point light at the camera), for both paths.
+    Semantic{"Headlight Position", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.camera_position()); }},
     // The scene's light and material.
     Semantic{"Light Position", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
         if (s.light.type != LightType::point) return std::nullopt;
@@ -87,6 +90,46 @@ bool iequals(std::string_view a, std::string_view b) {
            });
 }
 
+// vec3 semantics that have a vec4 form, and its w.
+struct Vec4Form {
+    std::string_view semantic;
+    double w;
+};
+constexpr std::array kVec4Forms{
+    Vec4Form{"Camera Position", 1.0}, Vec4Form{"Camera Target", 1.0},      Vec4Form{"Model Position", 1.0},
+    Vec4Form{"Light Position", 1.0},  Vec4Form{"Headlight Position", 1.0}, Vec4Form{"Light Direction", 0.0},
+    Vec4Form{"Model Rotation Axis", 0.0}, Vec4Form{"Light Color", 1.0},    Vec4Form{"Object Color", 1.0},
+};
+
+// mat4 semantics of affine transforms, whose upper 3x3 is a meaningful mat3
+// (a projection's is not).
+constexpr std::array<std::string_view, 5> kAffineMat4{"Model Matrix", "View Matrix", "Inverse View Matrix",
+                                                      "Inverse Model Matrix", "Model View Matrix"};
+
+// mat3 semantics with a mat4 form. A normal matrix's is the 4x4
+// inverse-transpose of its matrix, as WebGL2 Fundamentals' u_worldInverseTranspose
+// (its upper 3x3 is the mat3 form); a rotation's is the 4x4 with no translation.
+struct Mat4Form {
+    std::string_view semantic;
+    glm::dmat4 (*matrix)(const S&);
+};
+const std::array kMat4Forms{
+    Mat4Form{"Normal Matrix", [](const S& s) { return glm::transpose(glm::inverse(s.model_matrix())); }},
+    Mat4Form{"View Normal Matrix", [](const S& s) { return glm::transpose(glm::inverse(s.view_matrix() * s.model_matrix())); }},
+    Mat4Form{"Camera Rotation", [](const S& s) { return glm::dmat4(upper3(s.camera.camera_to_world())); }},
+    Mat4Form{"Model Transform", [](const S& s) { return glm::dmat4(upper3(s.model_matrix())); }},
+};
+
+const Mat4Form* mat4_form(const Semantic& semantic) {
+    for (const auto& f : kMat4Forms)
+        if (f.semantic == semantic.name) return &f;
+    return nullptr;
+}
+
+bool affine_mat4(const Semantic& semantic) {
+    return std::find(kAffineMat4.begin(), kAffineMat4.end(), semantic.name) != kAffineMat4.end();
+}
+
 struct DefaultName {
     std::string_view variable;
     std::string_view semantic;
@@ -111,9 +154,56 @@ constexpr std::array kContract{
     DefaultName{"vertexTextureCoordinates", "Vertex Texture Coordinates"},
 };
 
+// three.js's built-in uniforms and attributes (the ShaderMaterial prelude; a
+// RawShaderMaterial declares them itself). Its normalMatrix is the VIEW normal matrix.
+constexpr std::array kThreeJs{
+    DefaultName{"modelMatrix", "Model Matrix"},
+    DefaultName{"modelViewMatrix", "Model View Matrix"},
+    DefaultName{"projectionMatrix", "Projection Matrix"},
+    DefaultName{"viewMatrix", "View Matrix"},
+    DefaultName{"normalMatrix", "View Normal Matrix"},
+    DefaultName{"cameraPosition", "Camera Position"},
+    DefaultName{"isOrthographic", "Orthographic Projection?"},
+    DefaultName{"position", "Vertex Position"},
+    DefaultName{"normal", "Vertex Normal"},
+    DefaultName{"uv", "Vertex Texture Coordinates"},
+};
+
 }  // namespace
 
 std::span<const Semantic> all_semantics() { return kSemantics; }
+
+std::optional<double> vec4_w(const Semantic& semantic) {
+    for (const auto& f : kVec4Forms)
+        if (f.semantic == semantic.name) return f.w;
+    return std::nullopt;
+}
+
+bool provides(const Semantic& semantic, GlslType type) {
+    if (semantic.type == type) return true;
+    if (semantic.kind != SemanticKind::uniform) return false;
+    if (semantic.type == GlslType::vec3 && type == GlslType::vec4) return vec4_w(semantic).has_value();
+    if (semantic.type == GlslType::mat4 && type == GlslType::mat3) return affine_mat4(semantic);
+    if (semantic.type == GlslType::mat3 && type == GlslType::mat4) return mat4_form(semantic) != nullptr;
+    return false;
+}
+
+std::optional<Value> evaluate_as(const Semantic& semantic, GlslType type, const Scene& scene) {
+    std::optional<Value> v = semantic.evaluate(scene);
+    if (!v || semantic.type == type) return v;
+    if (type == GlslType::vec4) {
+        v->type = GlslType::vec4;
+        v->data.push_back(vec4_w(semantic).value_or(1.0));
+        return v;
+    }
+    if (type == GlslType::mat3) {
+        glm::dmat4 m;
+        std::copy(v->data.begin(), v->data.end(), glm::value_ptr(m));
+        return of(upper3(m));
+    }
+    if (const Mat4Form* f = mat4_form(semantic); f && type == GlslType::mat4) return of(f->matrix(scene));
+    return std::nullopt;
+}
 
 const Semantic* find_semantic(std::string_view name) {
     for (const auto& s : kSemantics)
@@ -121,7 +211,10 @@ const Semantic* find_semantic(std::string_view name) {
     return nullptr;
 }
 
-const Semantic* default_semantic_for(std::string_view variable_name) {
+const Semantic* default_semantic_for(std::string_view variable_name, Convention convention) {
+    if (convention != Convention::shaderlab)
+        for (const auto& d : kThreeJs)
+            if (d.variable == variable_name) return find_semantic(d.semantic);
     for (const auto& d : kContract)
         if (d.variable == variable_name) return find_semantic(d.semantic);
     return nullptr;

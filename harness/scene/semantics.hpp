@@ -10,6 +10,7 @@
 
 #include "scene/scene.hpp"
 #include "scene/value.hpp"
+#include "shader/convention.hpp"
 
 namespace glint {
 
@@ -28,11 +29,25 @@ struct Semantic {
 };
 
 std::span<const Semantic> all_semantics();
+
+// Whether `semantic` can fill a uniform of `type`: its own type, or another
+// form of the same quantity. A vec3 fills a vec4 with w = 1 for a point (a
+// position), w = 0 for a direction, alpha 1 for a colour; a mat4 of an affine
+// transform fills a mat3 with its upper 3x3 (GLSL's mat3(m)); a normal matrix
+// fills a mat4 as the 4x4 inverse-transpose (WebGL2 Fundamentals'
+// u_worldInverseTranspose), a rotation as the 4x4 with no translation.
+bool provides(const Semantic& semantic, GlslType type);
+// The value as `type` (provides() must hold); nullopt where the scene does not define it.
+std::optional<Value> evaluate_as(const Semantic& semantic, GlslType type, const Scene& scene);
+// The w a vec3 semantic gets in a vec4: 1 (point, colour), 0 (direction); nullopt: none makes sense.
+std::optional<double> vec4_w(const Semantic& semantic);
 // Case-insensitive lookup by name.
 const Semantic* find_semantic(std::string_view name);
 // The semantic a variable is bound to when no --bind names it: the uniform
 // contract of the reference shaders (mMatrix, lightPosition, ...) and
-// ShaderLabWeb's attribute names.
-const Semantic* default_semantic_for(std::string_view variable_name);
+// ShaderLabWeb's attribute names; under --convention three or three-raw, the
+// names three.js gives its built-in uniforms and attributes (modelMatrix,
+// normalMatrix as the view-space normal matrix, position, normal, uv, ...).
+const Semantic* default_semantic_for(std::string_view variable_name, Convention convention = Convention::shaderlab);
 
 }  // namespace glint

@@ -100,9 +100,13 @@ std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile*
         } else {
             continue;  // informational chatter
         }
-        if (file && d.line > 0) {
+        if (file && d.line > 0 && d.line <= file->prelude_lines) {
+            d.file = file->name + " (the convention's prelude)";
+            d.quoted = source_line(*file, d.line);
+        } else if (file && d.line > 0) {
             d.file = file->name;
             d.quoted = source_line(*file, d.line);
+            d.line -= file->prelude_lines;
         } else if (file) {
             d.file = file->name;
         }
@@ -110,6 +114,8 @@ std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile*
     }
     return out;
 }
+
+std::string student_line(const ShaderFile& file, int line) { return source_line(file, line + file.prelude_lines); }
 
 ShaderFile read_shader_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);

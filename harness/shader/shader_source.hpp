@@ -11,6 +11,9 @@ enum class Stage { vertex, fragment };
 struct ShaderFile {
     std::string name;  // what messages call it: the path the user gave
     std::string text;
+    // Lines a convention put before the student's first (three.js's prelude):
+    // messages subtract them, so they point at the student's own lines.
+    int prelude_lines = 0;
 };
 
 struct ShaderPair {
@@ -46,5 +49,8 @@ struct Diagnostic {
 std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile* file, const std::string& origin);
 
 ShaderFile read_shader_file(const std::string& path);
+
+// The text of the student's line `line` (counted after any prelude), trimmed at the end.
+std::string student_line(const ShaderFile& file, int line);
 
 }  // namespace glint

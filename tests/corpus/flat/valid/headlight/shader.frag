@@ -1,0 +1,26 @@
+#version 300 es
+precision highp float;
+
+in vec3 worldPosition;
+uniform vec3 headlightPosition; // the light sits on the camera
+uniform vec3 objectColor;
+uniform vec3 lightColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+uniform vec3 cameraPosition;
+out vec4 fragColor;
+
+void main() {
+    vec3 n = normalize(cross(dFdx(worldPosition), dFdy(worldPosition)));
+    vec3 p = worldPosition;
+    vec3 color;
+    vec3 l = normalize(headlightPosition - p);
+    vec3 v = normalize(cameraPosition - p);
+    float diffuse = kd * clamp(dot(n, l), 0.0, 1.0);
+    vec3 h = normalize(l + v);
+    float specular = ks * pow(clamp(dot(n, h), 0.0, 1.0), shininess);
+    color = (ka + diffuse) * objectColor * lightColor + specular * lightColor;
+    fragColor = vec4(color, 1.0);
+}

@@ -1,0 +1,26 @@
+precision highp float;
+
+varying vec3 vWorldPosition;
+uniform vec3 uLightPosition;
+uniform vec3 uLightDirection;
+uniform bool uDirectional;
+uniform vec3 uColor;
+uniform vec3 uLightColor;
+uniform float uKa;
+uniform float uKd;
+uniform float uKs;
+uniform float uShininess;
+
+void main() {
+    vec3 n = normalize(cross(dFdx(vWorldPosition), dFdy(vWorldPosition)));
+    vec3 p = vWorldPosition;
+    vec3 color;
+    vec3 l = uDirectional ? normalize(uLightDirection)
+                          : normalize(uLightPosition - p);
+    vec3 v = normalize(cameraPosition - p);
+    float diffuse = uKd * clamp(dot(n, l), 0.0, 1.0);
+    vec3 h = normalize(l + v);
+    float specular = uKs * pow(clamp(dot(n, h), 0.0, 1.0), uShininess);
+    color = (uKa + diffuse) * uColor * uLightColor + specular * uLightColor;
+    gl_FragColor = vec4(color, 1.0);
+}

@@ -1,0 +1,8 @@
+#version 100
+precision lowp float;
+
+varying vec3 vColor;
+
+void main() {
+    gl_FragColor = vec4(vColor, 1.0);
+}

@@ -1,0 +1,7 @@
+precision highp float;
+
+varying vec3 vColor;
+
+void main() {
+    gl_FragColor = vec4(vColor, 1.0);
+}

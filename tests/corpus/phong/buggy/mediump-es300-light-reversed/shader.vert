@@ -1,0 +1,18 @@
+#version 300 es
+// WebGL 2 tutorial style: mediump, as most templates declare it.
+precision mediump float;
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+
+out vec3 worldPosition;
+out vec3 worldNormal;
+
+void main() {
+    vec4 worldPos = mMatrix * vec4(vertexPosition, 1.0);
+    worldPosition = worldPos.xyz;
+    worldNormal = transpose(inverse(mat3(mMatrix))) * vertexNormal;
+    gl_Position = pMatrix * vMatrix * worldPos;
+}
