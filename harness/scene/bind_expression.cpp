@@ -112,6 +112,7 @@ BindExpression BindExpression::parse(std::string_view text, std::string_view lab
             p.skip_spaces();
             if (p.peek() == '.') {
                 p.advance();
+                p.skip_spaces();
                 const size_t swizzle = p.pos();
                 while (!p.at_end() && std::isalpha(static_cast<unsigned char>(p.peek()))) {
                     const int i = component_index(p.peek());

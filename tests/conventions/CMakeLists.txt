@@ -132,3 +132,66 @@ glint_convention_test(param/reference-with-params 0 --task phong "${ref}/phong.v
   --param ka=0.2 --param shininess=8 --param light.color=1,0.9,0.8 --param object_color=0.2,0.6,1)
 glint_convention_test(param/reference-light-direction 0 MATCH "pass +phong/sphere-fine " --task phong
   "${ref}/phong.vert" "${ref}/phong.frag" --param light.direction=-1,1,1)
+
+set(corpus "${PROJECT_SOURCE_DIR}/tests/corpus")
+
+# Precision as browsers run it (issue 9): mediump runs at highp by default, the
+# 16-bit run is a note beside the verdict, --precision as-written runs it as written.
+set(prec "${conv}/precision")
+glint_convention_test(precision/mediump-passes-with-16-bit-note 0
+  MATCH "at 16 bits \\(mediump as phones run it\\): [0-9]+ of 25 cases would fail, worst [0-9]+ LSB in phong/.*verdict: PASS"
+  --task phong "${ref}/phong.vert" "${prec}/phong-mediump.frag")
+glint_convention_test(precision/as-written-fails-at-16-bits 1 MATCH "verdict: FAIL" --task phong
+  "${ref}/phong.vert" "${prec}/phong-mediump.frag" --precision as-written)
+glint_convention_test(precision/errors-on-the-students-line 2 MATCH "mediump-syntax-error.frag:11: error"
+  --task lambert "${ref}/lambert.vert" "${prec}/mediump-syntax-error.frag")
+glint_convention_test(precision/unknown-mode 3 MATCH "--precision fp16: not one of browser, as-written"
+  --task phong "${ref}/phong.vert" "${ref}/phong.frag" --precision fp16)
+
+# --bind expressions: a bad one is an input error that shows where parsing stopped.
+file(STRINGS "${corpus}/phong/valid/derived-bindings/args.txt" derived_binds_bad_ambient)
+list(TRANSFORM derived_binds_bad_ambient REPLACE "^ambientColor=.*" "ambientColor=Ambient*Objekt Color")
+glint_convention_test(bind/expression-unknown-semantic 3
+  MATCH "--bind ambientColor=Ambient\\*Objekt Color: \"Objekt Color\" is not a uniform semantic \\(at column 9\\)"
+  --task phong "${corpus}/phong/valid/derived-bindings/shader.vert" "${corpus}/phong/valid/derived-bindings/shader.frag"
+  ${derived_binds_bad_ambient})
+glint_convention_test(bind/expression-bad-component 3 MATCH "\"Light Position\" \\(vec3\\) has no component w"
+  --task lambert "${ref}/lambert.vert" "${ref}/lambert.frag" --bind "lightPosition=Light Position.w")
+glint_convention_test(bind/expression-dangling-operator 3 MATCH "expected a semantic or a number after this"
+  --task lambert "${ref}/lambert.vert" "${ref}/lambert.frag" --bind "objectColor=Object Color*")
+glint_convention_test(bind/expression-wrong-size 3 MATCH "uniform objectColor is vec3, but the expression gives a float"
+  --task lambert "${ref}/lambert.vert" "${ref}/lambert.frag" --bind "objectColor=Light Position.x*2")
+
+# A headlight: --param light.position=camera moves each case's light to its
+# camera for both paths, so the same shader fails without it.
+set(headlight "${corpus}/phong/valid/headlight-camera")
+glint_convention_test(headlight/camera-light-without-param-fails 1 --task phong
+  "${headlight}/shader.vert" "${headlight}/shader.frag")
+glint_convention_test(headlight/light-position-camera-and-direction 3 MATCH "give one of them" --task phong
+  "${headlight}/shader.vert" "${headlight}/shader.frag" --param light.position=camera --param light.direction=0,0,1)
+
+# Textures: a sampler takes a 1x1 constant colour; nothing bound is "cannot check" (exit 5).
+set(textured "${corpus}/phong/valid/texture-white")
+glint_convention_test(texture/colour-out-of-range 3 MATCH "a sampler takes the colour of a 1x1 texture" --task phong
+  "${textured}/shader.vert" "${textured}/shader.frag" --bind diffuseMap=2,0,0)
+glint_convention_test(texture/unbound-is-cannot-check 5
+  MATCH "cannot check: the shader samples texture diffuseMap.*--bind diffuseMap=1,1,1.*verdict: CANNOT CHECK"
+  --task phong "${textured}/shader.vert" "${textured}/shader.frag" --no-isolation)
+
+# three.js ShaderMaterial: messages name the student's own lines, not the prelude's.
+glint_convention_test(threejs/material-error-on-students-line 2 MATCH "material-syntax-error/shader.frag:8: error: vNormall"
+  --task phong "${conv}/threejs/material-syntax-error/shader.vert" "${conv}/threejs/material-syntax-error/shader.frag"
+  --convention three)
+glint_convention_test(threejs/unknown-convention 3 MATCH "--convention babylon: not one of shaderlab, three, three-raw"
+  --task phong "${ref}/phong.vert" "${ref}/phong.frag" --convention babylon)
+# The Raw shaders of threejs/ checked again with the convention's default names instead of --bind.
+glint_convention_test(threejs/raw-default-names 0 --task phong --convention three-raw
+  "${conv}/threejs/phong/shader.vert" "${conv}/threejs/phong/shader.frag"
+  --bind "pointLightPosition=Light Position" --bind "pointLightColor=Light Color" --bind "diffuse=Object Color"
+  --bind ambientStrength=Ambient --bind diffuseStrength=Diffuse --bind specularStrength=Specular)
+
+# A uniform the task does not define (a Phong shader handed in for Lambert) is
+# 0 with a warning, judged like any shader: a failing verdict, not an input error.
+glint_convention_test(contract/undefined-by-task-is-zero 1
+  MATCH "task lambert does not define lightColor \\(Light Color\\), ka \\(Ambient\\), kd \\(Diffuse\\), ks \\(Specular\\), shininess \\(Shininess\\): left at 0"
+  --task lambert "${ref}/phong.vert" "${ref}/phong.frag")
