@@ -32,6 +32,7 @@ struct GradeArgs {
     double timeout_s = 10.0;
     double memory_limit_mib = -1;
     std::vector<std::string> binds;
+    std::string convention, precision;
 };
 
 std::atomic<bool> g_stop{false};
@@ -134,6 +135,8 @@ int run_grade(const GradeArgs& a) {
         o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
     }
     if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
+    if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
+    if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
     if (!a.binds.empty()) {
         o.extra.push_back("--bind");
         o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
@@ -184,7 +187,7 @@ Verb add_grade_verb(CLI::App& app) {
         "grade",
         "Grade a folder of submissions (one sub-folder each: one *.vert and one *.frag, or a ShaderLabWeb export) in "
         "parallel; per-submission reports and summary.csv in OUTDIR. Exit 0 once every submission has a verdict "
-        "(pass, fail, rejected, input-error, timed-out, crashed), 3 on usage errors");
+        "(pass, fail, rejected, input-error, timed-out, crashed, cannot-check), 3 on usage errors");
     cmd->add_option("DIR", args->dir, "folder with one sub-folder per submission")->required();
     cmd->add_option("--task", args->task, "lambert | gouraud | phong | blinn-phong | flat")->required();
     cmd->add_option("--jobs,-j", args->jobs, "submissions checked at once (default 2)")->check(CLI::Range(1, 256));
@@ -199,6 +202,8 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_option("--assets", args->assets,
                     "ShaderLabWeb's public/assets (teapot.obj, sphere.obj) for the scenes of exported projects, as for check");
     cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE for every submission, as for check")->take_all();
+    cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw for every submission, as for check");
+    cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
     add_common_options(cmd, args->common, false);
     return {cmd, [args] { return run_grade(*args); }};
 }

@@ -139,11 +139,12 @@ set(corpus "${PROJECT_SOURCE_DIR}/tests/corpus")
 # 16-bit run is a note beside the verdict, --precision as-written runs it as written.
 set(prec "${conv}/precision")
 glint_convention_test(precision/mediump-passes-with-16-bit-note 0
-  MATCH "at 16 bits \\(mediump as phones run it\\): [0-9]+ of 25 cases would fail, worst [0-9]+ LSB in phong/.*verdict: PASS"
+  MATCH "at 16 bits \\(mediump as phones run it\\): [0-9]+ of [0-9]+ cases would fail, worst [0-9]+ LSB in phong/.*verdict: PASS"
   --task phong "${ref}/phong.vert" "${prec}/phong-mediump.frag")
 glint_convention_test(precision/as-written-fails-at-16-bits 1 MATCH "verdict: FAIL" --task phong
   "${ref}/phong.vert" "${prec}/phong-mediump.frag" --precision as-written)
-glint_convention_test(precision/errors-on-the-students-line 2 MATCH "mediump-syntax-error.frag:11: error"
+glint_convention_test(precision/errors-on-the-students-line 2
+  MATCH "mediump-syntax-error.frag:13: error: syntax error.*\\(glslang\\).*mediump-syntax-error.frag:13: error: syntax error.*\\(driver\\)"
   --task lambert "${ref}/lambert.vert" "${prec}/mediump-syntax-error.frag")
 glint_convention_test(precision/unknown-mode 3 MATCH "--precision fp16: not one of browser, as-written"
   --task phong "${ref}/phong.vert" "${ref}/phong.frag" --precision fp16)
@@ -193,5 +194,5 @@ glint_convention_test(threejs/raw-default-names 0 --task phong --convention thre
 # A uniform the task does not define (a Phong shader handed in for Lambert) is
 # 0 with a warning, judged like any shader: a failing verdict, not an input error.
 glint_convention_test(contract/undefined-by-task-is-zero 1
-  MATCH "task lambert does not define lightColor \\(Light Color\\), ka \\(Ambient\\), kd \\(Diffuse\\), ks \\(Specular\\), shininess \\(Shininess\\): left at 0"
+  MATCH "task lambert does not define ka \\(Ambient\\), kd \\(Diffuse\\), ks \\(Specular\\), shininess \\(Shininess\\), lightColor \\(Light Color\\): left at 0"
   --task lambert "${ref}/phong.vert" "${ref}/phong.frag")

@@ -146,6 +146,16 @@ TEST(ClassifyCheck, RejectedNamesTheFirstError) {
     EXPECT_DOUBLE_EQ(r.score, 0.0);
 }
 
+TEST(ClassifyCheck, CannotCheckIsItsOwnVerdict) {
+    nlohmann::json j = report_with({});
+    j["cannot_check"] = "cannot check: the shader samples texture diffuseMap, ... --bind diffuseMap=1,1,1";
+    const auto r = classify_check(pair_submission(), exited(5), j, "");
+    EXPECT_EQ(r.verdict, GradeVerdict::cannot_check);
+    EXPECT_EQ(grade_verdict_name(r.verdict), "cannot-check");
+    EXPECT_NE(r.diagnosis.find("--bind diffuseMap=1,1,1"), std::string::npos) << r.diagnosis;
+    EXPECT_EQ(r.score, 0.0);
+}
+
 TEST(ClassifyCheck, InputErrorsQuoteGlint) {
     auto r = classify_check(pair_submission(), exited(3), std::nullopt,
                             "glint: active uniform vec3 tint has no binding; use --bind tint=SEMANTIC\n");

@@ -5,6 +5,7 @@ if(NOT GLINT_DATA_TESTS_ONLY)
     junit_report_test.cpp
     gradescope_report_test.cpp
     html_report_test.cpp
+    cannot_check_report_test.cpp
   )
   target_include_directories(glint_report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(glint_report_tests PRIVATE glint_core GTest::gtest_main)

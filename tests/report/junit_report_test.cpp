@@ -10,12 +10,7 @@ namespace {
 
 using test::XmlElement;
 
-std::vector<XmlElement> named(const test::XmlParse& p, const std::string& name) {
-    std::vector<XmlElement> out;
-    for (const auto& e : p.elements)
-        if (e.name == name) out.push_back(e);
-    return out;
-}
+using test::named;
 
 // The <testcase> with this name and the elements nested right inside it.
 std::vector<std::string> children_of_case(const test::XmlParse& p, const std::string& case_name) {

@@ -111,4 +111,14 @@ inline RunReport rejected_report() {
     return r;
 }
 
+// A pair whose sampler nothing binds: no case ran, exit 5.
+inline RunReport cannot_check_report() {
+    RunReport r = rejected_report();
+    r.shaders[0].rejected = false;
+    r.shaders[0].diagnostics.clear();
+    r.shaders[0].cannot_check = "the shader samples texture diffuseMap, which no --bind gives a texture; "
+                                "bind a 1x1 constant texture with --bind diffuseMap=1,1,1";
+    return r;
+}
+
 }  // namespace glint::test

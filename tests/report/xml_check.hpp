@@ -100,4 +100,12 @@ inline XmlParse parse_xml(const std::string& x) {
     return p;
 }
 
+// The parsed elements with this name, in document order.
+inline std::vector<XmlElement> named(const XmlParse& p, const std::string& name) {
+    std::vector<XmlElement> out;
+    for (const auto& e : p.elements)
+        if (e.name == name) out.push_back(e);
+    return out;
+}
+
 }  // namespace glint::test

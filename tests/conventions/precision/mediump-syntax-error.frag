@@ -1,5 +1,6 @@
 #version 300 es
-// A mediump shader with a missing semicolon on line 11: the message must point
+// A mediump shader with a missing semicolon on line 12 (both compilers report
+// it at line 13, where the next statement starts): the messages must point
 // at the student's own line although the driver sees the text promoted to highp.
 precision mediump float;
 
