@@ -209,7 +209,7 @@ nlohmann::json to_json(const RunReport& r) {
     nlohmann::json sixteen = nullptr;
     if (const auto s = r.sixteen_bit())
         sixteen = {{"cases", s->cases}, {"would_fail", s->would_fail}, {"worst_lsb", s->worst_lsb},
-                   {"worst_case", s->worst_case}, {"rejected_as_written", s->rejected},
+                   {"worst_case", s->worst_case}, {"rejected_as_written", s->rejected}, {"not_run", s->missing},
                    {"text", sixteen_bit_text(r)}};
     return {{"tool", "glint"},
             {"command", r.command},

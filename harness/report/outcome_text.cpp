@@ -21,12 +21,14 @@ std::string sixteen_bit_text(const RunReport& r) {
     if (!s) return "";
     const std::string head = "at 16 bits (mediump as phones run it): ";
     if (!s->rejected.empty()) return head + "the driver rejects the shaders as written: " + s->rejected;
-    if (s->cases == 0) return head + "no case ran";
+    const std::string missing =
+        s->missing ? fmt::format(" ({} more not run at 16 bits: that run's time ran out)", s->missing) : "";
+    if (s->cases == 0) return head + "no case ran" + missing;
     if (s->would_fail == 0)
         return head + fmt::format("all {} cases would still pass (worst {:.2f} LSB in {})", s->cases, s->worst_lsb,
-                                  s->worst_case);
+                                  s->worst_case) + missing;
     return head + fmt::format("{} of {} cases would fail, worst {:.0f} LSB in {}", s->would_fail, s->cases,
-                              s->worst_lsb, s->worst_case);
+                              s->worst_lsb, s->worst_case) + missing;
 }
 
 std::string run_diagnosis_text(const RunReport& r) {

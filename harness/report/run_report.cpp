@@ -32,7 +32,10 @@ std::optional<SixteenBitSummary> RunReport::sixteen_bit() const {
     for (const auto& s : shaders)
         if (!s.rejected_as_written.empty()) out.rejected = s.rejected_as_written;
     for (const auto& c : cases) {
-        if (!c.at_16_bits) continue;
+        if (!c.at_16_bits) {
+            out.missing += c.verdict == Verdict::passed || c.verdict == Verdict::failed;
+            continue;
+        }
         ++out.cases;
         if (!c.at_16_bits->passed) ++out.would_fail;
         if (out.worst_case.empty() || c.at_16_bits->max_error > out.worst_lsb) {

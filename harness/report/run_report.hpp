@@ -33,6 +33,7 @@ struct SixteenBitSummary {
     double worst_lsb = 0.0;
     std::string worst_case;
     std::string rejected;  // the driver rejects the pair as written: no case ran so
+    size_t missing = 0;    // compared cases the 16-bit pass did not reach (its time ran out)
 };
 
 struct RunReport {

@@ -57,18 +57,31 @@ std::string raw_warning(const RawAnomalies& a) {
     return w.empty() ? w : "raw fragColor: " + w;
 }
 
-// The same case with the pair as written (mediump and lowp at 16 bits on
-// llvmpipe): judged against the same tolerance, with no diagnosis; its result
-// is a note beside the verdict, never the verdict.
-SixteenBitRun sixteen_bit_run(const ShaderUnderTest& shader, const Scene& scene, const std::vector<UniformValue>& uniforms,
-                              const CaseFile& c, GlRenderer& renderer) {
-    const GlRenderer::Output r =
-        renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
-    const Judgement j = judge(scene, r.raw, shown_image(r.model_pass), c.tolerance, false);
-    return {j.passed, j.result.metrics.max_error, j.result.metrics.failing};
+// The scene a case runs for this shader: a headlight shader's light moves
+// to the case's camera, for the GL upload and the reference alike.
+Scene scene_for(const ShaderUnderTest& shader, const CaseFile& c, const RunOptions& options) {
+    Scene scene = build_scene(c, options.mesh_dir);
+    if (shader.binding.headlight()) move_light_to_camera(scene);
+    return scene;
 }
 
 }  // namespace
+
+std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
+                                                 const RunOptions& options) {
+    if (!shader.as_written || !supports(light_support(shader.binding), c.scene.light.type)) return std::nullopt;
+    if (c.mesh.needs_mesh_dir() && options.mesh_dir.empty()) return std::nullopt;
+    try {
+        const Scene scene = scene_for(shader, c, options);
+        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
+        const GlRenderer::Output r =
+            renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+        const Judgement j = judge(scene, r.raw, shown_image(r.model_pass), c.tolerance, false);
+        return SixteenBitRun{j.passed, j.result.metrics.max_error, j.result.metrics.failing};
+    } catch (const std::exception&) {
+        return std::nullopt;  // the verdict's own run reports what went wrong
+    }
+}
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
     CaseOutcome out;
@@ -96,9 +109,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         return out;
     }
     try {
-        Scene scene = build_scene(c, options.mesh_dir);
-        // A headlight shader: the case's light moves to its camera, for the GL upload and the reference alike.
-        if (shader.binding.headlight()) move_light_to_camera(scene);
+        const Scene scene = scene_for(shader, c, options);
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene, &out.warnings);
 
         // --repeat N: the render's time is the median of N renders (the first
@@ -130,7 +141,6 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         out.explaining = j.explaining;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
-        if (shader.as_written) out.at_16_bits = sixteen_bit_run(shader, scene, uniforms, c, renderer);
         if (cmp.metrics.undefined)
             out.warnings.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",
                                                cmp.metrics.undefined, undefined_ops_text(cmp.metrics.undefined_ops)));

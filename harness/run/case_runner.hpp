@@ -21,6 +21,14 @@ struct RunOptions {
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
 
+// The case once more with the pair as written, for a shader that asks for
+// mediump or lowp (llvmpipe runs them at 16 bits, as phones do): judged against
+// the same tolerance without a diagnosis. A note beside the verdict, never the
+// verdict, so it runs after the verdict's run (isolated: in a child of its own,
+// so its time never counts against the verdict's). nullopt where the case does not apply.
+std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
+                                                 const RunOptions& options);
+
 // The scene with its mesh built: the single place a CaseFile becomes a Scene.
 Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir);
 

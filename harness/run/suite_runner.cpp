@@ -50,6 +50,38 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     }
 }
 
+using SixteenBitResults = std::vector<std::pair<std::string, SixteenBitRun>>;
+
+// The 16-bit pass of a group whose shader asks for mediump or lowp.
+void run_sixteen_bit_pass(const SuiteGroup& g, const RunOptions& options, SixteenBitResults& out) {
+    auto shader = prepare_shader(g.shaders, g.binds, g.options);
+    if (shader->rejected() || !shader->as_written || !shader->binding.cannot_check_reason().empty()) return;
+    GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
+    for (const CaseFile* c : g.cases) {
+        const auto r = run_case_at_16_bits(*shader, *c, renderer, options);
+        if (!r) continue;
+        emit(options, {{"event", "at_16_bits"}, {"name", c->name}, {"passed", r->passed},
+                       {"max_error_lsb", r->max_error}, {"failing_pixels", r->failing}});
+        out.emplace_back(c->name, *r);
+    }
+}
+
+// Whether the group just run (the report's last shader pair) gets a 16-bit pass.
+bool wants_sixteen_bit_pass(const RunReport& report) {
+    if (report.shaders.empty()) return false;
+    const ShaderReport& s = report.shaders.back();
+    return s.asks_reduced_precision && !s.rejected && s.cannot_check.empty() && s.rejected_as_written.empty();
+}
+
+void merge_sixteen_bit(const SixteenBitResults& results, RunReport& report) {
+    for (const auto& [name, r] : results)
+        for (auto it = report.cases.rbegin(); it != report.cases.rend(); ++it)
+            if (it->name == name) {
+                if (it->verdict == Verdict::passed || it->verdict == Verdict::failed) it->at_16_bits = r;
+                break;
+            }
+}
+
 // Rebuilds a group's part of the report from the child's progress lines; a
 // child that did not finish leaves its current case timed out or crashed and
 // the cases after it not run.
@@ -107,7 +139,13 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
 RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& options) {
     Stopwatch wall;
     RunReport report;
-    for (const auto& g : groups) run_group(g, options, report);
+    for (const auto& g : groups) {
+        run_group(g, options, report);
+        if (!wants_sixteen_bit_pass(report)) continue;
+        SixteenBitResults results;
+        run_sixteen_bit_pass(g, options, results);
+        merge_sixteen_bit(results, report);
+    }
     report.diagnosis = combined_diagnosis(report.cases);
     report.wall_ms = wall.ms();
     return report;
@@ -132,6 +170,29 @@ RunReport run_suite_isolated(const std::vector<SuiteGroup>& groups, const RunOpt
             },
             limits);
         collect_group(g, child, report);
+        if (!wants_sixteen_bit_pass(report)) continue;
+        // Its own child and time limit: the note never costs the verdict its time.
+        const ChildOutcome pass = run_isolated(
+            [&](int fd) {
+                RunOptions child_options = options;
+                child_options.progress_fd = fd;
+                child_options.image_dir.clear();
+                SixteenBitResults ignored;
+                try {
+                    run_sixteen_bit_pass(g, child_options, ignored);
+                } catch (const std::exception&) {
+                }
+                return 0;
+            },
+            limits);
+        SixteenBitResults results;
+        for (const auto& line : pass.lines) {
+            const auto j = nlohmann::json::parse(line, nullptr, false);
+            if (j.is_discarded() || j.value("event", "") != "at_16_bits") continue;
+            results.emplace_back(j.value("name", ""), SixteenBitRun{j.value("passed", false), j.value("max_error_lsb", 0.0),
+                                                                    j.value("failing_pixels", size_t(0))});
+        }
+        merge_sixteen_bit(results, report);
     }
     report.diagnosis = combined_diagnosis(report.cases);
     report.wall_ms = wall.ms();
