@@ -11,7 +11,8 @@
 int main(int argc, char** argv) {
     using namespace glint;
     CLI::App app{"glint: a headless conformance harness for GLSL lighting shaders (ShaderLabWeb conventions).\n"
-                 "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error."};
+                 "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error, "
+                 "4 internal error, 5 cannot check (a texture sampler no --bind gives a texture)."};
     app.require_subcommand(1);
     app.set_version_flag("--version", "glint 0.1.0");
     const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
