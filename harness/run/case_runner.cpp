@@ -42,6 +42,12 @@ Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir) {
     return scene;
 }
 
+Scene build_scene_for(const ShaderUnderTest& shader, const CaseFile& c, const std::filesystem::path& mesh_dir) {
+    Scene scene = build_scene(c, mesh_dir);
+    if (shader.binding.headlight()) move_light_to_camera(scene);
+    return scene;
+}
+
 namespace {
 
 std::string raw_warning(const RawAnomalies& a) {
@@ -57,14 +63,6 @@ std::string raw_warning(const RawAnomalies& a) {
     return w.empty() ? w : "raw fragColor: " + w;
 }
 
-// The scene a case runs for this shader: a headlight shader's light moves
-// to the case's camera, for the GL upload and the reference alike.
-Scene scene_for(const ShaderUnderTest& shader, const CaseFile& c, const RunOptions& options) {
-    Scene scene = build_scene(c, options.mesh_dir);
-    if (shader.binding.headlight()) move_light_to_camera(scene);
-    return scene;
-}
-
 }  // namespace
 
 std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
@@ -72,7 +70,7 @@ std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, 
     if (!shader.as_written || !supports(light_support(shader.binding), c.scene.light.type)) return std::nullopt;
     if (c.mesh.needs_mesh_dir() && options.mesh_dir.empty()) return std::nullopt;
     try {
-        const Scene scene = scene_for(shader, c, options);
+        const Scene scene = build_scene_for(shader, c, options.mesh_dir);
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
         const GlRenderer::Output r =
             renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
@@ -109,7 +107,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         return out;
     }
     try {
-        const Scene scene = scene_for(shader, c, options);
+        const Scene scene = build_scene_for(shader, c, options.mesh_dir);
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene, &out.warnings);
 
         // --repeat N: the render's time is the median of N renders (the first

@@ -31,5 +31,8 @@ std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, 
 
 // The scene with its mesh built: the single place a CaseFile becomes a Scene.
 Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir);
+// The scene the case runs for this shader: a headlight shader's light moved to
+// the case's camera (for the GL upload and the reference alike).
+Scene build_scene_for(const ShaderUnderTest& shader, const CaseFile& c, const std::filesystem::path& mesh_dir);
 
 }  // namespace glint

@@ -98,7 +98,7 @@ SweepRow measure(const ShaderUnderTest& shader, GlRenderer& renderer, const Swee
     row.height = c.scene.height;
     if (c.mesh.needs_mesh_dir() && plan.mesh_dir.empty())
         throw InputError(fmt::format("case {} needs the OBJ mesh {}: say where it is with --meshes DIR", c.name, c.mesh.file));
-    const Scene scene = build_scene(c, plan.mesh_dir);
+    const Scene scene = build_scene_for(shader, c, plan.mesh_dir);
     row.vertices = scene.mesh->vertex_count();
     row.triangles = scene.mesh->triangle_count();
     if (!supports(light_support(shader.binding), scene.light.type))

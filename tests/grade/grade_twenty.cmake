@@ -43,6 +43,8 @@ pair(valid-desktop-glsl-330 pass "${corpus}/valid/desktop-glsl-330/shader.vert"
 # Correct, but its normalMatrix uniform needs a --bind that grade is not given.
 pair(needs-bind input-error "${corpus}/valid/glsl-es-100/shader.vert" "${corpus}/valid/glsl-es-100/shader.frag")
 file(GLOB buggy LIST_DIRECTORIES true "${corpus}/buggy/*")
+# The issue-9 style shaders (mediump-..., three-..., ...) are checked by the corpus tests; some need flags.
+list(FILTER buggy EXCLUDE REGEX "/(mediump|lowp|vec4|mat4|headlight|derived|texture|three)-[^/]*$")
 foreach(dir IN LISTS buggy)
   get_filename_component(n "${dir}" NAME)
   pair("buggy-${n}" fail "${dir}/shader.vert" "${dir}/shader.frag")

@@ -221,13 +221,15 @@ TEST(EvaluateUniforms, ValuesOfTheScene) {
     EXPECT_EQ(values[2].value.data, Data{0.25});
 }
 
-TEST(EvaluateUniforms, QuantityTheTaskLacksThrows) {
+TEST(EvaluateUniforms, QuantityTheTaskLacksThrowsWhenABindNamesIt) {
     Reflection r;
     r.uniforms = {var("ks", GlslType::float_)};
     const Binding b = resolve_binding(r, {});
     Scene lambert;  // task lambert: material.ks is nullopt
+    // Bound by the contract's name, it is 0, as ShaderLabWeb leaves it (issue 9).
+    EXPECT_EQ(evaluate_uniforms(b, lambert)[0].value.data, Data{0.0});
     try {
-        evaluate_uniforms(b, lambert);
+        evaluate_uniforms(resolve_binding(r, {{"ks", "Specular"}}), lambert);
         FAIL() << "expected InputError";
     } catch (const InputError& e) {
         EXPECT_NE(std::string(e.what()).find("--bind ks="), std::string::npos) << e.what();
