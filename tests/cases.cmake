@@ -47,10 +47,11 @@ foreach(dir IN LISTS case_dirs)
   set_tests_properties("cases-run/${dir}" PROPERTIES FIXTURES_SETUP "cases-${dir}")
 endforeach()
 
-# 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken,hostile}/<name>/shader.{vert,frag},
+# 2. Shader corpora: tests/corpus/<task>/{valid,buggy,broken,hostile,unbound}/<name>/shader.{vert,frag},
 #    optional args.txt (one extra argument per line). valid must pass (exit 0),
 #    buggy must fail (1), broken must be rejected (2), hostile (endless loops,
-#    huge allocations) must end as a verdict within its time limit (1).
+#    huge allocations) must end as a verdict within its time limit (1), unbound
+#    (a texture sampler nothing binds) must be "cannot check" (5), never FAIL.
 #    buggy/<name>/diagnosis.txt: the mistake glint must name (where it is
 #    unambiguous); fails.txt: cases (one per line) that must fail, e.g. the stiff
 #    cases that exercise a mistake only extreme regimes show; fit.txt: lines
@@ -81,8 +82,10 @@ foreach(dir IN LISTS glint_corpus_dirs)
     set(code 2)
   elseif(category STREQUAL "hostile")
     set(code 1)
+  elseif(category STREQUAL "unbound")
+    set(code 5)
   else()
-    message(FATAL_ERROR "corpus category must be valid, buggy, broken or hostile: ${dir}")
+    message(FATAL_ERROR "corpus category must be valid, buggy, broken, hostile or unbound: ${dir}")
   endif()
   set(extra)
   if(EXISTS "${dir}/args.txt")
@@ -111,6 +114,9 @@ foreach(dir IN LISTS glint_corpus_dirs)
     endforeach()
     string(REPLACE ";" "," fit "${fit}")
     list(APPEND expect_args "-DFIT=${fit}")
+  endif()
+  if(category STREQUAL "unbound")
+    list(APPEND expect_args "-DMATCH=cannot check: .*--bind [A-Za-z_]+=1,1,1.*verdict: CANNOT CHECK")
   endif()
   if(category STREQUAL "hostile")
     # The verdict must name what happened, and the harness must come back on its own.

@@ -18,6 +18,7 @@ namespace glint {
 struct CheckArgs {
     CommonOptions common;
     std::string task, vert, frag, project, assets, submission, cross_check;
+    std::string precision = "browser", convention = "shaderlab";
     std::vector<std::string> binds, params;
 };
 

@@ -36,6 +36,7 @@ struct GradeArgs {
     std::vector<std::string> binds;
     std::string images = "failing";
     bool per_process = false;
+    std::string convention, precision;
 };
 
 std::atomic<bool> g_stop{false};
@@ -84,7 +85,7 @@ const char* verdict_colour(GradeVerdict v) {
         case GradeVerdict::fail: return "31;1";
         case GradeVerdict::rejected: return "31";
         case GradeVerdict::input_error: return "33";
-        case GradeVerdict::timed_out: case GradeVerdict::crashed: return "35;1";
+        case GradeVerdict::timed_out: case GradeVerdict::crashed: case GradeVerdict::cannot_check: return "35;1";
     }
     return "0";
 }
@@ -139,6 +140,8 @@ int run_grade(const GradeArgs& a) {
         o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
     }
     if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
+    if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
+    if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
     if (!a.binds.empty()) {
         o.extra.push_back("--bind");
         o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
@@ -191,7 +194,7 @@ Verb add_grade_verb(CLI::App& app) {
         "grade",
         "Grade a folder of submissions (one sub-folder each: one *.vert and one *.frag, or a ShaderLabWeb export) in "
         "parallel; per-submission reports and summary.csv in OUTDIR. Exit 0 once every submission has a verdict "
-        "(pass, fail, rejected, input-error, timed-out, crashed), 3 on usage errors");
+        "(pass, fail, rejected, input-error, timed-out, crashed, cannot-check), 3 on usage errors");
     cmd->add_option("DIR", args->dir, "folder with one sub-folder per submission")->required();
     cmd->add_option("--task", args->task, "lambert | gouraud | phong | blinn-phong | flat")->required();
     cmd->add_option("--jobs,-j", args->jobs, "submissions checked at once (default 2)")->check(CLI::Range(1, 256));
@@ -212,6 +215,8 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_flag("--per-process", args->per_process,
                   "run each submission as its own `glint check` process (slower; the default shares long-lived "
                   "isolated workers, a fresh one after any crash or timeout)");
+    cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw for every submission, as for check");
+    cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
     add_common_options(cmd, args->common, false);
     return {cmd, [args] { return run_grade(*args); }};
 }

@@ -12,7 +12,8 @@
 int main(int argc, char** argv) {
     using namespace glint;
     CLI::App app{"glint: a headless conformance harness for GLSL lighting shaders (ShaderLabWeb conventions).\n"
-                 "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error."};
+                 "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error, "
+                 "4 internal error, 5 cannot check (a texture sampler no --bind gives a texture)."};
     app.require_subcommand(1);
     // The driver is asked only when --version is given.
     app.set_version_flag("--version", [] { return version_text(); });

@@ -8,6 +8,7 @@
 #include "reference/reference_renderer.hpp"
 #include "report/png_io.hpp"
 #include "run/reference_images.hpp"
+#include "scene/param_overrides.hpp"
 #include "util/error.hpp"
 #include "util/stopwatch.hpp"
 
@@ -41,6 +42,12 @@ Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir) {
     return scene;
 }
 
+Scene build_scene_for(const ShaderUnderTest& shader, const CaseFile& c, const std::filesystem::path& mesh_dir) {
+    Scene scene = build_scene(c, mesh_dir);
+    if (shader.binding.headlight()) move_light_to_camera(scene);
+    return scene;
+}
+
 namespace {
 
 std::string raw_warning(const RawAnomalies& a) {
@@ -57,6 +64,22 @@ std::string raw_warning(const RawAnomalies& a) {
 }
 
 }  // namespace
+
+std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
+                                                 const RunOptions& options) {
+    if (!shader.as_written || !supports(light_support(shader.binding), c.scene.light.type)) return std::nullopt;
+    if (c.mesh.needs_mesh_dir() && options.mesh_dir.empty()) return std::nullopt;
+    try {
+        const Scene scene = build_scene_for(shader, c, options.mesh_dir);
+        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
+        const GlRenderer::Output r =
+            renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+        const Judgement j = judge(scene, r.raw, shown_image(r.model_pass), c.tolerance, false);
+        return SixteenBitRun{j.passed, j.result.metrics.max_error, j.result.metrics.failing};
+    } catch (const std::exception&) {
+        return std::nullopt;  // the verdict's own run reports what went wrong
+    }
+}
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
     CaseOutcome out;
@@ -84,8 +107,8 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         return out;
     }
     try {
-        const Scene scene = build_scene(c, options.mesh_dir);
-        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
+        const Scene scene = build_scene_for(shader, c, options.mesh_dir);
+        const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene, &out.warnings);
 
         // --repeat N: the render's time is the median of N renders (the first
         // one's image is judged; llvmpipe renders the same image every time).

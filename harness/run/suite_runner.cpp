@@ -23,17 +23,23 @@ GlRenderer& renderer_for(GlApi api) {
 void emit(const RunOptions& o, const nlohmann::json& event) { send_progress(o.progress_fd, dump_json(event)); }
 
 void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report) {
-    auto shader = prepare_shader(g.shaders, g.binds);
+    auto shader = prepare_shader(g.shaders, g.binds, g.options);
     report.gl = shader->gl;
     emit(options, {{"event", "gl"}, {"vendor", report.gl.vendor}, {"renderer", report.gl.renderer},
                    {"version", report.gl.version}, {"platform", report.gl.platform}});
     ShaderReport sr{g.shaders.vertex.name, g.shaders.fragment.name, shader->validation.version.str(),
                     shader->rejected(), shader->validation.diagnostics, shader->binding.warnings,
-                    shader->glslang_ms, shader->driver_ms};
+                    shader->glslang_ms, shader->driver_ms, "", false, ""};
     sr.diagnostics.insert(sr.diagnostics.end(), shader->driver_diagnostics.begin(), shader->driver_diagnostics.end());
+    if (!shader->rejected()) {
+        sr.cannot_check = shader->binding.cannot_check_reason();
+        sr.asks_reduced_precision = g.options.precision == PrecisionMode::browser && shader->asks_reduced_precision;
+        sr.rejected_as_written = shader->rejected_as_written;
+    }
+    const bool runs_cases = !shader->rejected() && sr.cannot_check.empty();
     emit(options, {{"event", "shader"}, {"shader", shader_to_json(sr)}});
     report.shaders.push_back(std::move(sr));
-    if (shader->rejected()) return;
+    if (!runs_cases) return;
     GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
     for (const CaseFile* c : g.cases) {
         emit(options, {{"event", "case_start"}, {"name", c->name}});
@@ -43,6 +49,38 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
         emit(options, {{"event", "case"}, {"case", case_to_json(outcome)}});
         report.cases.push_back(std::move(outcome));
     }
+}
+
+using SixteenBitResults = std::vector<std::pair<std::string, SixteenBitRun>>;
+
+// The 16-bit pass of a group whose shader asks for mediump or lowp.
+void run_sixteen_bit_pass(const SuiteGroup& g, const RunOptions& options, SixteenBitResults& out) {
+    auto shader = prepare_shader(g.shaders, g.binds, g.options);
+    if (shader->rejected() || !shader->as_written || !shader->binding.cannot_check_reason().empty()) return;
+    GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
+    for (const CaseFile* c : g.cases) {
+        const auto r = run_case_at_16_bits(*shader, *c, renderer, options);
+        if (!r) continue;
+        emit(options, {{"event", "at_16_bits"}, {"name", c->name}, {"passed", r->passed},
+                       {"max_error_lsb", r->max_error}, {"failing_pixels", r->failing}});
+        out.emplace_back(c->name, *r);
+    }
+}
+
+// Whether the group just run (the report's last shader pair) gets a 16-bit pass.
+bool wants_sixteen_bit_pass(const RunReport& report) {
+    if (report.shaders.empty()) return false;
+    const ShaderReport& s = report.shaders.back();
+    return s.asks_reduced_precision && !s.rejected && s.cannot_check.empty() && s.rejected_as_written.empty();
+}
+
+void merge_sixteen_bit(const SixteenBitResults& results, RunReport& report) {
+    for (const auto& [name, r] : results)
+        for (auto it = report.cases.rbegin(); it != report.cases.rend(); ++it)
+            if (it->name == name) {
+                if (it->verdict == Verdict::passed || it->verdict == Verdict::failed) it->at_16_bits = r;
+                break;
+            }
 }
 
 // Rebuilds a group's part of the report from the child's progress lines; a
@@ -69,7 +107,9 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
     const bool finished = child.kind == ChildOutcome::Kind::exited && child.exit_code == 0;
     const Verdict interrupted = child.kind == ChildOutcome::Kind::timed_out ? Verdict::timed_out : Verdict::crashed;
     const std::string why = child.describe() + (child_error.empty() ? "" : ": " + child_error);
-    const bool rejected = !report.shaders.empty() && report.shaders.back().rejected && current.empty() && done.empty();
+    const bool rejected = !report.shaders.empty() &&
+                          (report.shaders.back().rejected || !report.shaders.back().cannot_check.empty()) &&
+                          current.empty() && done.empty();
     bool reached = false;
     for (const CaseFile* c : g.cases) {
         auto it = std::find_if(done.begin(), done.end(), [&](const auto& o) { return o.name == c->name; });
@@ -95,12 +135,45 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
     }
 }
 
+// The as-written (16-bit mediump) run of a group, in its own child and time
+// limit: the note never costs the verdict its time.
+void add_sixteen_bit_note(const SuiteGroup& g, const RunOptions& options, const IsolationLimits& limits,
+                          RunReport& report) {
+    const ChildOutcome pass = run_isolated(
+        [&](int fd) {
+            RunOptions child_options = options;
+            child_options.progress_fd = fd;
+            child_options.image_dir.clear();
+            SixteenBitResults ignored;
+            try {
+                run_sixteen_bit_pass(g, child_options, ignored);
+            } catch (const std::exception&) {
+            }
+            return 0;
+        },
+        limits);
+    SixteenBitResults results;
+    for (const auto& line : pass.lines) {
+        const auto j = nlohmann::json::parse(line, nullptr, false);
+        if (j.is_discarded() || j.value("event", "") != "at_16_bits") continue;
+        results.emplace_back(j.value("name", ""), SixteenBitRun{j.value("passed", false), j.value("max_error_lsb", 0.0),
+                                                                j.value("failing_pixels", size_t(0))});
+    }
+    merge_sixteen_bit(results, report);
+}
+
 }  // namespace
 
 RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& options) {
     Stopwatch wall;
     RunReport report;
-    for (const auto& g : groups) run_group(g, options, report);
+    for (const auto& g : groups) {
+        run_group(g, options, report);
+        if (!wants_sixteen_bit_pass(report)) continue;
+        SixteenBitResults results;
+        run_sixteen_bit_pass(g, options, results);
+        merge_sixteen_bit(results, report);
+    }
     report.diagnosis = combined_diagnosis(report.cases);
     report.wall_ms = wall.ms();
     return report;
@@ -142,6 +215,8 @@ void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOp
                 for (auto& s : part.shaders) report.shaders.push_back(std::move(s));
                 for (auto& c : part.cases) report.cases.push_back(std::move(c));
             }
+            if (wants_sixteen_bit_pass(report))
+                for (const SuiteGroup& g : jobs[j].groups) add_sixteen_bit_note(g, jobs[j].options, jobs[j].limits, report);
             report.diagnosis = combined_diagnosis(report.cases);
             report.wall_ms = 1000.0 * wall_s[j];
         }

@@ -17,6 +17,7 @@ namespace glint {
 struct SuiteGroup {
     ShaderPair shaders;
     BindOverrides binds;
+    ShaderOptions options;  // convention, precision
     std::vector<const CaseFile*> cases;
 };
 
