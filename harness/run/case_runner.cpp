@@ -74,7 +74,8 @@ std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, 
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
         const GlRenderer::Output r =
             renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
-        const Judgement j = judge(scene, r.raw, shown_image(r.model_pass), c.tolerance, false);
+        const Rgba8Image shown = r.model_pass.width ? shown_image(r.model_pass) : shown_image(r.raw);
+        const Judgement j = judge(scene, r.raw, shown, c.tolerance, JudgeOptions{false, false});
         return SixteenBitRun{j.passed, j.result.metrics.max_error, j.result.metrics.failing};
     } catch (const std::exception&) {
         return std::nullopt;  // the verdict's own run reports what went wrong
