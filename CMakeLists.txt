@@ -15,6 +15,27 @@ if(GLINT_WERROR)
   add_compile_options(-Werror)
 endif()
 
+# The sanitize preset: AddressSanitizer + UndefinedBehaviorSanitizer over
+# everything. Debian's glslang is built without RTTI, so UBSan's vptr check
+# (which needs its typeinfo) cannot link: it is left out.
+option(GLINT_SANITIZE "Build with ASan and UBSan (-fno-sanitize=vptr)" OFF)
+if(GLINT_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize=vptr)
+endif()
+# libFuzzer targets (fuzz/), and a bounded run of each in ctest. Needs clang;
+# with another compiler the option is switched off with a note.
+option(GLINT_FUZZ "Build the libFuzzer targets (clang only) and register fuzz runs in ctest" OFF)
+if(GLINT_FUZZ AND NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(STATUS "glint: GLINT_FUZZ needs clang (this is ${CMAKE_CXX_COMPILER_ID}); no fuzz targets")
+  set(GLINT_FUZZ OFF)
+endif()
+if(GLINT_FUZZ)
+  # Coverage feedback for libFuzzer in every object; the fuzz executables add the driver.
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+
 # Every dependency comes from Debian 12's archive (scripts/install-deps.sh).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
@@ -39,4 +60,7 @@ add_subdirectory(harness)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+endif()
+if(GLINT_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -5,6 +5,7 @@
 # project/ reads ShaderLabWeb's saved projects (.json, or .zip through libzip).
 add_library(glint_core STATIC
   util/atomic_file.cpp
+  util/input_limits.cpp
   case/case_file.cpp
   scene/task.cpp
   scene/scene.cpp
@@ -12,9 +13,11 @@ add_library(glint_core STATIC
   scene/semantics.cpp
   scene/binding.cpp
   scene/param_overrides.cpp
+  project/json_guard.cpp
   project/project_file.cpp
   project/project_case.cpp
   mesh/procedural.cpp
+  mesh/obj_validate.cpp
   mesh/obj_loader.cpp
   mesh/mesh_spec.cpp
   shader/shader_source.cpp

@@ -21,3 +21,8 @@ add_subdirectory(grade)
 # ShaderLabWeb project files (--project).
 add_subdirectory(conventions)
 add_subdirectory(project)
+# Hostile inputs and faults (issue 11): exit codes and messages, and the gtest
+# programs of the parsers, writers and the supervisor.
+if(NOT GLINT_DATA_TESTS_ONLY)
+  add_subdirectory(reliability)
+endif()

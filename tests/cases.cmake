@@ -116,3 +116,13 @@ glint_cli_test(repeat-rejects-zero 3 "repeat" check --task lambert ${PROJECT_SOU
                ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --repeat 0 ${glint_root_args})
 glint_cli_test(stability-table 0 "phong/stiff/shininess-0 +pass +0 +[0-9]+ .*pow\\(x, y\\)"
                stability ${PROJECT_SOURCE_DIR}/cases/phong/stiff ${glint_root_args})
+
+# 4. A sample for the sanitize preset (ASan + UBSan), small enough for CI:
+#    a case per model family, a valid, a buggy and a broken shader, a hostile one.
+set(glint_sanitize_sample
+  case/lambert/sphere-point case/phong/sphere-fine case/lambert/teapot-shaderlabweb-default
+  corpus/lambert/valid/glsl-es-100 corpus/lambert/valid/desktop-glsl-330
+  corpus/phong/buggy/light-reversed corpus/lambert/broken/syntax-error
+  corpus/lambert/hostile/endless-loop
+  cli/unbound-uniform cli/malformed-case)
+set_property(TEST ${glint_sanitize_sample} APPEND PROPERTY LABELS sanitize-sample)

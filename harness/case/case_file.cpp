@@ -9,6 +9,7 @@
 #include <toml++/toml.h>
 
 #include "util/error.hpp"
+#include "util/input_limits.hpp"
 
 namespace glint {
 namespace {
@@ -23,8 +24,12 @@ public:
         : table_(table), file_(std::move(file)), prefix_(std::move(prefix)) {}
 
     [[noreturn]] void fail(const toml::node* node, const std::string& message) const {
+        throw InputError(fmt::format("{}: {}", where(node), message));
+    }
+    // FILE:LINE of a node (of the table when null), for messages raised later.
+    std::string where(const toml::node* node) const {
         const auto line = node ? node->source().begin.line : table_.source().begin.line;
-        throw InputError(fmt::format("{}:{}: {}", file_, line, message));
+        return fmt::format("{}:{}", file_, line);
     }
     std::string key_name(std::string_view key) const { return prefix_.empty() ? std::string(key) : prefix_ + "." + std::string(key); }
 
@@ -121,6 +126,7 @@ void parse_mesh(Reader& r, MeshSpec& m, const fs::path& case_dir) {
         // "./x.obj" and "../x.obj" are files glint ships, relative to the case file.
         m.bundled = file->rfind("./", 0) == 0 || file->rfind("../", 0) == 0;
         m.file = m.bundled ? (case_dir / *file).lexically_normal().string() : *file;
+        m.declared_at = r.where(r.get("file"));
     }
 }
 
@@ -183,10 +189,14 @@ void reject_unused(Reader& r, const toml::table* t, std::string_view table, Task
 }  // namespace
 
 CaseFile parse_case_file(const fs::path& path, const fs::path& cases_root) {
+    return parse_case_text(read_capped_file(path, kMaxCaseBytes, "case file"), path, cases_root);
+}
+
+CaseFile parse_case_text(std::string_view text, const fs::path& path, const fs::path& cases_root) {
     const std::string file = path.string();
     toml::table root;
     try {
-        root = toml::parse_file(file);
+        root = toml::parse(text, file);
     } catch (const toml::parse_error& e) {
         throw InputError(fmt::format("{}:{}: {}", file, e.source().begin.line, e.description()));
     }

@@ -3,6 +3,7 @@
 // states only what its scene needs; documented defaults (docs/case-format.md)
 // fill the rest, and parameters the task's model does not read are rejected.
 #include <filesystem>
+#include <string_view>
 #include <optional>
 #include <string>
 #include <vector>
@@ -26,6 +27,10 @@ struct CaseFile {
 // Throws InputError "FILE:LINE: message" on a malformed file. `cases_root`
 // names the case; a file outside it is named by its stem.
 CaseFile parse_case_file(const std::filesystem::path& path, const std::filesystem::path& cases_root);
+
+// The same from the file's text (`path` names it and anchors ./relative meshes).
+CaseFile parse_case_text(std::string_view text, const std::filesystem::path& path,
+                         const std::filesystem::path& cases_root);
 
 // Every *.toml below `dir`, sorted, parsed; named relative to `cases_root`
 // (by default `dir` itself).

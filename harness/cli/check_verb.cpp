@@ -106,13 +106,22 @@ int run_check(const CheckArgs& a) {
     std::vector<std::optional<CaseOutcome>> preset(cases.size());
     for (size_t i = 0; i < cases.size(); ++i) {
         const CaseFile& c = cases[i];
-        if (substituted && c.mesh.needs_mesh_dir() && !absolute_obj(c) && !fs::exists(paths.meshes / c.mesh.file))
+        std::error_code ec;  // a name too long to look up is as missing as an absent one
+        if (substituted && c.mesh.needs_mesh_dir() && !absolute_obj(c) && !fs::exists(paths.meshes / c.mesh.file, ec))
             preset[i] = not_applicable(c, fmt::format("needs the OBJ mesh {}: say where it is with --meshes DIR", c.mesh.file));
         else
             group.cases.push_back(&c);
     }
 
-    RunReport report = run_groups({group}, a.common, paths, false);
+    RunReport report;
+    try {
+        report = run_groups({group}, a.common, paths, false);
+    } catch (const InputError& e) {
+        // A binding error under --project is about the project's uniforms: name it.
+        const std::string what = e.what();
+        if (!project || what.rfind(project->file, 0) == 0) throw;
+        throw InputError(fmt::format("{}: {}", project->file, what));
+    }
     report.command = "check";
     report.task = a.task;
 

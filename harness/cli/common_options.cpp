@@ -34,8 +34,31 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
         ->check(CLI::Range(1, 1000));
 }
 
+namespace {
+
+// Present while glint writes a report directory: one killed half-way (its
+// case PNGs there, no report.json or index.html) says so.
+constexpr const char* kIncompleteMarker = "INCOMPLETE";
+
+// Every output location is tried before anything renders: a read-only or full
+// report directory is an output error, never a CRASH or FAIL of the shader.
+void check_outputs(const CommonOptions& o) {
+    if (!o.json.empty()) check_file_writable(o.json, "--json");
+    if (!o.junit.empty()) check_file_writable(o.junit, "--junit");
+    if (!o.gradescope.empty()) check_file_writable(o.gradescope, "--gradescope");
+    if (!o.report.empty()) {
+        check_dir_writable(o.report, "--report");
+        write_file_atomically(fs::path(o.report) / kIncompleteMarker,
+                              "glint is writing this report, or was stopped before it finished: "
+                              "until this file is gone the directory is not a whole report.\n");
+    }
+}
+
+}  // namespace
+
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
                      bool check_references) {
+    check_outputs(o);
     RunOptions ro;
     ro.mesh_dir = paths.meshes;
     if (check_references) ro.references_dir = paths.references();
@@ -44,15 +67,23 @@ RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions&
     return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
 }
 
-int finish(const RunReport& report, const CommonOptions& o) {
-    write_text_report(std::cout, report, colour_wanted(1));
+void write_outputs(const RunReport& report, const CommonOptions& o) {
     if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
     if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
     if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report));
     if (!o.report.empty()) {
         write_report_dir(o.report, report);
+        // A child killed mid-write leaves NAME.tmpPID behind.
+        remove_stale_temp_files(o.report);
+        std::error_code ec;
+        fs::remove(fs::path(o.report) / kIncompleteMarker, ec);
         std::cout << "report written to " << o.report << "\n";
     }
+}
+
+int finish(const RunReport& report, const CommonOptions& o) {
+    write_text_report(std::cout, report, colour_wanted(1));
+    write_outputs(report, o);
     return report.exit_code();
 }
 
@@ -77,7 +108,10 @@ std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<
     if (files.empty()) return load_cases(paths.cases());
     std::vector<CaseFile> out;
     for (const auto& f : files) {
-        if (!fs::exists(f)) throw InputError(fmt::format("{}: no such case file", f));
+        std::error_code ec;  // ENAMETOOLONG and friends: an input error, not an internal one
+        const bool exists = fs::exists(f, ec);
+        if (ec) throw InputError(fmt::format("{}: cannot read case file: {}", f, ec.message()));
+        if (!exists) throw InputError(fmt::format("{}: no such case file", f));
         if (fs::is_directory(f)) {
             for (auto& c : load_cases(f, paths.cases())) out.push_back(std::move(c));
         } else {

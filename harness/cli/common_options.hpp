@@ -30,11 +30,17 @@ struct CommonOptions {
 // --root and --meshes; with `outputs` also --json, --report, --junit, --gradescope, --timeout, --memory-limit, --no-isolation.
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 
-// Runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.
+// Checks that every output location is writable (OutputError otherwise), marks
+// --report INCOMPLETE, then runs the groups (isolated unless --no-isolation),
+// PNGs into --report as cases finish.
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
                      bool check_references);
 
-// Prints the text report and writes --json / --report; returns the exit code.
+// Writes --json, --junit, --gradescope and --report (then drops the report
+// directory's INCOMPLETE marker); OutputError when any write fails.
+void write_outputs(const RunReport& report, const CommonOptions& o);
+
+// Prints the text report and writes the outputs; returns the exit code.
 int finish(const RunReport& report, const CommonOptions& o);
 
 // The task's reference solution, shaders/<task>.vert and .frag.

@@ -11,7 +11,8 @@
 int main(int argc, char** argv) {
     using namespace glint;
     CLI::App app{"glint: a headless conformance harness for GLSL lighting shaders (ShaderLabWeb conventions).\n"
-                 "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage or input error."};
+                 "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage, input or output error,\n"
+                 "4 internal error (a bug in glint)."};
     app.require_subcommand(1);
     app.set_version_flag("--version", "glint 0.1.0");
     const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
@@ -34,6 +35,15 @@ int main(int argc, char** argv) {
             if (*v.command) return v.run();
     } catch (const InputError& e) {
         std::cerr << "glint: " << e.what() << "\n";
+        return kExitUsage;
+    } catch (const OutputError& e) {
+        // A report that cannot be written is neither the shader's fault nor a pass.
+        std::cerr << "glint: output error: " << e.what() << "\n";
+        return kExitUsage;
+    } catch (const std::bad_alloc&) {
+        // With the parent's inputs capped (util/input_limits.hpp), running out of
+        // memory here is an input too large to hold, not a bug in glint.
+        std::cerr << "glint: out of memory reading the input (is a file far larger than it should be?)\n";
         return kExitUsage;
     } catch (const std::exception& e) {
         std::cerr << "glint: internal error: " << e.what() << "\n";

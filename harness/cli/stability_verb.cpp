@@ -53,7 +53,7 @@ int run_stability(const StabilityArgs& a) {
     size_t failing = 0;
     for (const auto& c : report.cases) failing += is_failure(c.verdict);
     std::cout << fmt::format("{} passed, {} failed\n", report.count(Verdict::passed), failing);
-    if (!a.common.json.empty()) write_file_atomically(a.common.json, dump_json(to_json(report), 2) + "\n");
+    write_outputs(report, a.common);
     return report.exit_code();
 }
 

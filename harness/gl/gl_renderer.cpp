@@ -9,6 +9,9 @@
 namespace glint {
 namespace {
 
+// The raw pass's clear value (see draw()); exact equality marks a pixel no fragment reached.
+constexpr GLfloat kUndrawn[4] = {-65504.0f, 12345.0f, -0.0078125f, -3.0f};
+
 void check_gl(const char* what) {
     if (GLenum e = glGetError(); e != GL_NO_ERROR) throw std::runtime_error(fmt::format("GL error 0x{:x} in {}", e, what));
 }
@@ -123,6 +126,10 @@ void GlRenderer::draw(const GlProgram& program, const Binding& binding, const st
     glClearColor(0.0f, 0.0f, 0.0f, 1.0f);
     glClearDepthf(1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    // The raw pass starts from a value no lighting shader writes, so that
+    // render() can tell "drawn black" from "not drawn" (discard, w = 0).
+    // glClearBufferfv: glClearColor clamps to [0, 1] on GL ES 3.0.
+    if (!blend) glClearBufferfv(GL_COLOR, 0, kUndrawn);
 
     glUseProgram(program.id());
     for (const auto& u : uniforms) {
@@ -158,7 +165,7 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
                                       const std::shared_ptr<const Mesh>& mesh, int width, int height) {
     ensure_targets(width, height);
     const GpuMesh& g = upload(mesh);
-    Output out{FloatImage(width, height), Rgba8Image(width, height)};
+    Output out{FloatImage(width, height), Rgba8Image(width, height), Image<uint8_t>(width, height)};
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
 
     glBindFramebuffer(GL_FRAMEBUFFER, unorm_fbo_);
@@ -169,6 +176,13 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
     draw(program, binding, uniforms, g, mesh->indices.size(), false);
     glReadPixels(0, 0, width, height, GL_RGBA, GL_FLOAT, out.raw.pixels.data());
     check_gl("draw and readback");
+    out.drawn = Image<uint8_t>(width, height, 1);
+    const glm::vec4 undrawn(kUndrawn[0], kUndrawn[1], kUndrawn[2], kUndrawn[3]);
+    for (size_t i = 0; i < out.raw.size(); ++i)
+        if (out.raw.pixels[i] == undrawn) {
+            out.drawn.pixels[i] = 0;
+            out.raw.pixels[i] = glm::vec4(0.0f, 0.0f, 0.0f, 1.0f);  // what the Model pass clears to
+        }
     return out;
 }
 

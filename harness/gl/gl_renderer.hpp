@@ -25,8 +25,9 @@ public:
     GlRenderer& operator=(const GlRenderer&) = delete;
 
     struct Output {
-        FloatImage raw;         // visible surface's fragColor, unclamped
+        FloatImage raw;         // visible surface's fragColor, unclamped (background (0,0,0,1))
         Rgba8Image model_pass;  // ShaderLabWeb's Model pass target
+        Image<uint8_t> drawn;   // 1 where a fragment was written: a black object on black is still drawn
     };
     // Throws std::runtime_error on a GL failure (incomplete framebuffer, GL error).
     Output render(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,

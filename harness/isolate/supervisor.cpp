@@ -7,13 +7,62 @@
 #include <cstring>
 #include <iostream>
 
+#include <cmath>
+#include <thread>
+
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "report/json_report.hpp"
+#include "util/error.hpp"
+
+// ASan reserves terabytes of address space for its shadow memory at start-up,
+// so an RLIMIT_AS of a few GiB makes every later mmap fail ("Failed to mmap").
+#if defined(__SANITIZE_ADDRESS__)
+#define GLINT_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define GLINT_UNDER_ASAN 1
+#endif
+#endif
+
 namespace glint {
+
+bool address_space_limit_supported() {
+#ifdef GLINT_UNDER_ASAN
+    return false;
+#else
+    return true;
+#endif
+}
+
+namespace {
+
+void send_error(int fd, const char* event, const std::string& message) {
+    send_progress(fd, dump_json(nlohmann::json{{"event", event}, {"message", message}}));
+}
+
+// The child must not outlive the parent (a kill -9 of glint would leave it
+// rendering and writing PNGs), nor run long if the parent stops watching:
+// the kernel kills it when the parent dies, and its own clock when the
+// parent's deadline has long passed.
+void bind_child_to_parent(pid_t parent, const IsolationLimits& limits) {
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);
+    if (::getppid() != parent) ::_exit(72);  // the parent died before the line above
+    const double backstop_s = std::ceil(limits.timeout_s) + 2.0;
+    ::alarm(unsigned(std::min(backstop_s, 1e6)));
+    // CPU time counts every thread (llvmpipe renders on all cores): a looser backstop.
+    const rlim_t cpu = rlim_t(std::min(backstop_s * std::max(1u, std::thread::hardware_concurrency()), 1e7));
+    const rlimit rl{cpu, cpu + 5};
+    ::setrlimit(RLIMIT_CPU, &rl);
+}
+
+}  // namespace
 
 std::string ChildOutcome::describe() const {
     switch (kind) {
@@ -49,11 +98,13 @@ ChildOutcome run_isolated(const std::function<int(int)>& body, const IsolationLi
     std::cerr.flush();
     std::fflush(nullptr);
     const auto start = std::chrono::steady_clock::now();
+    const pid_t parent = ::getpid();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork() failed");
     if (pid == 0) {
         ::close(fds[0]);
-        if (limits.address_space_bytes) {
+        bind_child_to_parent(parent, limits);
+        if (limits.address_space_bytes && address_space_limit_supported()) {
             const rlimit rl{rlim_t(limits.address_space_bytes), rlim_t(limits.address_space_bytes)};
             ::setrlimit(RLIMIT_AS, &rl);
         }
@@ -61,10 +112,14 @@ ChildOutcome run_isolated(const std::function<int(int)>& body, const IsolationLi
         try {
             code = body(fds[1]);
         } catch (const std::bad_alloc&) {
-            send_progress(fds[1], "{\"event\":\"error\",\"message\":\"out of memory (address-space limit)\"}");
+            send_error(fds[1], "error", "out of memory (address-space limit)");
             code = 71;
+        } catch (const OutputError& e) {
+            // Not the shader's fault: the parent stops with an output error.
+            send_error(fds[1], "output_error", e.what());
+            code = 0;
         } catch (const std::exception& e) {
-            send_progress(fds[1], std::string("{\"event\":\"error\",\"message\":\"") + e.what() + "\"}");
+            send_error(fds[1], "error", e.what());
             code = 70;
         }
         std::cout.flush();

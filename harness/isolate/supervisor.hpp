@@ -26,7 +26,14 @@ struct ChildOutcome {
 
 // Runs `body(progress_fd)` in a forked child under `limits`. The child's
 // return value is its exit code. The parent must not hold a GL context.
+// The child dies with the parent (PR_SET_PDEATHSIG) and, as a backstop, by
+// its own alarm shortly after the parent's deadline. An exception in the
+// child is sent as {"event":"error"} (or "output_error" for an OutputError).
 ChildOutcome run_isolated(const std::function<int(int progress_fd)>& body, const IsolationLimits& limits);
+
+// False in a build under AddressSanitizer, whose shadow memory needs far more
+// address space than any useful RLIMIT_AS: there --memory-limit is not applied.
+bool address_space_limit_supported();
 
 // Writes one progress line (no newline inside) to the pipe; a no-op for fd < 0.
 void send_progress(int fd, const std::string& line);

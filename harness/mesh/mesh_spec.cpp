@@ -1,6 +1,7 @@
 #include "mesh/mesh_spec.hpp"
 
 #include <map>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -37,10 +38,15 @@ std::shared_ptr<const Mesh> build_mesh(const MeshSpec& spec, const std::filesyst
         case MeshKind::obj: {
             if (spec.needs_mesh_dir() && mesh_dir.empty())
                 throw InputError(fmt::format("mesh {} is an OBJ file: say where it is with --meshes DIR", spec.file));
-            if (!std::filesystem::exists(obj_path))
-                throw InputError(spec.bundled ? fmt::format("{}: bundled OBJ mesh not found", obj_path.string())
-                                              : fmt::format("{}: OBJ mesh not found (from --meshes {})", obj_path.string(),
-                                                            mesh_dir.string()));
+            const std::string where = spec.declared_at.empty() ? "" : spec.declared_at + ": mesh.file: ";
+            std::error_code ec;  // a name too long to look up is the input's fault, not glint's
+            const bool exists = std::filesystem::exists(obj_path, ec);
+            if (ec) throw InputError(fmt::format("{}{}: cannot look for the OBJ mesh: {}", where, obj_path.string(), ec.message()));
+            if (!exists) {
+                throw InputError(spec.bundled ? fmt::format("{}{}: bundled OBJ mesh not found", where, obj_path.string())
+                                              : fmt::format("{}{}: OBJ mesh not found (from --meshes {})", where,
+                                                            obj_path.string(), mesh_dir.string()));
+            }
             mesh = std::make_shared<Mesh>(load_obj(obj_path));
             break;
         }

@@ -21,6 +21,7 @@ struct MeshSpec {
     double major_radius = 1.0, minor_radius = 0.4;  // torus
     std::string file;       // obj: a file name looked up in the mesh directory, or a bundled file's path
     bool bundled = false;   // obj: `file` came as "./..." or "../..." relative to the case file: glint ships it
+    std::string declared_at;  // obj: "CASE:LINE" of mesh.file, for messages; empty when no case file names it
 
     bool needs_mesh_dir() const { return kind == MeshKind::obj && !bundled; }
 

@@ -1,27 +1,40 @@
 #include "mesh/obj_loader.hpp"
 
+#include <fstream>
 #include <map>
+#include <sstream>
 #include <tuple>
 
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
+#include "mesh/obj_validate.hpp"
 #include "util/error.hpp"
+#include "util/input_limits.hpp"
 
 namespace glint {
 
-Mesh load_obj(const std::filesystem::path& path) {
+Mesh parse_obj(const std::string& text, const std::string& name) {
+    validate_obj_text(text, name);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;
-    config.mtl_search_path = "";  // materials are irrelevant to lighting checks
     tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path.string(), config))
-        throw InputError(fmt::format("{}: cannot load OBJ: {}", path.string(), reader.Error()));
-
+    // Materials are irrelevant to lighting checks: no .mtl text, and the
+    // warnings about missing materials say nothing glint uses.
+    if (!reader.ParseFromString(text, "", config))
+        throw InputError(fmt::format("{}: cannot load OBJ: {}", name, reader.Error()));
+    // validate_obj_text catches every face tinyobjloader would drop with a
+    // warning; should one slip through, it is still an input error.
+    for (const char* dropped : {"invalid vertex index", "Degenerated face"})
+        if (reader.Warning().find(dropped) != std::string::npos)
+            throw InputError(fmt::format("{}: malformed OBJ: {}", name, reader.Warning()));
     const auto& attrib = reader.GetAttrib();
     Mesh mesh;
-    mesh.name = path.filename().string();
+    mesh.name = std::filesystem::path(name).filename().string();
+    const auto in_range = [&](int index, size_t count, size_t stride) {
+        return index >= 0 && size_t(index) < count / stride;
+    };
     // A vertex is one distinct (v, vt, vn) triple, as ShaderLabWeb's loader keys them.
     std::map<std::tuple<int, int, int>, uint32_t> vertex_of;
     bool any_normal = false, any_uv = false, all_normal = true, all_uv = true;
@@ -41,6 +54,10 @@ Mesh load_obj(const std::filesystem::path& path) {
                                              use_normals ? idx.normal_index : -1);
             auto [it, inserted] = vertex_of.try_emplace(key, static_cast<uint32_t>(mesh.positions.size()));
             if (inserted) {
+                if (!in_range(idx.vertex_index, attrib.vertices.size(), 3) ||
+                    (use_normals && !in_range(idx.normal_index, attrib.normals.size(), 3)) ||
+                    (use_uvs && !in_range(idx.texcoord_index, attrib.texcoords.size(), 2)))
+                    throw InputError(fmt::format("{}: a face index is out of range", name));
                 const size_t v = 3 * static_cast<size_t>(idx.vertex_index);
                 mesh.positions.push_back({attrib.vertices[v], attrib.vertices[v + 1], attrib.vertices[v + 2]});
                 if (use_normals) {
@@ -55,8 +72,12 @@ Mesh load_obj(const std::filesystem::path& path) {
             mesh.indices.push_back(it->second);
         }
     }
-    if (mesh.indices.empty()) throw InputError(fmt::format("{}: OBJ file has no faces", path.string()));
+    if (mesh.indices.empty()) throw InputError(fmt::format("{}: OBJ file has no faces", name));
     return mesh;
+}
+
+Mesh load_obj(const std::filesystem::path& path) {
+    return parse_obj(read_capped_file(path, kMaxObjBytes, "OBJ file"), path.string());
 }
 
 }  // namespace glint

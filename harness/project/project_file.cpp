@@ -3,14 +3,15 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <regex>
 #include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <zip.h>
 
+#include "project/json_guard.hpp"
 #include "util/error.hpp"
+#include "util/input_limits.hpp"
 
 namespace glint {
 namespace {
@@ -204,18 +205,7 @@ void parse_model(const Where& w, const json& m, Project& project) {
 namespace {
 
 Project parse_state(const std::string& text, const std::string& file, const std::string& json_name) {
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        // "[json.exception.parse_error.101] parse error at line 3, column 5: syntax error ..."
-        static const std::regex at_re(R"(parse error at line (\d+), column (\d+): (.*))");
-        std::cmatch m;
-        const std::string what = e.what();
-        if (std::regex_search(what.c_str(), m, at_re))
-            throw InputError(fmt::format("{}:{}:{}: malformed JSON: {}", json_name, m[1].str(), m[2].str(), m[3].str()));
-        throw InputError(fmt::format("{}: malformed JSON at byte {}: {}", json_name, e.byte, what));
-    }
+    const json j = parse_guarded_json(text, json_name);
     const Where w{json_name};
     if (!j.is_object()) w.fail("(top level)", "a ShaderLabWeb state is a JSON object {camera, model, passes, output}");
 
@@ -279,16 +269,20 @@ Project parse_state(const std::string& text, const std::string& file, const std:
     return project;
 }
 
-std::string read_zip_state(const fs::path& path) {
-    int error = 0;
-    zip_t* archive = zip_open(path.c_str(), ZIP_RDONLY, &error);
+// The archive is read from memory (its bytes are already capped): no second
+// open of the file, and the fuzz target takes the same path.
+std::string read_zip_state(const std::string& bytes, const fs::path& path) {
+    zip_error_t ze;
+    zip_error_init(&ze);
+    zip_source_t* source = zip_source_buffer_create(bytes.data(), bytes.size(), 0, &ze);
+    zip_t* archive = source ? zip_open_from_source(source, ZIP_RDONLY, &ze) : nullptr;
     if (!archive) {
-        zip_error_t ze;
-        zip_error_init_with_code(&ze, error);
+        if (source) zip_source_free(source);
         const std::string message = zip_error_strerror(&ze);
         zip_error_fini(&ze);
         throw InputError(fmt::format("{}: not a readable zip archive: {}", path.string(), message));
     }
+    zip_error_fini(&ze);
     struct Closer {
         zip_t* a;
         ~Closer() { zip_discard(a); }
@@ -301,10 +295,13 @@ std::string read_zip_state(const fs::path& path) {
         std::string names;
         const zip_int64_t n = zip_get_num_entries(archive, 0);
         for (zip_int64_t i = 0; i < n; ++i) {
-            const std::string name = zip_get_name(archive, zip_uint64_t(i), 0) ? zip_get_name(archive, zip_uint64_t(i), 0) : "";
-            names += (names.empty() ? "" : ", ") + name;
+            const char* raw = zip_get_name(archive, zip_uint64_t(i), 0);
+            const std::string name = raw ? raw : "";
+            // A message lists a few entries, not a hostile archive's 100,000.
+            if (size_t(i) < kMaxListedZipEntries) names += (names.empty() ? "" : ", ") + name.substr(0, 200);
             if (name.size() > 5 && name.compare(name.size() - 5, 5, ".json") == 0) json_entries.push_back(i);
         }
+        if (n > zip_int64_t(kMaxListedZipEntries)) names += fmt::format(" and {} more", n - zip_int64_t(kMaxListedZipEntries));
         if (json_entries.size() != 1)
             throw InputError(fmt::format("{}: no state.json in the archive (it holds: {})", path.string(),
                                          names.empty() ? "nothing" : names));
@@ -314,8 +311,9 @@ std::string read_zip_state(const fs::path& path) {
     zip_stat_init(&st);
     if (zip_stat_index(archive, zip_uint64_t(index), 0, &st) != 0 || !(st.valid & ZIP_STAT_SIZE))
         throw InputError(fmt::format("{}: cannot read state.json: {}", path.string(), zip_strerror(archive)));
-    if (st.size > (zip_uint64_t(256) << 20))
-        throw InputError(fmt::format("{}: state.json is {} bytes; glint reads at most 256 MiB", path.string(), st.size));
+    if (st.size > kMaxProjectBytes)
+        throw InputError(fmt::format("{}: state.json is {} bytes; glint reads at most {} MiB", path.string(), st.size,
+                                     kMaxProjectBytes / kMiB));
     zip_file_t* f = zip_fopen_index(archive, zip_uint64_t(index), 0);
     if (!f) throw InputError(fmt::format("{}: cannot open state.json: {}", path.string(), zip_strerror(archive)));
     std::string text(size_t(st.size), '\0');
@@ -326,21 +324,32 @@ std::string read_zip_state(const fs::path& path) {
     return text;
 }
 
+// nlohmann can still throw past parsing (dump() of a string that is not UTF-8
+// in a message); whatever it throws about the project is about the input.
+Project parse_state_checked(const std::string& text, const std::string& file, const std::string& json_name) {
+    try {
+        return parse_state(text, file, json_name);
+    } catch (const nlohmann::json::exception& e) {
+        throw InputError(fmt::format("{}: {}", json_name, e.what()));
+    }
+}
+
 }  // namespace
 
-Project parse_project(const std::string& json_text, const std::string& file) { return parse_state(json_text, file, file); }
+Project parse_project(const std::string& json_text, const std::string& file) {
+    return parse_state_checked(json_text, file, file);
+}
 
-Project load_project(const fs::path& path) {
-    const std::string file = path.string();
-    std::ifstream in(path, std::ios::binary);
-    if (!in || fs::is_directory(path)) throw InputError(fmt::format("{}: cannot read project file", file));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    const std::string bytes = ss.str();
+Project project_from_bytes(const std::string& bytes, const std::string& file) {
     // A zip starts with a local file header (or, empty, the end-of-directory record).
     if (bytes.rfind("PK\x03\x04", 0) == 0 || bytes.rfind("PK\x05\x06", 0) == 0)
-        return parse_state(read_zip_state(path), file, file + ":state.json");
-    return parse_state(bytes, file, file);
+        return parse_state_checked(read_zip_state(bytes, file), file, file + ":state.json");
+    return parse_state_checked(bytes, file, file);
+}
+
+Project load_project(const fs::path& path) {
+    // A zip's entries are capped one by one; the archive itself as generously.
+    return project_from_bytes(read_capped_file(path, 2 * kMaxProjectBytes, "project file"), path.string());
 }
 
 }  // namespace glint

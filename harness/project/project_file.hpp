@@ -51,6 +51,9 @@ struct Project {
 // Model pass, a value of the wrong kind (naming its JSON path).
 Project load_project(const std::filesystem::path& file);
 
+// A .json or .zip file's bytes, told apart by content; `file` names it.
+Project project_from_bytes(const std::string& bytes, const std::string& file);
+
 // The state's JSON text; `file` names it in messages and shader names.
 Project parse_project(const std::string& json_text, const std::string& file);
 

@@ -13,6 +13,17 @@ namespace {
 constexpr int kSubpixelBits = 8;
 constexpr double kSubpixelScale = 1 << kSubpixelBits;
 constexpr int64_t kHalfPixel = 1 << (kSubpixelBits - 1);
+// After clipping at the viewport every window coordinate lies in [0, size];
+// one beyond this bound (or not finite) comes from clip coordinates so large
+// that clipping itself overflowed (an OBJ vertex at 1e38, a shader writing
+// inf). Such a triangle is dropped, as GL leaves it undefined: snapped to
+// 2^28 sub-pixels at most, the edge functions' products stay far inside int64.
+constexpr double kMaxWindowCoordinate = double(1 << 20);
+
+bool usable(const glm::dvec3& window) {
+    return std::isfinite(window.x) && std::isfinite(window.y) && std::isfinite(window.z) &&
+           std::fabs(window.x) <= kMaxWindowCoordinate && std::fabs(window.y) <= kMaxWindowCoordinate;
+}
 
 // ---- clipping -------------------------------------------------------------
 
@@ -129,16 +140,20 @@ Setup set_up(const RasterInput& in) {
             const ClipVertex* v[3] = {&poly[0], &poly[f], &poly[f + 1]};
             ScreenTriangle st{};
             st.source = uint32_t(t);
+            bool drawable = true;
             for (int c = 0; c < 3; ++c) {
                 const glm::dvec4& p = v[c]->clip;
                 const double iw = 1.0 / p.w;
                 st.window[c] = {(p.x * iw + 1.0) * 0.5 * in.width, (p.y * iw + 1.0) * 0.5 * in.height,
                                 (p.z * iw + 1.0) * 0.5};
                 st.inv_w[c] = iw;
+                drawable = drawable && usable(st.window[c]) && std::isfinite(iw);
+                if (!drawable) break;
                 // Round half to even (the FPU's default mode), as llvmpipe's snapping does.
                 st.fx[c] = std::llrint(st.window[c].x * kSubpixelScale);
                 st.fy[c] = std::llrint(st.window[c].y * kSubpixelScale);
             }
+            if (!drawable) continue;
             const int64_t area = (st.fx[1] - st.fx[0]) * (st.fy[2] - st.fy[0]) -
                                  (st.fx[2] - st.fx[0]) * (st.fy[1] - st.fy[0]);
             if (area == 0) continue;  // zero area after snapping: GL draws nothing

@@ -1,6 +1,8 @@
 #include "report/png_io.hpp"
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -21,16 +23,21 @@ struct FileCloser {
     void operator()(FILE* f) const { if (f) std::fclose(f); }
 };
 
+[[noreturn]] void write_failed(const std::filesystem::path& path, const char* step, int err) {
+    throw OutputError(fmt::format("{}: cannot write ({}: {})", path.string(), step, std::strerror(err)));
+}
+
 void write_rows(const std::filesystem::path& path, int width, int height, int bit_depth,
                 const std::vector<std::vector<png_byte>>& rows_top_down) {
     AtomicFile out(path);
     std::unique_ptr<FILE, FileCloser> file(std::fopen(out.temp_path().c_str(), "wb"));
-    if (!file) throw std::runtime_error(fmt::format("{}: cannot write", path.string()));
-    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+    if (!file) write_failed(path, "open", errno);
+    // libpng's write errors (its fwrite failing on a full disk) come back here.
+    png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, quiet_error, quiet_warning);
     png_infop info = png_create_info_struct(png);
     if (setjmp(png_jmpbuf(png))) {
         png_destroy_write_struct(&png, &info);
-        throw std::runtime_error(fmt::format("{}: libpng failed to write", path.string()));
+        write_failed(path, "libpng", errno ? errno : EIO);
     }
     png_init_io(png, file.get());
     png_set_IHDR(png, info, png_uint_32(width), png_uint_32(height), bit_depth, PNG_COLOR_TYPE_RGBA, PNG_INTERLACE_NONE,
@@ -39,7 +46,9 @@ void write_rows(const std::filesystem::path& path, int width, int height, int bi
     for (const auto& row : rows_top_down) png_write_row(png, row.data());
     png_write_end(png, nullptr);
     png_destroy_write_struct(&png, &info);
-    file.reset();
+    // stdio buffers: the disk may only say it is full at the flush or the close.
+    if (std::fflush(file.get()) != 0 || std::ferror(file.get())) write_failed(path, "write", errno ? errno : EIO);
+    if (std::fclose(file.release()) != 0) write_failed(path, "close", errno);
     out.commit();
 }
 

@@ -43,6 +43,20 @@ Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir) {
 
 namespace {
 
+// Pixels the reference certainly covers (away from the far plane, where the
+// 24-bit depth rounding of GL and the reference may differ) that no fragment reached.
+size_t undrawn_pixels(const RasterResult& raster, const Image<uint8_t>& drawn) {
+    if (drawn.width != raster.width || drawn.height != raster.height) return 0;
+    size_t n = 0;
+    for (int y = 0; y < raster.height; ++y)
+        for (int x = 0; x < raster.width; ++x) {
+            const size_t p = raster.pixel(x, y);
+            if (raster.coverage.at(x, y) != Coverage::full || drawn.pixels[p]) continue;
+            if (raster.has_winner[p] && raster.candidates[raster.first[p]].depth < 0.9999) ++n;
+        }
+    return n;
+}
+
 std::string raw_warning(const RawAnomalies& a) {
     std::string w;
     const auto add = [&](size_t n, const char* what) {
@@ -110,11 +124,26 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         const ReferenceImage& ref = j.reference;
         CompareResult& cmp = j.result;
 
+        // A case must show its object; and a shader must draw it where it certainly
+        // covers the screen, or a black-on-black case passes a shader that discards everything.
+        if (std::none_of(ref.raster->coverage.pixels.begin(), ref.raster->coverage.pixels.end(),
+                         [](Coverage v) { return v != Coverage::none; }))
+            throw InputError(fmt::format("{}: the object covers no pixel on screen: not a valid case "
+                                         "(is the camera looking away from it, or is it clipped?)", c.path.string()));
+        const size_t undrawn = undrawn_pixels(*ref.raster, rendered.drawn);
+
         out.metrics = cmp.metrics;
         out.variant = j.variant;
         out.closest_variant_rmse = j.closest_variant_rmse;
         out.explaining = j.explaining;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
+        if (undrawn > size_t(c.tolerance.max_failing_pixels)) {
+            const std::string why = fmt::format("the object is not drawn at {} px it certainly covers (does the shader "
+                                                "discard, or put gl_Position where nothing is drawn?)", undrawn);
+            if (out.verdict == Verdict::passed) out.reason = why;
+            else out.warnings.push_back(why);
+            out.verdict = Verdict::failed;
+        }
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
         if (cmp.metrics.undefined)
             out.warnings.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",

@@ -48,7 +48,7 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
 // child that did not finish leaves its current case timed out or crashed and
 // the cases after it not run.
 void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& report) {
-    std::string current, child_error, input_error;
+    std::string current, child_error, input_error, output_error;
     std::vector<CaseOutcome> done;
     for (const auto& line : child.lines) {
         const auto j = nlohmann::json::parse(line, nullptr, false);
@@ -63,8 +63,10 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
         }
         if (event == "error") child_error = j.value("message", "");
         if (event == "input_error") input_error = j.value("message", "");
+        if (event == "output_error") output_error = j.value("message", "");
     }
     if (!input_error.empty()) throw InputError(input_error);
+    if (!output_error.empty()) throw OutputError(output_error);
     const bool finished = child.kind == ChildOutcome::Kind::exited && child.exit_code == 0;
     const Verdict interrupted = child.kind == ChildOutcome::Kind::timed_out ? Verdict::timed_out : Verdict::crashed;
     const std::string why = child.describe() + (child_error.empty() ? "" : ": " + child_error);

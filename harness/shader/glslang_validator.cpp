@@ -39,6 +39,15 @@ ValidationResult validate_with_glslang(const ShaderPair& shaders) {
     bool compiled_ok = true;
     for (Stage stage : {Stage::vertex, Stage::fragment}) {
         const ShaderFile& file = shaders[stage];
+        // glslang reads past a NUL byte but the driver stops there, and then
+        // blames line 1: reject it here, where its line is known.
+        if (const size_t nul = file.text.find('\0'); nul != std::string::npos) {
+            const int line = 1 + int(std::count(file.text.begin(), file.text.begin() + std::ptrdiff_t(nul), '\n'));
+            result.diagnostics.push_back({"glslang", file.name, line, "error",
+                                          "a NUL byte in the source: GLSL is text, and a driver stops reading there", ""});
+            compiled_ok = false;
+            continue;
+        }
         auto shader = std::make_unique<glslang::TShader>(language_of(stage));
         const char* text = file.text.c_str();
         const int length = static_cast<int>(file.text.size());

@@ -1,8 +1,10 @@
 #include "shader/shader_source.hpp"
 
+#include <algorithm>
+#include <climits>
 #include <fstream>
-#include <regex>
 #include <sstream>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -11,6 +13,30 @@
 namespace glint {
 
 std::string GlslVersion::str() const { return es && number != 100 ? fmt::format("{} es", number) : fmt::format("{}", number); }
+
+namespace {
+
+// Hand-written scanning for the directive and the info logs, never std::regex:
+// its backtracking recursion overflowed the stack on a 100,000-character line.
+bool is_digit(char c) { return c >= '0' && c <= '9'; }
+
+// Digits at s[i...] as an int, saturating at INT_MAX (a line or version
+// number of 99999999999 is nonsense to report, not a reason to throw).
+int read_int(std::string_view s, size_t& i) {
+    long long v = 0;
+    while (i < s.size() && is_digit(s[i])) {
+        v = std::min<long long>(v * 10 + (s[i] - '0'), INT_MAX);
+        ++i;
+    }
+    return int(v);
+}
+
+size_t skip_blanks(std::string_view s, size_t i) {
+    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
+    return i;
+}
+
+}  // namespace
 
 GlslVersion detect_version(const std::string& text) {
     // #version must come before anything but comments and whitespace; find the first token.
@@ -22,13 +48,24 @@ GlslVersion detect_version(const std::string& text) {
         break;
     }
     GlslVersion v;
-    if (i >= text.size() || text.compare(i, 1, "#") != 0) return v;
-    static const std::regex version_re(R"(^#[ \t]*version[ \t]+(\d+)(?:[ \t]+(\w+))?)");
-    std::smatch m;
-    const std::string line = text.substr(i, text.find('\n', i) - i);
-    if (!std::regex_search(line, m, version_re)) return v;
-    v.number = std::stoi(m[1]);
-    const std::string profile = m[2].matched ? m[2].str() : "";
+    if (i >= text.size() || text[i] != '#') return v;
+    // #[ \t]*version[ \t]+DIGITS([ \t]+PROFILE)?
+    const std::string_view line = std::string_view(text).substr(i, text.find('\n', i) - i);
+    size_t p = skip_blanks(line, 1);
+    if (line.compare(p, 7, "version") != 0) return v;
+    p += 7;
+    const size_t digits = skip_blanks(line, p);
+    if (digits == p || digits >= line.size() || !is_digit(line[digits])) return v;
+    p = digits;
+    // A number past any GLSL version saturates; glslang then rejects the directive.
+    v.number = read_int(line, p);
+    std::string_view profile;
+    const size_t word = skip_blanks(line, p);
+    if (word > p) {
+        size_t e = word;
+        while (e < line.size() && (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '_')) ++e;
+        profile = line.substr(word, e - word);
+    }
     v.es = v.number == 100 || profile == "es";
     return v;
 }
@@ -62,38 +99,92 @@ std::string trim(std::string s) {
 
 }  // namespace
 
+namespace {
+
+// Mesa: "0:12(5): error: `x' undeclared" -> line 12, "error", "`x' undeclared".
+bool match_mesa(std::string_view line, Diagnostic& d) {
+    size_t i = 0;
+    const size_t first = i;
+    while (i < line.size() && is_digit(line[i])) ++i;
+    if (i == first || i >= line.size() || line[i] != ':') return false;
+    const size_t line_start = ++i;
+    const int number = read_int(line, i);
+    if (i == line_start || i >= line.size() || line[i] != '(') return false;
+    const size_t col_start = ++i;
+    while (i < line.size() && is_digit(line[i])) ++i;
+    if (i == col_start || line.compare(i, 3, "): ") != 0) return false;
+    i += 3;
+    for (const char* severity : {"error", "warning"}) {
+        const std::string_view sv(severity);
+        if (line.compare(i, sv.size(), sv) == 0 && line.compare(i + sv.size(), 2, ": ") == 0) {
+            d.line = number;
+            d.severity = severity;
+            d.message = trim(std::string(line.substr(i + sv.size() + 2)));
+            return true;
+        }
+    }
+    return false;
+}
+
+// glslang: "ERROR: name:12: 'x' : undeclared identifier". The file name ends at
+// the first ":DIGITS: " (a project's shader names contain colons:
+// "shaderlab.json:Model/base.frag"); without one the line carries no location.
+bool match_glslang(std::string_view line, Diagnostic& d) {
+    size_t i = 0;
+    if (line.compare(0, 7, "ERROR: ") == 0) {
+        d.severity = "error";
+        i = 7;
+    } else if (line.compare(0, 9, "WARNING: ") == 0) {
+        d.severity = "warning";
+        i = 9;
+    } else {
+        return false;
+    }
+    std::string_view rest = line.substr(i);
+    for (size_t colon = rest.find(':'); colon != std::string_view::npos; colon = rest.find(':', colon + 1)) {
+        size_t j = colon + 1;
+        const int number = read_int(rest, j);
+        if (j > colon + 1 && rest.compare(j, 2, ": ") == 0) {
+            d.line = number;
+            rest = rest.substr(j + 2);
+            break;
+        }
+    }
+    d.message = trim(std::string(rest));
+    return true;
+}
+
+// glslang writes "'token' : message"; say "token: message", or just the message.
+std::string without_token_quotes(const std::string& message) {
+    if (message.empty() || message[0] != '\'') return message;
+    const size_t close = message.find('\'', 1);
+    if (close == std::string::npos || message.compare(close, 3, "' :") != 0) return message;
+    size_t after = close + 3;
+    if (after >= message.size() || !std::isspace(static_cast<unsigned char>(message[after]))) return message;
+    while (after < message.size() && std::isspace(static_cast<unsigned char>(message[after]))) ++after;
+    const std::string token = message.substr(1, close - 1);
+    const std::string text = message.substr(after);
+    return token.empty() ? text : token + ": " + text;
+}
+
+}  // namespace
+
 std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile* file, const std::string& origin) {
-    // glslang: "ERROR: name:12: 'x' : undeclared identifier"; Mesa: "0:12(5): error: `x' undeclared".
-    // The file name is matched lazily: a project's shader names contain colons
-    // ("shaderlab.json:Model/base.frag").
-    static const std::regex glslang_re(R"(^(ERROR|WARNING): (?:(.*?):(\d+): )?(.*)$)");
-    static const std::regex mesa_re(R"(^(?:\d+):(\d+)\((\d+)\): (error|warning): (.*)$)");
     std::vector<Diagnostic> out;
     std::istringstream in(log);
     std::string raw;
     while (std::getline(in, raw)) {
         std::string line = trim(raw);
         if (line.empty()) continue;
-        std::smatch m;
         Diagnostic d;
         d.origin = origin;
-        if (std::regex_match(line, m, mesa_re)) {
-            d.line = std::stoi(m[1]);
-            d.severity = m[3];
-            d.message = trim(m[4]);
-        } else if (std::regex_match(line, m, glslang_re)) {
-            d.severity = m[1] == "ERROR" ? "error" : "warning";
-            if (m[3].matched) d.line = std::stoi(m[3]);
-            d.message = trim(m[4]);
+        if (match_mesa(line, d)) {
+        } else if (match_glslang(line, d)) {
             // glslang's summary line ("N compilation errors. No code generated.") says nothing new.
             if (d.message.find("compilation errors.") != std::string::npos ||
                 d.message.find("compilation error.") != std::string::npos)
                 continue;
-            // glslang writes "'token' : message"; say "token: message", or just the message.
-            static const std::regex token_re(R"(^'([^']*)' :\s+(.*)$)");
-            std::smatch t;
-            if (std::regex_match(d.message, t, token_re))
-                d.message = t[1].length() ? t[1].str() + ": " + t[2].str() : t[2].str();
+            d.message = without_token_quotes(d.message);
         } else if (line.find("error") != std::string::npos || line.find("ERROR") != std::string::npos) {
             d.severity = "error";
             d.message = line.rfind("error: ", 0) == 0 ? line.substr(7) : line;

@@ -1,0 +1,87 @@
+# Reliability under hostile input and faults (issue 11): every input here has
+# its expected exit code and message. Unit-level checks are in the gtest
+# programs (labels unit;reliability); the CLI's in the reliability/ tests.
+add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp)
+target_link_libraries(glint_reliability_tests PRIVATE glint_core GTest::gtest_main PkgConfig::LIBZIP)
+gtest_discover_tests(glint_reliability_tests
+  TEST_PREFIX "reliability/"
+  PROPERTIES LABELS "unit;reliability"
+  DISCOVERY_TIMEOUT 30
+)
+
+set(data "${CMAKE_CURRENT_SOURCE_DIR}/data")
+set(shaders "${PROJECT_SOURCE_DIR}/shaders")
+set(made "${CMAKE_CURRENT_BINARY_DIR}/inputs")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/out")
+add_test(NAME reliability/make-inputs
+         COMMAND ${CMAKE_COMMAND} "-DSRC=${CMAKE_CURRENT_SOURCE_DIR}" "-DOUT=${made}"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/make_inputs.cmake")
+set_tests_properties(reliability/make-inputs PROPERTIES FIXTURES_SETUP glint_hostile_inputs LABELS reliability)
+
+# glint_hostile(NAME CODE MATCH ARGS...): glint ARGS exits CODE with output matching MATCH.
+function(glint_hostile name code match)
+  add_test(NAME "reliability/${name}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} "-DMATCH=${match}"
+                   -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" -- $<TARGET_FILE:glint> ${ARGN})
+  set_tests_properties("reliability/${name}" PROPERTIES FIXTURES_REQUIRED glint_hostile_inputs LABELS reliability)
+endfunction()
+set(lambert_pair "${shaders}/lambert.vert" "${shaders}/lambert.frag")
+
+# 1. OBJ meshes and case files.
+glint_hostile(obj-index-past-the-end 3 "oob.obj:5: face vertex index 4 is out of range: the file has 3 vertices"
+              run "${data}/oob-mesh.toml" ${glint_root_args})
+glint_hostile(bundled-mesh-missing 3 "missing-mesh.toml:6: mesh.file: .*missing.obj: bundled OBJ mesh not found"
+              run "${data}/missing-mesh.toml" ${glint_root_args})
+glint_hostile(mesh-path-too-long 3 "long-mesh-path.toml:6: mesh.file: .*cannot look for the OBJ mesh: File name too long"
+              run "${made}/long-mesh-path.toml" ${glint_root_args})
+glint_hostile(case-shows-nothing 3 "looking-away.toml: the object covers no pixel on screen: not a valid case"
+              run "${data}/looking-away.toml" ${glint_root_args})
+
+# 2. Projects: no regex over a parser's message, numbers past double, nesting, zips.
+glint_hostile(project-unterminated-string 3 "unterminated.json:1:[0-9]+: malformed JSON: syntax error"
+              check --task lambert --project "${made}/unterminated.json" ${glint_root_args})
+glint_hostile(project-number-overflow 3 "number-overflow.json:2:30: number overflow parsing '1e400'"
+              check --task lambert --project "${made}/number-overflow.json" ${glint_root_args})
+glint_hostile(project-deep-nesting 3 "deep.json:1:65: JSON nested more than 64 levels deep"
+              check --task lambert --project "${made}/deep.json" ${glint_root_args})
+glint_hostile(project-zip-without-state 3 "no state.json in the archive \\(it holds: notes-1.txt, .* and 5 more\\)"
+              check --task lambert --project "${made}/no-state.zip" ${glint_root_args})
+
+# 3. Shaders: verdicts and rejections, never CRASH.
+glint_hostile(version-number-huge 2 "version-huge.vert:1: error"
+              check --task lambert "${data}/shaders/version-huge.vert" "${data}/shaders/version-huge.frag" ${glint_root_args})
+glint_hostile(nul-byte 2 "nul-byte.frag:21: error: a NUL byte in the source"
+              check --task lambert "${shaders}/lambert.vert" "${data}/shaders/nul-byte.frag" ${glint_root_args})
+glint_hostile(identifier-100k-characters 2 "long-identifier.frag:[0-9]+: error: .*too long"
+              check --task lambert "${shaders}/lambert.vert" "${made}/long-identifier.frag" ${glint_root_args})
+glint_hostile(discard-everything 1 "light-exactly-behind +FAIL.*the object is not drawn at [0-9]+ px"
+              check --task lambert "${shaders}/lambert.vert" "${data}/shaders/discard.frag" ${glint_root_args})
+glint_hostile(w-zero 1 "the object is not drawn at [0-9]+ px"
+              check --task lambert "${data}/shaders/w-zero.vert" "${shaders}/lambert.frag" ${glint_root_args})
+
+# 4. Outputs: checked before anything renders; a failed write is exit 3, never a verdict.
+file(MAKE_DIRECTORY "${out}")
+file(WRITE "${out}/a-file" "a file, not a directory\n")
+glint_hostile(json-location-unwritable 3 "output error: --json: .*a-file/sub: cannot create the directory"
+              check --task lambert ${lambert_pair} --json "${out}/a-file/sub/report.json" ${glint_root_args})
+glint_hostile(report-dir-is-a-file 3 "output error: --report .*a-file: exists and is not a directory"
+              check --task lambert ${lambert_pair} --report "${out}/a-file" ${glint_root_args})
+glint_hostile(gradescope-location-unwritable 3 "output error: --gradescope"
+              check --task lambert ${lambert_pair} --gradescope "${out}/a-file/results.json" ${glint_root_args})
+# A full disk: RLIMIT_FSIZE (ulimit -f, in KiB) fails every write past 2 KiB with EFBIG.
+add_test(NAME reliability/json-on-full-disk
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=3 "-DMATCH=output error: .*full-disk.json: cannot write \\(write: File too large\\)"
+                 -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
+                 sh -c "trap '' XFSZ; ulimit -f 2; exec \"$0\" \"$@\"" $<TARGET_FILE:glint>
+                 check --task lambert ${lambert_pair} --json "${out}/full-disk.json" ${glint_root_args})
+add_test(NAME reliability/report-on-full-disk
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=3 "-DMATCH=output error: .*\\.png: cannot write"
+                 -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
+                 sh -c "trap '' XFSZ; ulimit -f 2; exec \"$0\" \"$@\"" $<TARGET_FILE:glint>
+                 check --task lambert ${lambert_pair} --report "${out}/full-disk-report" ${glint_root_args})
+set_tests_properties(reliability/json-on-full-disk reliability/report-on-full-disk PROPERTIES LABELS reliability)
+# A whole report leaves no INCOMPLETE marker and no *.tmp files; a killed run leaves the marker.
+add_test(NAME reliability/report-dir-whole-or-marked
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DOUT=${out}/marked" "-DROOT=${PROJECT_SOURCE_DIR}"
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/report_marker.cmake")
+set_tests_properties(reliability/report-dir-whole-or-marked PROPERTIES LABELS reliability)
