@@ -45,6 +45,7 @@ std::vector<std::string_view> words(std::string_view line) {
 
 enum Attr { position, texcoord, normal };
 constexpr std::array<const char*, 3> kAttrNames{"vertex", "texture coordinate", "normal"};
+constexpr std::array<const char*, 3> kAttrPlurals{"vertices", "texture coordinates", "normals"};
 constexpr std::array<const char*, 3> kAttrKeywords{"v", "vt", "vn"};
 
 struct Checker {
@@ -73,10 +74,10 @@ struct Checker {
             if (value > INT32_MAX) fail(fmt::format("face {} index {} is out of range", kAttrNames[attr], s));
         }
         if (value == 0) fail(fmt::format("face {} index 0 in \"{}\": OBJ indices count from 1", kAttrNames[attr], vertex));
-        if (negative ? value > so_far[attr] : value > total[attr])
-            fail(fmt::format("face {} index {} is out of range: the file has {} {}{} {}", kAttrNames[attr], s,
-                             negative ? so_far[attr] : total[attr], kAttrNames[attr],
-                             (negative ? so_far[attr] : total[attr]) == 1 ? "" : "s",
+        const int64_t available = negative ? so_far[attr] : total[attr];
+        if (value > available)
+            fail(fmt::format("face {} index {} is out of range: the file has {} {} {}", kAttrNames[attr], s, available,
+                             available == 1 ? kAttrNames[attr] : kAttrPlurals[attr],
                              negative ? "before this line" : "in all"));
     }
 

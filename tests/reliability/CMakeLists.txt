@@ -28,7 +28,7 @@ endfunction()
 set(lambert_pair "${shaders}/lambert.vert" "${shaders}/lambert.frag")
 
 # 1. OBJ meshes and case files.
-glint_hostile(obj-index-past-the-end 3 "oob.obj:5: face vertex index 4 is out of range: the file has 3 vertices"
+glint_hostile(obj-index-past-the-end 3 "oob.obj:5: face vertex index 4 is out of range: the file has 3 vertices in all"
               run "${data}/oob-mesh.toml" ${glint_root_args})
 glint_hostile(bundled-mesh-missing 3 "missing-mesh.toml:6: mesh.file: .*missing.obj: bundled OBJ mesh not found"
               run "${data}/missing-mesh.toml" ${glint_root_args})
@@ -54,7 +54,7 @@ glint_hostile(nul-byte 2 "nul-byte.frag:21: error: a NUL byte in the source"
               check --task lambert "${shaders}/lambert.vert" "${data}/shaders/nul-byte.frag" ${glint_root_args})
 glint_hostile(identifier-100k-characters 2 "long-identifier.frag:[0-9]+: error: .*too long"
               check --task lambert "${shaders}/lambert.vert" "${made}/long-identifier.frag" ${glint_root_args})
-glint_hostile(discard-everything 1 "light-exactly-behind +FAIL.*the object is not drawn at [0-9]+ px"
+glint_hostile(discard-everything 1 "FAIL +lambert/stiff/light-exactly-behind +max +0.00 rmse +0.00.*the object is not drawn at [0-9]+ px"
               check --task lambert "${shaders}/lambert.vert" "${data}/shaders/discard.frag" ${glint_root_args})
 glint_hostile(w-zero 1 "the object is not drawn at [0-9]+ px"
               check --task lambert "${data}/shaders/w-zero.vert" "${shaders}/lambert.frag" ${glint_root_args})

@@ -3,6 +3,8 @@
 # 100,000 deep, a zip of 15 files without state.json, a case whose mesh path is
 # 300 characters, and a valid shader with a 100,000-character identifier.
 #   cmake -DSRC=<tests/reliability> -DOUT=<dir> -P make_inputs.cmake
+get_filename_component(OUT "${OUT}" ABSOLUTE)
+get_filename_component(SRC "${SRC}" ABSOLUTE)
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}/zip-content")
 string(REPEAT "a" 50000 long)
