@@ -69,15 +69,16 @@ glint_hostile(report-dir-is-a-file 3 "output error: --report .*a-file: exists an
 glint_hostile(gradescope-location-unwritable 3 "output error: --gradescope"
               check --task lambert ${lambert_pair} --gradescope "${out}/a-file/results.json" ${glint_root_args})
 # A full disk: RLIMIT_FSIZE (ulimit -f, in KiB) fails every write past 2 KiB with EFBIG.
+# (No ";" in the script: expect_exit.cmake passes the command on as a CMake list.)
 add_test(NAME reliability/json-on-full-disk
          COMMAND ${CMAKE_COMMAND} -DEXPECT=3 "-DMATCH=output error: .*full-disk.json: cannot write \\(write: File too large\\)"
                  -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
-                 sh -c "trap '' XFSZ; ulimit -f 2; exec \"$0\" \"$@\"" $<TARGET_FILE:glint>
+                 sh -c "trap '' XFSZ && ulimit -f 2 && exec \"$0\" \"$@\"" $<TARGET_FILE:glint>
                  check --task lambert ${lambert_pair} --json "${out}/full-disk.json" ${glint_root_args})
 add_test(NAME reliability/report-on-full-disk
          COMMAND ${CMAKE_COMMAND} -DEXPECT=3 "-DMATCH=output error: .*\\.png: cannot write"
                  -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
-                 sh -c "trap '' XFSZ; ulimit -f 2; exec \"$0\" \"$@\"" $<TARGET_FILE:glint>
+                 sh -c "trap '' XFSZ && ulimit -f 2 && exec \"$0\" \"$@\"" $<TARGET_FILE:glint>
                  check --task lambert ${lambert_pair} --report "${out}/full-disk-report" ${glint_root_args})
 set_tests_properties(reliability/json-on-full-disk reliability/report-on-full-disk PROPERTIES LABELS reliability)
 # A whole report leaves no INCOMPLETE marker and no *.tmp files; a killed run leaves the marker.

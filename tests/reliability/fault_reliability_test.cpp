@@ -202,8 +202,11 @@ TEST(Rasteriser, ExtremeClipCoordinatesDoNotDisturbTheImage) {
         for (int k = 0; k < 3; ++k) ASSERT_TRUE(std::isfinite(c.weights[k])) << "triangle " << c.triangle;
     const Image<int32_t> a = exact_coverage(alone);
     const Image<int32_t> h = exact_coverage(hostile);
-    for (size_t p = 0; p < a.size(); ++p)
-        if (a.pixels[p] == 0) EXPECT_EQ(h.pixels[p], 0) << "pixel " << p;
+    for (size_t p = 0; p < a.size(); ++p) {
+        if (a.pixels[p] == 0) {
+            EXPECT_EQ(h.pixels[p], 0) << "pixel " << p;
+        }
+    }
 }
 
 }  // namespace
