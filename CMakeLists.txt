@@ -34,6 +34,7 @@ endif()
 if(GLINT_FUZZ)
   # Coverage feedback for libFuzzer in every object; the fuzz executables add the driver.
   add_compile_options(-fsanitize=fuzzer-no-link)
+  add_link_options(-fsanitize=fuzzer-no-link)
 endif()
 
 # Every dependency comes from Debian 12's archive (scripts/install-deps.sh).

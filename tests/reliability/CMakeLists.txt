@@ -46,6 +46,8 @@ glint_hostile(project-deep-nesting 3 "deep.json:1:65: JSON nested more than 64 l
               check --task lambert --project "${made}/deep.json" ${glint_root_args})
 glint_hostile(project-zip-without-state 3 "no state.json in the archive \\(it holds: notes-1.txt, .* and 5 more\\)"
               check --task lambert --project "${made}/no-state.zip" ${glint_root_args})
+glint_hostile(project-binding-error-names-project 3 "unbound-uniform.json: cannot bind the shader's inputs:.*tint has no binding"
+              check --task lambert --project "${made}/unbound-uniform.json" ${glint_root_args})
 
 # 3. Shaders: verdicts and rejections, never CRASH.
 glint_hostile(version-number-huge 2 "version-huge.vert:1: error"
