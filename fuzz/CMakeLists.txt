@@ -4,17 +4,15 @@
 # report, a leak or an input slower than 10 s fails it, and libFuzzer leaves the
 # input as crash-*/timeout-* in the test's work directory.
 #   fuzz/fuzz_case_file   case files (TOML)       seeds: cases/, tests/data/
-#   fuzz/fuzz_obj_loader  OBJ meshes              seeds: cases/meshes/, fuzz/seeds/obj/ (+ GLINT_TEST_MESHES)
+#   fuzz/fuzz_obj_loader  OBJ meshes              seeds: cases/meshes/, fuzz/seeds/obj/
 #   fuzz/fuzz_project     projects, .json and .zip seeds: tests/project/data/, fuzz/seeds/project/, generated projects
 #   fuzz/fuzz_info_log    info logs, #version     seeds: fuzz/seeds/info_log/, shaders/
 set(GLINT_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in ctest")
 
 set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/seeds")
 set(fuzz_case_file_seeds "${PROJECT_SOURCE_DIR}/cases" "${PROJECT_SOURCE_DIR}/tests/data")
+# (Not the 0.4 MiB teapot: past -max_len it only slows every execution.)
 set(fuzz_obj_loader_seeds "${PROJECT_SOURCE_DIR}/cases/meshes" "${seeds}/obj")
-if(IS_DIRECTORY "${GLINT_TEST_MESHES}")
-  list(APPEND fuzz_obj_loader_seeds "${GLINT_TEST_MESHES}")
-endif()
 set(fuzz_project_seeds "${PROJECT_SOURCE_DIR}/tests/project/data" "${seeds}/project"
     "${PROJECT_BINARY_DIR}/tests/project/projects")  # project/generate writes these
 set(fuzz_info_log_seeds "${seeds}/info_log" "${PROJECT_SOURCE_DIR}/shaders")
