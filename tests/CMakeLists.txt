@@ -21,6 +21,12 @@ add_subdirectory(grade)
 # ShaderLabWeb project files (--project).
 add_subdirectory(conventions)
 add_subdirectory(project)
+# cmake --install into a staging prefix and the .deb (tests/install).
+add_subdirectory(install)
+# glint autograder against a simulated /autograder (tests/autograder).
+add_subdirectory(autograder)
+# --cross-check browser (tests/crosscheck).
+add_subdirectory(crosscheck)
 # Hostile inputs and faults (issue 11): exit codes and messages, and the gtest
 # programs of the parsers, writers and the supervisor.
 if(NOT GLINT_DATA_TESTS_ONLY)

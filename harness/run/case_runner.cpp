@@ -117,7 +117,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
 
         out.raw = scan_raw(raw);
         const Rgba8Image shown = shown_image(rendered.model_pass);
-        Judgement j = judge(scene, raw, shown, c.tolerance, options.diagnose);
+        Judgement j = judge(scene, raw, shown, c.tolerance, {options.diagnose, options.estimate_spread});
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;
         out.times.diagnose_ms = j.diagnose_ms;
@@ -134,8 +134,10 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
 
         out.metrics = cmp.metrics;
         out.variant = j.variant;
-        out.closest_variant_rmse = j.closest_variant_rmse;
+        out.closest_variant_rmse = j.closest_variant.rmse;
+        out.closest_variant_failing_fraction = j.closest_variant.failing_fraction;
         out.explaining = j.explaining;
+        out.fit = j.fit;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (undrawn > size_t(c.tolerance.max_failing_pixels)) {
             const std::string why = fmt::format("the object is not drawn at {} px it certainly covers (does the shader "
