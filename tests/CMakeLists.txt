@@ -29,3 +29,8 @@ add_subdirectory(autograder)
 add_subdirectory(crosscheck)
 # glint export --piglit under piglit's shader_runner.
 add_subdirectory(piglit)
+# Hostile inputs and faults (issue 11): exit codes and messages, and the gtest
+# programs of the parsers, writers and the supervisor.
+if(NOT GLINT_DATA_TESTS_ONLY)
+  add_subdirectory(reliability)
+endif()

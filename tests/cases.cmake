@@ -202,3 +202,12 @@ glint_fit_test(within "ka:1.9:2.1,shininess:0.95:1.05")
 glint_fit_test(below "ka:2.05:3" "diagnosis.fit.ka = 2.04, outside \\[2.05, 3\\]")
 glint_fit_test(above "shininess:0.5:0.99" "diagnosis.fit.shininess = 1.0, outside \\[0.5, 0.99\\]")
 glint_fit_test(missing "kd:0:10" "the report has no number diagnosis.fit.kd")
+# 4. A sample for the sanitize preset (ASan + UBSan), small enough for CI:
+#    a case per model family, a valid, a buggy and a broken shader, a hostile one.
+set(glint_sanitize_sample
+  case/lambert/sphere-point case/phong/sphere-fine case/lambert/teapot-shaderlabweb-default
+  corpus/lambert/valid/glsl-es-100 corpus/lambert/valid/desktop-glsl-330
+  corpus/phong/buggy/light-reversed corpus/lambert/broken/syntax-error
+  corpus/lambert/hostile/endless-loop
+  cli/unbound-uniform cli/malformed-case)
+set_property(TEST ${glint_sanitize_sample} APPEND PROPERTY LABELS sanitize-sample)

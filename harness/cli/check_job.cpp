@@ -147,12 +147,14 @@ void CheckJob::State::prepare() {
     preset.resize(cases.size());
     for (size_t i = 0; i < cases.size(); ++i) {
         const CaseFile& c = cases[i];
-        if (substituted && c.mesh.needs_mesh_dir() && !absolute_obj(c) && !fs::exists(paths.meshes / c.mesh.file))
+        std::error_code ec;  // a name too long to look up is as missing as an absent one
+        if (substituted && c.mesh.needs_mesh_dir() && !absolute_obj(c) && !fs::exists(paths.meshes / c.mesh.file, ec))
             preset[i] = not_applicable(c, fmt::format("needs the OBJ mesh {}: say where it is with --meshes DIR", c.mesh.file));
         else
             group.cases.push_back(&c);
     }
 
+    check_outputs(a.common);
 }
 
 int CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
@@ -274,6 +276,8 @@ CheckJob::CheckJob(const CheckArgs& args) : s_(std::make_unique<State>()) {
 CheckJob::~CheckJob() = default;
 
 const CommonOptions& CheckJob::common() const { return s_->a.common; }
+
+std::string CheckJob::project_file() const { return s_->project ? s_->project->file : std::string(); }
 
 SuiteJob CheckJob::suite() const {
     return {{s_->group}, run_options(s_->run_common, s_->paths, false), s_->a.common.limits()};

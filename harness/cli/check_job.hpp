@@ -37,6 +37,8 @@ public:
     // options and limits. Points into this object, which must outlive it.
     SuiteJob suite() const;
     const CommonOptions& common() const;
+    // The --project file, "" without one: input errors about its uniforms name it.
+    std::string project_file() const;
 
     // The whole check's report from what the GL work produced: text to `out`
     // (warnings to `err`), --json, --report, --junit, --gradescope written;

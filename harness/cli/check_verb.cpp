@@ -3,6 +3,8 @@
 #include <iostream>
 #include <memory>
 
+#include <fmt/format.h>
+
 #include "cli/check_job.hpp"
 #include "cli/verbs.hpp"
 #include "report/gradescope_report.hpp"
@@ -17,8 +19,16 @@ namespace {
 int run_check(const CheckArgs& a) {
     CheckJob job(a);
     const SuiteJob suite = job.suite();
-    RunReport report = a.common.no_isolation ? run_suite(suite.groups, suite.options)
-                                             : run_suite_isolated(suite.groups, suite.options, suite.limits);
+    RunReport report;
+    try {
+        report = a.common.no_isolation ? run_suite(suite.groups, suite.options)
+                                       : run_suite_isolated(suite.groups, suite.options, suite.limits);
+    } catch (const InputError& e) {
+        // A binding error under --project is about the project's uniforms: name it.
+        const std::string what = e.what(), project = job.project_file();
+        if (project.empty() || what.rfind(project, 0) == 0) throw;
+        throw InputError(fmt::format("{}: {}", project, what));
+    }
     return job.finish(std::move(report), std::cout, std::cerr, colour_wanted(1));
 }
 

@@ -38,6 +38,26 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
         ->check(CLI::Range(1, 1000));
 }
 
+namespace {
+
+// Present while glint writes a report directory: one killed half-way (its
+// case PNGs there, no report.json or index.html) says so.
+constexpr const char* kIncompleteMarker = "INCOMPLETE";
+
+}  // namespace
+
+void check_outputs(const CommonOptions& o) {
+    if (!o.json.empty()) check_file_writable(o.json, "--json");
+    if (!o.junit.empty()) check_file_writable(o.junit, "--junit");
+    if (!o.gradescope.empty()) check_file_writable(o.gradescope, "--gradescope");
+    if (!o.report.empty()) {
+        check_dir_writable(o.report, "--report");
+        write_file_atomically(fs::path(o.report) / kIncompleteMarker,
+                              "glint is writing this report, or was stopped before it finished: "
+                              "until this file is gone the directory is not a whole report.\n");
+    }
+}
+
 RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool check_references) {
     RunOptions ro;
     ro.mesh_dir = paths.meshes;
@@ -51,21 +71,30 @@ RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool chec
 
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
                      bool check_references) {
+    check_outputs(o);
     const RunOptions ro = run_options(o, paths, check_references);
     return o.no_isolation ? run_suite(groups, ro) : run_suite_isolated(groups, ro, o.limits());
+}
+
+void write_outputs(const RunReport& report, const CommonOptions& o, std::ostream& out) {
+    if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
+    if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
+    if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report, o.report));
+    if (!o.report.empty()) {
+        write_report_dir(o.report, report);
+        // A child killed mid-write leaves NAME.tmpPID behind.
+        remove_stale_temp_files(o.report);
+        std::error_code ec;
+        fs::remove(fs::path(o.report) / kIncompleteMarker, ec);
+        out << "report written to " << o.report << "\n";
+    }
 }
 
 int finish(const RunReport& report, const CommonOptions& o) { return finish(report, o, std::cout, colour_wanted(1)); }
 
 int finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour) {
     write_text_report(out, report, colour);
-    if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
-    if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
-    if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report, o.report));
-    if (!o.report.empty()) {
-        write_report_dir(o.report, report);
-        out << "report written to " << o.report << "\n";
-    }
+    write_outputs(report, o, out);
     return report.exit_code();
 }
 
@@ -90,7 +119,10 @@ std::vector<CaseFile> cases_from_args(const DataPaths& paths, const std::vector<
     if (files.empty()) return load_cases(paths.cases());
     std::vector<CaseFile> out;
     for (const auto& f : files) {
-        if (!fs::exists(f)) throw InputError(fmt::format("{}: no such case file", f));
+        std::error_code ec;  // ENAMETOOLONG and friends: an input error, not an internal one
+        const bool exists = fs::exists(f, ec);
+        if (ec) throw InputError(fmt::format("{}: cannot read case file: {}", f, ec.message()));
+        if (!exists) throw InputError(fmt::format("{}: no such case file", f));
         if (fs::is_directory(f)) {
             for (auto& c : load_cases(f, paths.cases())) out.push_back(std::move(c));
         } else {

@@ -35,11 +35,20 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 // What a run of cases needs from the flags: meshes, references, --report's images, --repeat.
 RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool check_references);
 
-// Runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.
+// Every output location is tried before anything renders (OutputError
+// otherwise): a read-only or full report directory is an output error, never a
+// CRASH or FAIL of the shader. Marks --report INCOMPLETE until finish() is done.
+void check_outputs(const CommonOptions& o);
+
+// check_outputs, then runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,
                      bool check_references);
 
-// Prints the text report and writes --json / --report; returns the exit code.
+// Writes --json, --junit, --gradescope and --report (then drops the report
+// directory's INCOMPLETE marker); OutputError when any write fails.
+void write_outputs(const RunReport& report, const CommonOptions& o, std::ostream& out);
+
+// Prints the text report and writes the outputs; returns the exit code.
 int finish(const RunReport& report, const CommonOptions& o);
 int finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour);
 

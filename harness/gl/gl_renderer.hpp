@@ -25,12 +25,13 @@ public:
     GlRenderer& operator=(const GlRenderer&) = delete;
 
     struct Output {
-        FloatImage raw;         // visible surface's fragColor, unclamped
+        FloatImage raw;         // visible surface's fragColor, unclamped (background (0,0,0,1))
         // ShaderLabWeb's Model pass target (alpha-blended RGBA8); empty when every
         // fragment's alpha is exactly 1, where blending is the identity and the
         // target holds the float render quantised: that second draw (and
         // llvmpipe's compile of its blend variant) is skipped.
         Rgba8Image model_pass;
+        Image<uint8_t> drawn;   // 1 where a fragment was written: a black object on black is still drawn
     };
     // Throws std::runtime_error on a GL failure (incomplete framebuffer, GL error).
     Output render(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
