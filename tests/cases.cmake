@@ -122,6 +122,10 @@ foreach(dir IN LISTS glint_corpus_dirs)
     # The verdict must name what happened, and the harness must come back on its own.
     list(APPEND expect_args "-DMATCH=(TIMEOUT|CRASH|FAIL)")
     list(APPEND extra --timeout 4)
+  else()
+    # A failing check diagnoses every case; on CI's two loaded cores that can
+    # pass the 10 s a student's check gets by default (see docs/performance.md).
+    list(APPEND extra --timeout 60)
   endif()
   set(args --task ${task} "${dir}/shader.vert" "${dir}/shader.frag" ${extra} ${glint_root_args} ${glint_mesh_args})
   set(json_args)
@@ -149,7 +153,8 @@ foreach(task IN LISTS corpus_tasks)
   add_test(NAME "corpus-batch/${task}"
            COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
                    $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
-  set_tests_properties("corpus-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-${task}")
+  # A task's whole corpus, diagnoses included, in one process: past the preset's per-test limit.
+  set_tests_properties("corpus-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-${task}" TIMEOUT 3600)
 endforeach()
 
 # 3. The CLI's contract.

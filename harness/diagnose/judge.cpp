@@ -24,6 +24,13 @@ constexpr double kExplainRatio = 0.25;
 constexpr size_t kExplainMinFailingPixels = 20;
 constexpr double kMeasurablyCloser = 0.8;
 
+// The fp32 spread rescues pixels where a stiff case's evaluation is fragile:
+// a highlight, a grazing angle — a small part of the object. A formulation
+// failing more than this fraction of its judged pixels at the plain tolerance
+// is not one a spread could make pass, and its estimate is not worth its cost.
+constexpr double kNearFailingFraction = 0.25;
+constexpr size_t kMaxNear = 3;
+
 // The candidates of every pixel a plain comparison failed: where the fp32
 // spread could change the verdict, so the only place worth estimating it.
 std::vector<uint8_t> failing_candidates(const CompareResult& cmp, const RasterResult& r, double lsb,
@@ -53,16 +60,29 @@ bool explains(const MistakeMatch& m, const CompareMetrics& closest) {
 
 namespace {
 
-// Pixels worth screening a mistake on: every pixel the closest accepted
-// formulation fails, and every third pixel in each direction besides.
+// Pixels worth screening a mistake on: every fourth pixel in each direction,
+// and the pixels the closest accepted formulation fails — all of them when they
+// are few (a subtle mistake shows only there), an even sample of about
+// kScreenFailing when they are many.
+constexpr size_t kScreenFailing = 1024;
+
 std::vector<uint8_t> screening_pixels(const CompareResult& closest, double lsb) {
     const int W = closest.error_map.width, H = closest.error_map.height;
     std::vector<uint8_t> mask(size_t(W) * size_t(H), 0);
+    const auto fails = [&](size_t p) {
+        const double e = closest.error_map.pixels[p];
+        return std::isnan(e) || e > lsb;
+    };
+    size_t failing = 0;
+    for (size_t p = 0; p < mask.size(); ++p) failing += fails(p);
+    const size_t stride = std::max<size_t>(1, failing / kScreenFailing);
+    size_t seen = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const size_t p = size_t(y) * size_t(W) + size_t(x);
-            const double e = closest.error_map.pixels[p];
-            mask[p] = (x % 3 == 0 && y % 3 == 0) || std::isnan(e) || e > lsb;
+            const bool failing_here = fails(p);
+            mask[p] = (x % 4 == 0 && y % 4 == 0) || (failing_here && seen % stride == 0);
+            seen += failing_here;
         }
     return mask;
 }
@@ -144,9 +164,13 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     size_t nearest_failing = cmp[0].metrics.failing;
     for (const auto& c : cmp) nearest_failing = std::min(nearest_failing, c.metrics.failing);
     std::vector<size_t> near;
-    for (size_t i = 0; i < accepted.size(); ++i)
-        if (cmp[i].metrics.failing <= 2 * nearest_failing + 64) near.push_back(i);
+    for (size_t i = 0; i < accepted.size(); ++i) {
+        const CompareMetrics& m = cmp[i].metrics;
+        const bool few = double(m.failing) <= std::max(64.0, kNearFailingFraction * double(m.judged));
+        if (few && m.failing <= 2 * nearest_failing + 64) near.push_back(i);
+    }
     std::sort(near.begin(), near.end(), [&](size_t a, size_t b) { return closer(cmp[a].metrics, cmp[b].metrics); });
+    if (near.size() > kMaxNear) near.resize(kMaxNear);
     for (size_t i : near) {
         Stopwatch t;
         const auto mask = failing_candidates(cmp[i], *raster, tolerance.lsb);
