@@ -91,15 +91,14 @@ FitSummary summarise_fits(const std::vector<CaseOutcome>& cases) {
         }
     }
     for (auto& [name, v] : ratios) {
-        s.ratios[name] = median(v);
-        // The same wrong number in every case: the spread of the ratio stays within a quarter of its median
-        // (or all near zero, a missing term).
-        const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
-        const bool all_missing = *hi < 0.1;
-        if (!all_missing && *hi - *lo > 0.25 * std::max(std::abs(s.ratios[name]), 0.1)) {
-            const std::string dev = deviation_name(name, s.ratios[name]);
-            if (deviation_cases.count(dev)) s.consistent = false;
-        }
+        const double m = median(v);
+        s.ratios[name] = m;
+        // The same wrong number from case to case: three quarters of the cases within 15 % of the median
+        // (a case whose highlight or diffuse term clips on screen may fit less well), or near zero together.
+        const size_t agreeing = size_t(std::count_if(v.begin(), v.end(), [&](double r) {
+            return std::abs(r - m) <= 0.15 * std::max(std::abs(m), 0.1);
+        }));
+        if (agreeing < needed(v.size()) && deviation_cases.count(deviation_name(name, m))) s.consistent = false;
     }
     // A deviation must show in most of the cases where its parameter could be told apart.
     for (const auto& [name, n] : deviation_cases)

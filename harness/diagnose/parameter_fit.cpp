@@ -293,7 +293,11 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
     }
     // A tint of a few degrees is a different colour; noise on a faint highlight is not.
     const FittedParameter* ks = fit.find("ks");
-    if (ks && ks->determined && ks->fitted > 0.05 && fit.specular_tint > 0.002) fit.deviations.push_back("specular-tinted");
+    if (ks && ks->determined && ks->fitted > 0.05 && fit.specular_tint > 0.002) {
+        // A tinted highlight has no one scale: its projection on the light colour is part of the tint.
+        std::erase(fit.deviations, std::string("specular-scaled"));
+        fit.deviations.push_back("specular-tinted");
+    }
     return fit;
 }
 
