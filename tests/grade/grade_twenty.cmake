@@ -46,6 +46,9 @@ pair(needs-bind input-error "${corpus}/valid/glsl-es-100/shader.vert" "${corpus}
 file(GLOB buggy LIST_DIRECTORIES true "${corpus}/buggy/*")
 # The issue-9 style shaders (mediump-..., three-..., ...) are checked by the corpus tests; some need flags.
 list(FILTER buggy EXCLUDE REGEX "/(mediump|lowp|vec4|mat4|headlight|derived|texture|three)-[^/]*$")
+# The planted mistakes added for the diagnosis (issue 10) are checked by the corpus tests: the
+# twenty keep the original five buggy shaders.
+list(FILTER buggy INCLUDE REGEX "/(light-not-normalised|light-reversed|normal-by-model-matrix|normal-not-renormalised|normal-object-space)$")
 foreach(dir IN LISTS buggy)
   get_filename_component(n "${dir}" NAME)
   pair("buggy-${n}" fail "${dir}/shader.vert" "${dir}/shader.frag")
