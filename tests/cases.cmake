@@ -209,10 +209,19 @@ glint_fit_test(above "shininess:0.5:0.99" "diagnosis.fit.shininess = 1.0, outsid
 glint_fit_test(missing "kd:0:10" "the report has no number diagnosis.fit.kd")
 # 4. A sample for the sanitize preset (ASan + UBSan), small enough for CI:
 #    a case per model family, a valid, a buggy and a broken shader, a hostile one.
+# The sample's own checks: one process each (the case and corpus tests read per-task fixtures,
+# a whole task's corpus, too slow under ASan for CI).
+set(corpus "${CMAKE_CURRENT_SOURCE_DIR}/corpus")
+glint_cli_test(sample-buggy-diagnosed 1 "diagnosis: the light vector points from the light"
+               check --task phong "${corpus}/phong/buggy/light-reversed/shader.vert"
+               "${corpus}/phong/buggy/light-reversed/shader.frag" --timeout 120 ${glint_root_args} ${glint_mesh_args})
+glint_cli_test(sample-valid-es100 0 "verdict: PASS"
+               check --task lambert "${corpus}/lambert/valid/glsl-es-100/shader.vert"
+               "${corpus}/lambert/valid/glsl-es-100/shader.frag" --timeout 120 ${glint_root_args} ${glint_mesh_args})
+glint_cli_test(sample-hostile "1" "(TIMEOUT|CRASH|FAIL)"
+               check --task lambert "${corpus}/lambert/hostile/endless-loop/shader.vert"
+               "${corpus}/lambert/hostile/endless-loop/shader.frag" --timeout 4 ${glint_root_args})
 set(glint_sanitize_sample
-  case/lambert/sphere-point case/phong/sphere-fine case/lambert/teapot-shaderlabweb-default
-  corpus/lambert/valid/glsl-es-100 corpus/lambert/valid/desktop-glsl-330
-  corpus/phong/buggy/light-reversed corpus/lambert/broken/syntax-error
-  corpus/lambert/hostile/endless-loop
-  cli/unbound-uniform cli/malformed-case)
+  cli/sample-buggy-diagnosed cli/sample-valid-es100 cli/sample-hostile cli/syntax-error-points-at-line
+  cli/driver-link-error cli/bound-uniform cli/unbound-uniform cli/malformed-case)
 set_property(TEST ${glint_sanitize_sample} APPEND PROPERTY LABELS sanitize-sample)
