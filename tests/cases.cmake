@@ -217,7 +217,8 @@ glint_cli_test(sample-buggy-diagnosed 1 "diagnosis: the light vector points from
                "${corpus}/phong/buggy/light-reversed/shader.frag" --timeout 120 ${glint_root_args} ${glint_mesh_args})
 glint_cli_test(sample-valid-es100 0 "verdict: PASS"
                check --task lambert "${corpus}/lambert/valid/glsl-es-100/shader.vert"
-               "${corpus}/lambert/valid/glsl-es-100/shader.frag" --timeout 120 ${glint_root_args} ${glint_mesh_args})
+               "${corpus}/lambert/valid/glsl-es-100/shader.frag" --bind "normalMatrix=Normal Matrix" --timeout 120
+               ${glint_root_args} ${glint_mesh_args})
 glint_cli_test(sample-hostile "1" "(TIMEOUT|CRASH|FAIL)"
                check --task lambert "${corpus}/lambert/hostile/endless-loop/shader.vert"
                "${corpus}/lambert/hostile/endless-loop/shader.frag" --timeout 4 ${glint_root_args})
