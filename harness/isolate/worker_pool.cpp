@@ -50,6 +50,8 @@ bool read_line(int fd, std::string& line) {
 }
 
 void set_address_space(size_t bytes) {
+    // Under ASan the shadow memory alone is larger than any useful limit (see supervisor.hpp).
+    if (!address_space_limit_supported()) return;
     rlimit rl{};
     ::getrlimit(RLIMIT_AS, &rl);
     // Only the soft limit moves, so the next job may raise it again (up to the hard one).
