@@ -38,12 +38,6 @@ ReferenceImage to_image(const Scene& scene, std::shared_ptr<const RasterResult> 
 
 }  // namespace
 
-float Conditioning::max_spread() const {
-    float m = 0.0f;
-    for (float s : spread) m = std::max(m, s);
-    return m;
-}
-
 std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double coverage_margin) {
     const Mesh& mesh = *scene.mesh;
     const glm::dmat4 clip_from_object = scene.projection_matrix() * scene.view_matrix() * scene.model_matrix();

@@ -37,7 +37,6 @@ struct ReferenceImage {
 struct Conditioning {
     std::vector<float> spread;  // parallel to raster->candidates; 0 where not estimated
     static constexpr float kIllConditioned = 127.5f;  // half the range: beyond judging
-    float max_spread() const;
 };
 
 // The scene's geometry through the vertex transform and the rasteriser.

@@ -134,14 +134,6 @@ void ShadingSamples<T>::evaluate_candidates(const std::vector<uint8_t>* only) {
 }
 
 template <typename T>
-uint8_t ShadingSamples<T>::undefined_at(size_t candidate) const {
-    if (stage_ != EvaluationStage::per_vertex) return undefined_[candidate];
-    const uint32_t* tri = &mesh_.indices[3 * size_t(raster_.candidates[candidate].triangle)];
-    if (colour_flat_) return undefined_[tri[2]];
-    return uint8_t(undefined_[tri[0]] | undefined_[tri[1]] | undefined_[tri[2]]);
-}
-
-template <typename T>
 typename ShadingSamples<T>::Shaded ShadingSamples<T>::shade(const Composition& c, const std::vector<uint8_t>* only) const {
     const size_t count = raster_.candidates.size();
     const bool masked = only && !only->empty();

@@ -50,7 +50,6 @@ public:
     ShadingSamples(const Scene& scene, const RasterResult& raster, const Formulation& f, Jitter jitter = {},
                    const std::vector<uint8_t>* only = nullptr);
 
-    EvaluationStage stage() const { return stage_; }
     const ModelInputs<T>& inputs() const { return in_; }
 
     // Candidate i's colour under composition c, OR-ing into `undefined` the
@@ -72,7 +71,6 @@ public:
         return T(c.weights[0]) * value(samples_[tri[0]]) + T(c.weights[1]) * value(samples_[tri[1]]) +
                T(c.weights[2]) * value(samples_[tri[2]]);
     }
-    uint8_t undefined_at(size_t candidate) const;
 
 private:
     void evaluate_vertices(const Scene& scene);
