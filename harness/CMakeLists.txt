@@ -4,6 +4,7 @@
 # through both paths; cli/ is the glint executable.
 # project/ reads ShaderLabWeb's saved projects (.json, or .zip through libzip).
 add_library(glint_core STATIC
+  util/allocator_tuning.cpp
   util/atomic_file.cpp
   util/input_limits.cpp
   case/case_file.cpp

@@ -1,5 +1,8 @@
 #include "cli/common_options.hpp"
 
+#include <algorithm>
+#include <thread>
+
 #include <iostream>
 #include <map>
 
@@ -66,6 +69,9 @@ RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool chec
     ro.images_of_failures_only = o.images == "failing";
     ro.repeat = o.repeat;
     ro.estimate_spread = o.estimate_spread;
+    // Judging on every core, except when timing renders (--repeat): a render
+    // timed beside busy judging threads would measure the contention.
+    ro.judge_threads = o.repeat > 1 ? 1 : int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
     return ro;
 }
 

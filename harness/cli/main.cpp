@@ -7,10 +7,12 @@
 
 #include "cli/verbs.hpp"
 #include "cli/version.hpp"
+#include "util/allocator_tuning.hpp"
 #include "util/error.hpp"
 
 int main(int argc, char** argv) {
     using namespace glint;
+    keep_freed_memory();
     CLI::App app{"glint: a headless conformance harness for GLSL lighting shaders (ShaderLabWeb conventions).\n"
                  "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage, input or output error,\n"
                  "4 internal error (a bug in glint), 5 cannot check (a texture sampler no --bind gives a texture)."};

@@ -15,8 +15,7 @@ namespace {
 glm::dvec3 to255(const glm::dvec4& v) { return {on_screen(v.r), on_screen(v.g), on_screen(v.b)}; }
 
 // Largest per-channel distance, in LSB, between a shown RGBA8 pixel and a reference colour.
-double channel_error(const Rgba8& shown, const glm::dvec4& ref) {
-    const glm::dvec3 expected = to255(ref);
+double channel_error(const Rgba8& shown, const glm::dvec3& expected) {
     double e = 0.0;
     for (int c = 0; c < 3; ++c) e = std::max(e, std::abs(double(shown[c]) - expected[c]));
     return e;
@@ -56,15 +55,20 @@ std::string stability_text(const CompareMetrics& m) {
 
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
                              const Tolerance& tolerance, const Conditioning* conditioning, NanOutput nan_output,
-                             const std::vector<uint8_t>* pixels) {
+                             const std::vector<uint32_t>* pixels) {
     const RasterResult& r = *reference.raster;
     const int W = reference.width(), H = reference.height();
     CompareResult out;
-    out.error_map = Image<double>(W, H, 0.0);
-    out.status = Image<PixelStatus>(W, H, PixelStatus::judged);
+    // A sampled comparison (a diagnosis screening its formulations) needs only
+    // the figures, and runs dozens of times per case: no per-pixel maps.
+    const bool sampled = pixels != nullptr;
+    if (!sampled) {
+        out.error_map = Image<double>(W, H, 0.0);
+        out.status = Image<PixelStatus>(W, H, PixelStatus::judged);
+    }
     CompareMetrics& m = out.metrics;
     m.spread_estimated = conditioning != nullptr;
-    m.pixels = pixels ? size_t(std::count(pixels->begin(), pixels->end(), uint8_t(1))) : size_t(W) * size_t(H);
+    m.pixels = sampled ? pixels->size() : size_t(W) * size_t(H);
     std::vector<double> errors;
     errors.reserve(m.pixels);
     double sum_sq = 0.0;
@@ -82,77 +86,84 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
     };
     std::vector<Option> options;
 
-    for (int y = 0; y < H; ++y) {
-        for (int x = 0; x < W; ++x) {
-            const size_t p = r.pixel(x, y);
-            if (pixels && !(*pixels)[p]) continue;
-            const Rgba8& s = shown.at(x, y);
-            const glm::vec4& raw_px = raw.at(x, y);
-            const Coverage cov = r.coverage.at(x, y);
-            m.full += cov == Coverage::full;
-            m.partial += cov == Coverage::partial;
-            m.none += cov == Coverage::none;
+    const auto visit = [&](int x, int y) {
+        const size_t p = r.pixel(x, y);
+        const Rgba8& s = shown.at(x, y);
+        const glm::vec4& raw_px = raw.at(x, y);
+        const Coverage cov = r.coverage.at(x, y);
+        m.full += cov == Coverage::full;
+        m.partial += cov == Coverage::partial;
+        m.none += cov == Coverage::none;
 
-            // The first option is GL's exact coverage: the winner, or the background.
-            options.clear();
-            if (r.has_winner[p]) options.push_back(candidate(r.first[p]));
-            else options.push_back({kBackground});
-            if (cov == Coverage::partial) {
-                for (uint32_t c = r.first[p] + (r.has_winner[p] ? 1 : 0); c < r.first[p + 1]; ++c) options.push_back(candidate(c));
-                if (r.background_possible[p] && r.has_winner[p]) options.push_back({kBackground});
+        // The first option is GL's exact coverage: the winner, or the background.
+        options.clear();
+        if (r.has_winner[p]) options.push_back(candidate(r.first[p]));
+        else options.push_back({kBackground});
+        if (cov == Coverage::partial) {
+            for (uint32_t c = r.first[p] + (r.has_winner[p] ? 1 : 0); c < r.first[p + 1]; ++c) options.push_back(candidate(c));
+            if (r.background_possible[p] && r.has_winner[p]) options.push_back({kBackground});
+        }
+        const auto judgeable = [](const Option& o) { return !o.undefined && o.spread <= Conditioning::kIllConditioned; };
+        if (!std::all_of(options.begin(), options.end(), judgeable)) {
+            // No verdict here: the pixel may take a value GLSL leaves undefined, or
+            // one that a correct fp32 evaluation may put anywhere. At a partial pixel
+            // one such candidate is enough, since the sample may belong to it.
+            const bool undefined = std::any_of(options.begin(), options.end(), [](auto& o) { return o.undefined != 0; });
+            if (!sampled) out.status.at(x, y) = undefined ? PixelStatus::undefined : PixelStatus::ill_conditioned;
+            if (undefined) {
+                ++m.undefined;
+                for (const auto& o : options) m.undefined_ops |= o.undefined;
+            } else {
+                ++m.ill_conditioned;
             }
-            const auto judgeable = [](const Option& o) { return !o.undefined && o.spread <= Conditioning::kIllConditioned; };
-            if (!std::all_of(options.begin(), options.end(), judgeable)) {
-                // No verdict here: the pixel may take a value GLSL leaves undefined, or
-                // one that a correct fp32 evaluation may put anywhere. At a partial pixel
-                // one such candidate is enough, since the sample may belong to it.
-                const bool undefined = std::any_of(options.begin(), options.end(), [](auto& o) { return o.undefined != 0; });
-                out.status.at(x, y) = undefined ? PixelStatus::undefined : PixelStatus::ill_conditioned;
-                if (undefined) {
-                    ++m.undefined;
-                    for (const auto& o : options) m.undefined_ops |= o.undefined;
-                } else {
-                    ++m.ill_conditioned;
-                }
-                continue;
-            }
-            // The best option is the one the shown value exceeds by the least, beyond its own spread.
-            double best_excess = std::numeric_limits<double>::infinity(), best = 0.0, best_spread = 0.0;
-            glm::dvec4 best_ref = kBackground;
-            for (const Option& o : options) {
-                if (!judgeable(o)) continue;
-                const double e = channel_error(s, o.colour);
-                if (e - o.spread < best_excess) {
-                    best_excess = e - o.spread;
-                    best = e;
-                    best_spread = o.spread;
-                    best_ref = o.colour;
-                }
-            }
-            const bool exact_ok = judgeable(options[0]) && channel_error(s, options[0].colour) - options[0].spread <= tolerance.lsb;
-            if (cov == Coverage::partial && best_excess <= tolerance.lsb && !exact_ok) ++m.partial_exact_differs;
-            m.max_spread = std::max(m.max_spread, best_spread);
-            // A NaN or Inf in the output fails wherever the reference is defined (every
-            // judged pixel), unless the formulation under test predicts it there.
-            const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
-                                    !(nan_output == NanOutput::matches_nan && !defined(best_ref));
-            const bool fails = best_excess > tolerance.lsb || non_finite;
-            if (non_finite) ++m.nan_inf;
-            out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;
-            errors.push_back(best);
-            m.max_error = std::max(m.max_error, best);
-            for (int c = 0; c < 3; ++c) {
-                const double d = double(s[c]) - to255(best_ref)[c];
-                sum_sq += d * d;
-            }
-            if (fails) {
-                ++m.failing;
-                if (cov == Coverage::full) ++m.full_failing;
-                if (m.first_failures.size() < 8)
-                    m.first_failures.push_back({x, H - 1 - y, to255(best_ref), {double(s.r), double(s.g), double(s.b)},
-                                                best, coverage_name(cov)});
+            return;
+        }
+        // The best option is the one the shown value exceeds by the least, beyond its own spread.
+        double best_excess = std::numeric_limits<double>::infinity(), best = 0.0, best_spread = 0.0;
+        glm::dvec3 best_ref = to255(kBackground);
+        bool best_defined = true, exact_ok = false;
+        for (size_t k = 0; k < options.size(); ++k) {
+            const Option& o = options[k];
+            if (!judgeable(o)) continue;
+            const glm::dvec3 expected = to255(o.colour);
+            const double e = channel_error(s, expected);
+            if (k == 0) exact_ok = e - o.spread <= tolerance.lsb;
+            if (e - o.spread < best_excess) {
+                best_excess = e - o.spread;
+                best = e;
+                best_spread = o.spread;
+                best_ref = expected;
+                best_defined = defined(o.colour);
             }
         }
+        if (cov == Coverage::partial && best_excess <= tolerance.lsb && !exact_ok) ++m.partial_exact_differs;
+        m.max_spread = std::max(m.max_spread, best_spread);
+        // A NaN or Inf in the output fails wherever the reference is defined (every
+        // judged pixel), unless the formulation under test predicts it there.
+        const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
+                                !(nan_output == NanOutput::matches_nan && !best_defined);
+        const bool fails = best_excess > tolerance.lsb || non_finite;
+        if (non_finite) ++m.nan_inf;
+        if (!sampled) out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;
+        errors.push_back(best);
+        m.max_error = std::max(m.max_error, best);
+        for (int c = 0; c < 3; ++c) {
+            const double d = double(s[c]) - best_ref[c];
+            sum_sq += d * d;
+        }
+        if (fails) {
+            ++m.failing;
+            if (cov == Coverage::full) ++m.full_failing;
+            if (m.first_failures.size() < 8)
+                m.first_failures.push_back({x, H - 1 - y, best_ref, {double(s.r), double(s.g), double(s.b)}, best,
+                                            coverage_name(cov)});
+        }
+    };
+    if (sampled) {
+        for (uint32_t p : *pixels) visit(int(p % uint32_t(W)), int(p / uint32_t(W)));
+    } else {
+        for (int y = 0; y < H; ++y)
+            for (int x = 0; x < W; ++x) visit(x, y);
     }
     m.judged = errors.size();
     m.rmse = m.judged ? std::sqrt(sum_sq / double(3 * m.judged)) : 0.0;

@@ -67,11 +67,12 @@ std::string stability_text(const CompareMetrics& m);
 // match where the formulation itself predicts NaN (diagnosing a mistake).
 enum class NanOutput { fails, matches_nan };
 
-// `pixels`: when given, only the pixels it marks are compared and counted (a
-// diagnosis screens its mistakes on a sample); the reference's colours
-// elsewhere need not exist.
+// `pixels`: when given, only these pixels (indices y * width + x) are compared
+// and counted, and only the metrics are computed (error_map and status stay
+// empty): a diagnosis screens its formulations on a sample, and the
+// reference's colours elsewhere need not exist.
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
                              const Tolerance& tolerance, const Conditioning* conditioning = nullptr,
-                             NanOutput nan_output = NanOutput::fails, const std::vector<uint8_t>* pixels = nullptr);
+                             NanOutput nan_output = NanOutput::fails, const std::vector<uint32_t>* pixels = nullptr);
 
 }  // namespace glint

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <span>
 
 #include "util/stopwatch.hpp"
 
@@ -60,38 +61,64 @@ bool explains(const MistakeMatch& m, const CompareMetrics& closest) {
 
 namespace {
 
-// Pixels worth screening a mistake on: every fourth pixel in each direction,
-// and the pixels the closest accepted formulation fails — all of them when they
-// are few (a subtle mistake shows only there), an even sample of about
-// kScreenFailing when they are many.
+// Pixels worth screening a formulation on: every fourth pixel in each
+// direction, and the pixels `against` fails — all of them when they are few (a
+// subtle difference shows only there), an even sample of about kScreenFailing
+// when they are many. Indices y * width + x, for compare_images.
 constexpr size_t kScreenFailing = 1024;
 
-std::vector<uint8_t> screening_pixels(const CompareResult& closest, double lsb) {
-    const int W = closest.error_map.width, H = closest.error_map.height;
-    std::vector<uint8_t> mask(size_t(W) * size_t(H), 0);
+std::vector<uint32_t> screening_pixels(const CompareResult& against, double lsb) {
+    const int W = against.error_map.width, H = against.error_map.height;
     const auto fails = [&](size_t p) {
-        const double e = closest.error_map.pixels[p];
+        const double e = against.error_map.pixels[p];
         return std::isnan(e) || e > lsb;
     };
     size_t failing = 0;
-    for (size_t p = 0; p < mask.size(); ++p) failing += fails(p);
+    for (size_t p = 0; p < against.error_map.size(); ++p) failing += fails(p);
     const size_t stride = std::max<size_t>(1, failing / kScreenFailing);
+    std::vector<uint32_t> sample;
     size_t seen = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const size_t p = size_t(y) * size_t(W) + size_t(x);
             const bool failing_here = fails(p);
-            mask[p] = (x % 4 == 0 && y % 4 == 0) || (failing_here && seen % stride == 0);
+            if ((x % 4 == 0 && y % 4 == 0) || (failing_here && seen % stride == 0)) sample.push_back(uint32_t(p));
             seen += failing_here;
         }
+    return sample;
+}
+
+std::vector<uint8_t> candidates_of(const std::vector<uint32_t>& pixels, const RasterResult& r) {
+    std::vector<uint8_t> mask(r.candidates.size(), 0);
+    for (uint32_t p : pixels) std::fill(mask.begin() + r.first[p], mask.begin() + r.first[p + 1], uint8_t(1));
     return mask;
 }
 
-std::vector<uint8_t> candidates_of(const std::vector<uint8_t>& pixels, const RasterResult& r) {
-    std::vector<uint8_t> mask(r.candidates.size(), 0);
-    for (size_t p = 0; p < pixels.size(); ++p)
-        if (pixels[p]) std::fill(mask.begin() + r.first[p], mask.begin() + r.first[p + 1], uint8_t(1));
-    return mask;
+// Formulations `fs` compared with the image on `sample` only: a first, cheap
+// look, shading just the sample's candidates.
+std::vector<CompareMetrics> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
+                                   std::span<const Formulation> fs, const std::vector<uint32_t>& sample,
+                                   const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
+                                   const Conditioning* spread, NanOutput nan_output,
+                                   const std::vector<uint8_t>* undefined_from = nullptr) {
+    const std::vector<uint8_t> candidates = candidates_of(sample, *raster);
+    std::vector<CompareMetrics> out(fs.size());
+    for_each_shaded(scene, raster, fs, &candidates, [&](size_t i, ReferenceImage&& shaded) {
+        if (undefined_from) shaded.candidate_undefined = *undefined_from;
+        out[i] = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample).metrics;
+    });
+    return out;
+}
+
+// An accepted variant that fails more than this fraction of the sample is not
+// one the student wrote: were it, the sample's pixels (where the reference
+// fails) would match it, but for a stiff case's highlight, which the fp32
+// spread may rescue — and that is a small part of the object.
+constexpr double kVariantRunningFraction = 0.25;
+
+bool still_running(const CompareMetrics& on_sample, const Tolerance& tolerance) {
+    return long(on_sample.failing) <= tolerance.max_failing_pixels ||
+           on_sample.failing_fraction <= kVariantRunningFraction;
 }
 
 // A first, loose look on the sample: only mistakes that come close there are
@@ -135,18 +162,37 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     }
     if (cmp[0].metrics.passed) return pass(0, std::move(cmp[0]), refs);
 
-    // 2. The accepted variants at the plain tolerance, sharing the reference's
-    //    geometry where they only reweigh its terms. Each keeps its own
+    // 2. The accepted variants, first on a sample of pixels: where the
+    //    reference fails, a student who wrote a variant matches it. Only the
+    //    variants still in the running there, and the closest one, are shaded
+    //    in full (sharing the reference's geometry where they only reweigh its
+    //    terms) and compared at the plain tolerance. Each keeps its own
     //    undefined operations: a correct shader written as a variant deserves
     //    what the reference gets.
+    std::vector<bool> full(accepted.size(), false);
+    full[0] = true;
     {
         Stopwatch t;
         const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
-        std::vector<ReferenceImage> shaded = shade_references(scene, raster, variants);
-        std::move(shaded.begin(), shaded.end(), refs.begin() + 1);
+        const std::vector<uint32_t> sample = screening_pixels(cmp[0], tolerance.lsb);
+        const std::vector<CompareMetrics> on_sample =
+            screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails);
+        size_t closest_on_sample = 0;
+        for (size_t i = 0; i < on_sample.size(); ++i) {
+            if (closer(on_sample[i], on_sample[closest_on_sample])) closest_on_sample = i;
+            full[i + 1] = still_running(on_sample[i], tolerance);
+        }
+        if (!on_sample.empty()) full[closest_on_sample + 1] = true;
+        std::vector<Formulation> running;
+        for (size_t i = 1; i < accepted.size(); ++i)
+            if (full[i]) running.push_back(accepted[i]);
+        std::vector<ReferenceImage> shaded = shade_references(scene, raster, running);
+        for (size_t i = 1, k = 0; i < accepted.size(); ++i)
+            if (full[i]) refs[i] = std::move(shaded[k++]);
         j.reference_ms += t.ms();
         Stopwatch c;
         for (size_t i = 1; i < accepted.size(); ++i) {
+            if (!full[i]) continue;
             cmp[i] = compare_images(raw, shown, refs[i], tolerance);
             if (cmp[i].metrics.passed) {
                 j.compare_ms += c.ms();
@@ -162,9 +208,11 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     //    highlight fails a few hundred pixels, a wrong formulation most of the
     //    object), nearest first.
     size_t nearest_failing = cmp[0].metrics.failing;
-    for (const auto& c : cmp) nearest_failing = std::min(nearest_failing, c.metrics.failing);
+    for (size_t i = 0; i < accepted.size(); ++i)
+        if (full[i]) nearest_failing = std::min(nearest_failing, cmp[i].metrics.failing);
     std::vector<size_t> near;
     for (size_t i = 0; i < accepted.size(); ++i) {
+        if (!full[i]) continue;
         const CompareMetrics& m = cmp[i].metrics;
         const bool few = double(m.failing) <= std::max(64.0, kNearFailingFraction * double(m.judged));
         if (few && m.failing <= 2 * nearest_failing + 64) near.push_back(i);
@@ -184,7 +232,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
 
     size_t closest = 0;
     for (size_t i = 1; i < accepted.size(); ++i)
-        if (closer(cmp[i].metrics, cmp[closest].metrics)) closest = i;
+        if (full[i] && closer(cmp[i].metrics, cmp[closest].metrics)) closest = i;
     j.variant = accepted[closest].name;
     j.closest_variant = cmp[closest].metrics;
     if (!options.diagnose) {
@@ -200,32 +248,28 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     //    those pixels.
     Stopwatch diagnose_time;
     const Conditioning* reference_spread = spreads[0].spread.empty() ? nullptr : &spreads[0];
-    const std::vector<uint8_t> sample = screening_pixels(cmp[closest], tolerance.lsb);
-    const std::vector<uint8_t> sample_candidates = candidates_of(sample, *raster);
+    const std::vector<uint32_t> sample = screening_pixels(cmp[closest], tolerance.lsb);
     const CompareMetrics closest_on_sample =
         compare_images(raw, shown, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
                        NanOutput::fails, &sample)
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
-    std::vector<ReferenceImage> screened = shade_references(scene, raster, mistakes, &sample_candidates);
+    const std::vector<CompareMetrics> screened = screen(scene, raster, mistakes, sample, raw, shown, tolerance,
+                                                        reference_spread, NanOutput::matches_nan,
+                                                        &refs[0].candidate_undefined);
     std::vector<Formulation> promising;
-    for (size_t i = 0; i < mistakes.size(); ++i) {
-        screened[i].candidate_undefined = refs[0].candidate_undefined;
-        const CompareResult m = compare_images(raw, shown, screened[i], tolerance, reference_spread,
-                                               NanOutput::matches_nan, &sample);
-        if (worth_a_full_look(m.metrics, closest_on_sample)) promising.push_back(mistakes[i]);
-    }
-    std::vector<ReferenceImage> full = shade_references(scene, raster, promising);
+    for (size_t i = 0; i < mistakes.size(); ++i)
+        if (worth_a_full_look(screened[i], closest_on_sample)) promising.push_back(mistakes[i]);
     std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
-    for (size_t i = 0; i < promising.size(); ++i) {
-        full[i].candidate_undefined = refs[0].candidate_undefined;
+    for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
+        shaded.candidate_undefined = refs[0].candidate_undefined;
         // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
-        const CompareResult m = compare_images(raw, shown, full[i], tolerance, reference_spread, NanOutput::matches_nan);
+        const CompareResult m = compare_images(raw, shown, shaded, tolerance, reference_spread, NanOutput::matches_nan);
         MistakeMatch match{promising[i].name, promising[i].description, m.metrics.rmse, m.metrics.failing_fraction};
-        if (!explains(match, j.closest_variant)) continue;
+        if (!explains(match, j.closest_variant)) return;
         auto it = best.find(match.name);
         if (it == best.end() || match.rmse < it->second.rmse) best[match.name] = match;
-    }
+    });
     for (auto& [name, match] : best) j.explaining.push_back(std::move(match));
     std::sort(j.explaining.begin(), j.explaining.end(), [](const auto& a, const auto& b) { return a.rmse < b.rmse; });
     j.result = std::move(cmp[0]);

@@ -23,13 +23,14 @@ std::vector<std::vector<size_t>> by_geometry(std::span<const Formulation> fs) {
 }
 
 ReferenceImage to_image(const Scene& scene, std::shared_ptr<const RasterResult> raster,
-                        ShadingSamples<double>::Shaded&& shaded) {
+                        ShadingSamples<double>::Shaded&& shaded, bool partial) {
     ReferenceImage ref;
     ref.raster = std::move(raster);
     const RasterResult& r = *ref.raster;
     ref.candidate_colour.resize(shaded.colour.size());
     for (size_t i = 0; i < shaded.colour.size(); ++i) ref.candidate_colour[i] = glm::dvec4(shaded.colour[i], 1.0);
     ref.candidate_undefined = std::move(shaded.undefined);
+    if (partial) return ref;
     ref.exact = DoubleImage(scene.width, scene.height, kBackground);
     for (size_t p = 0; p < ref.exact.size(); ++p)
         if (r.has_winner[p]) ref.exact.pixels[p] = ref.candidate_colour[r.first[p]];
@@ -51,14 +52,21 @@ std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double c
     return std::make_shared<const RasterResult>(rasterise(in));
 }
 
+void for_each_shaded(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
+                     std::span<const Formulation> formulations, const std::vector<uint8_t>* only,
+                     const std::function<void(size_t, ReferenceImage&&)>& use) {
+    for (const auto& group : by_geometry(formulations)) {
+        const ShadingSamples<double> samples(scene, *raster, formulations[group[0]], Jitter{}, only);
+        for (size_t i : group)
+            use(i, to_image(scene, raster, samples.shade(formulations[i].composition, only), only && !only->empty()));
+    }
+}
+
 std::vector<ReferenceImage> shade_references(const Scene& scene, std::shared_ptr<const RasterResult> raster,
                                              std::span<const Formulation> formulations,
                                              const std::vector<uint8_t>* only) {
     std::vector<ReferenceImage> out(formulations.size());
-    for (const auto& group : by_geometry(formulations)) {
-        const ShadingSamples<double> samples(scene, *raster, formulations[group[0]], Jitter{}, only);
-        for (size_t i : group) out[i] = to_image(scene, raster, samples.shade(formulations[i].composition, only));
-    }
+    for_each_shaded(scene, raster, formulations, only, [&](size_t i, ReferenceImage&& ref) { out[i] = std::move(ref); });
     return out;
 }
 

@@ -5,6 +5,7 @@
 // per distinct geometry; composing the terms runs once per formulation
 // (reference, accepted variants, diagnosed mistakes), so a partial pixel knows
 // every value it may take.
+#include <functional>
 #include <memory>
 #include <span>
 #include <vector>
@@ -22,10 +23,12 @@ struct ReferenceImage {
     std::shared_ptr<const RasterResult> raster;
     std::vector<glm::dvec4> candidate_colour;  // parallel to raster->candidates
     std::vector<uint8_t> candidate_undefined;  // UndefinedOp bits met while evaluating each candidate
-    DoubleImage exact;                         // GL's exact coverage: the winner's colour or the background
+    // GL's exact coverage: the winner's colour or the background. Left empty
+    // when only some candidates were shaded (a diagnosis's screening).
+    DoubleImage exact;
 
-    int width() const { return exact.width; }
-    int height() const { return exact.height; }
+    int width() const { return raster->coverage.width; }
+    int height() const { return raster->coverage.height; }
 };
 
 // How far a correct fp32 evaluation of the model can land from the fp64
@@ -51,6 +54,12 @@ ReferenceImage shade_reference(const Scene& scene, std::shared_ptr<const RasterR
 std::vector<ReferenceImage> shade_references(const Scene& scene, std::shared_ptr<const RasterResult> raster,
                                              std::span<const Formulation> formulations,
                                              const std::vector<uint8_t>* only = nullptr);
+
+// The same, handing each formulation's image to `use` (its index, the image)
+// as soon as it is shaded, so that only one is held at a time.
+void for_each_shaded(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
+                     std::span<const Formulation> formulations, const std::vector<uint8_t>* only,
+                     const std::function<void(size_t, ReferenceImage&&)>& use);
 
 // The spread of each formulation (parallel to `references`), estimated only
 // at the candidates `only` marks (all when null or empty).

@@ -96,8 +96,10 @@ std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, 
     }
 }
 
-CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
-    CaseOutcome out;
+RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
+                         const RunOptions& options) {
+    RenderedCase rc;
+    CaseOutcome& out = rc.outcome;
     out.name = c.name;
     out.description = c.description;
     out.task = c.task;
@@ -111,7 +113,7 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         out.reason = fmt::format("{} light case; the shader takes only a {} light",
                                  c.scene.light.type == LightType::point ? "point" : "directional",
                                  light == LightSupport::point ? "point" : "directional");
-        return out;
+        return rc;
     }
     if (light == LightSupport::hard_coded)
         out.warnings.push_back("the shader binds neither Light Position nor Light Direction: its light is hard-coded");
@@ -119,16 +121,17 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
     if (c.mesh.needs_mesh_dir() && options.mesh_dir.empty()) {
         out.verdict = Verdict::not_applicable;
         out.reason = fmt::format("needs the OBJ mesh {}: say where it is with --meshes DIR", c.mesh.file);
-        return out;
+        return rc;
     }
     try {
-        const Scene scene = build_scene_for(shader, c, options.mesh_dir);
+        rc.scene = build_scene_for(shader, c, options.mesh_dir);
+        const Scene& scene = *rc.scene;
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene, &out.warnings);
 
         // --repeat N: the render's time is the median of N renders (the first
         // one's image is judged; llvmpipe renders the same image every time).
         std::vector<double> render_times;
-        GlRenderer::Output rendered;
+        GlRenderer::Output& rendered = rc.rendered;
         for (int i = 0; i < std::max(1, options.repeat); ++i) {
             Stopwatch render_time;
             GlRenderer::Output r = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
@@ -137,6 +140,22 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         }
         std::nth_element(render_times.begin(), render_times.begin() + long(render_times.size() / 2), render_times.end());
         out.times.render_ms = render_times[render_times.size() / 2];
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        rc.scene.reset();
+        out.verdict = Verdict::error;
+        out.reason = e.what();
+    }
+    return rc;
+}
+
+CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& options) {
+    CaseOutcome out = std::move(rc.outcome);
+    if (!rc.scene) return out;
+    try {
+        const Scene& scene = *rc.scene;
+        const GlRenderer::Output& rendered = rc.rendered;
         const FloatImage& raw = rendered.raw;
 
         out.raw = scan_raw(raw);
@@ -199,6 +218,10 @@ CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRendere
         out.reason = e.what();
     }
     return out;
+}
+
+CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
+    return judge_case(render_case(shader, c, renderer, options), c, options);
 }
 
 }  // namespace glint

@@ -19,9 +19,21 @@ struct RunOptions {
     bool estimate_spread = false;           // the fp32 spread at every pixel, even where the plain tolerance suffices
     int repeat = 1;                         // renders per case; the reported GL time is their median
     int progress_fd = -1;                   // isolated child: JSON lines about each shader and case, as they finish
+    int judge_threads = 1;                  // cases judged at once, beside the GL thread rendering the next
 };
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
+
+// run_case in its two halves, so that cases can be judged on other threads
+// while the GL thread renders the next one. The render half does everything
+// that needs the GL context; the judge half (thread-safe) the rest.
+struct RenderedCase {
+    CaseOutcome outcome;          // final already when there is no scene (not applicable, or an error)
+    std::optional<Scene> scene;
+    GlRenderer::Output rendered;
+};
+RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
+CaseOutcome judge_case(RenderedCase&& rendered, const CaseFile& c, const RunOptions& options);
 
 // The case once more with the pair as written, for a shader that asks for
 // mediump or lowp (llvmpipe runs them at 16 bits, as phones do): judged against

@@ -1,6 +1,11 @@
 #include "run/suite_runner.hpp"
 
 #include <algorithm>
+#include <deque>
+#include <future>
+#include <mutex>
+
+#include <fmt/format.h>
 
 #include "report/image_report.hpp"
 #include "report/json_report.hpp"
@@ -41,13 +46,47 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     report.shaders.push_back(std::move(sr));
     if (!runs_cases) return;
     GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
-    for (const CaseFile* c : g.cases) {
-        emit(options, {{"event", "case_start"}, {"name", c->name}});
-        CaseOutcome outcome = run_case(*shader, *c, renderer, options);
+    // The GL thread renders case after case while up to judge_threads earlier
+    // ones are judged (the CPU reference, comparison and diagnosis: most of a
+    // case's time). Each judged case is reported as it finishes, so a report
+    // line never waits on a later render that hangs; the report keeps case order.
+    std::mutex emitting;
+    const auto finish = [&](const CaseFile* c, RenderedCase rendered) {
+        CaseOutcome outcome = judge_case(std::move(rendered), *c, options);
         if (!options.image_dir.empty() && (!options.images_of_failures_only || is_failure(outcome.verdict)))
             write_case_images(options.image_dir, outcome);
+        const std::lock_guard lock(emitting);
         emit(options, {{"event", "case"}, {"case", case_to_json(outcome)}});
-        report.cases.push_back(std::move(outcome));
+        return outcome;
+    };
+    std::deque<std::future<CaseOutcome>> judging;
+    const auto collect_oldest = [&] {
+        report.cases.push_back(judging.front().get());
+        judging.pop_front();
+    };
+    try {
+        for (const CaseFile* c : g.cases) {
+            {
+                const std::lock_guard lock(emitting);
+                emit(options, {{"event", "case_start"}, {"name", c->name}});
+            }
+            RenderedCase rendered = render_case(*shader, *c, renderer, options);
+            {
+                const std::lock_guard lock(emitting);
+                emit(options, {{"event", "case_rendered"}, {"name", c->name}});
+            }
+            if (options.judge_threads <= 1) {
+                report.cases.push_back(finish(c, std::move(rendered)));
+                continue;
+            }
+            judging.push_back(std::async(std::launch::async, finish, c, std::move(rendered)));
+            while (judging.size() >= size_t(options.judge_threads)) collect_oldest();
+        }
+        while (!judging.empty()) collect_oldest();
+    } catch (...) {
+        for (auto& f : judging)
+            if (f.valid()) f.wait();  // no thread outlives what it reads
+        throw;
     }
 }
 
@@ -87,7 +126,8 @@ void merge_sixteen_bit(const SixteenBitResults& results, RunReport& report) {
 // child that did not finish leaves its current case timed out or crashed and
 // the cases after it not run.
 void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& report) {
-    std::string current, child_error, input_error, output_error;
+    std::string rendering, child_error, input_error, output_error;
+    std::vector<std::string> judging;
     std::vector<CaseOutcome> done;
     for (const auto& line : child.lines) {
         const auto j = nlohmann::json::parse(line, nullptr, false);
@@ -95,10 +135,16 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
         const std::string event = j.value("event", "");
         if (event == "gl") report.gl = {j.value("vendor", ""), j.value("renderer", ""), j.value("version", ""), j.value("platform", "")};
         if (event == "shader") report.shaders.push_back(shader_from_json(j["shader"]));
-        if (event == "case_start") current = j.value("name", "");
+        // A case is rendered (between case_start and case_rendered), then judged
+        // on another thread until its case line; several may be judged at once.
+        if (event == "case_start") rendering = j.value("name", "");
+        if (event == "case_rendered") {
+            judging.push_back(rendering);
+            rendering.clear();
+        }
         if (event == "case") {
             done.push_back(case_from_json(j["case"]));
-            current.clear();
+            std::erase(judging, done.back().name);
         }
         if (event == "error") child_error = j.value("message", "");
         if (event == "input_error") input_error = j.value("message", "");
@@ -109,6 +155,9 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
     const bool finished = child.kind == ChildOutcome::Kind::exited && child.exit_code == 0;
     const Verdict interrupted = child.kind == ChildOutcome::Kind::timed_out ? Verdict::timed_out : Verdict::crashed;
     const std::string why = child.describe() + (child_error.empty() ? "" : ": " + child_error);
+    // The case the child was on when it stopped: the one being rendered (a
+    // shader that hangs or crashes the driver), else the oldest being judged.
+    const std::string current = !rendering.empty() ? rendering : judging.empty() ? std::string() : judging.front();
     const bool rejected = !report.shaders.empty() &&
                           (report.shaders.back().rejected || !report.shaders.back().cannot_check.empty()) &&
                           current.empty() && done.empty();
@@ -131,7 +180,8 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
             reached = true;
         } else {
             o.verdict = Verdict::not_run;
-            o.reason = "the check stopped at an earlier case";
+            o.reason = reached || current.empty() ? "the check stopped at an earlier case"
+                                                  : fmt::format("the check stopped at {}", current);
         }
         report.cases.push_back(std::move(o));
     }
@@ -235,6 +285,8 @@ void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOp
             const SuiteJob& job = jobs[slots[k].job];
             RunOptions child_options = job.options;
             child_options.progress_fd = fd;
+            // Parallel workers share the cores their judging threads would use.
+            child_options.judge_threads = std::max(1, job.options.judge_threads / std::max(1, pool.workers));
             RunReport partial;
             try {
                 run_group(job.groups[slots[k].group], child_options, partial);
