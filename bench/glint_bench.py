@@ -119,8 +119,10 @@ def main():
             kept += ["", "[image]", f"width = {size}", f"height = {size}"]
             open(f"{tmp}/cases/{task}/{f}", "w").write("\n".join(kept) + "\n")
         # The sizes differ from references/, which check does not read.
+        # --repeat 3: the render's time is a median of three, and the cases are
+        # judged one at a time, so neither half is timed beside the other.
         js = os.path.join(tmp, "r.json")
-        run([glint, "check", "--task", task, ref_v, ref_f, "--root", tmp, "--json", js]
+        run([glint, "check", "--task", task, ref_v, ref_f, "--root", tmp, "--json", js, "--repeat", "3"]
             + (["--meshes", meshes] if os.path.isdir(meshes) else []), ok=(0, 1))
         cs = [c for c in json.load(open(js))["cases"] if c["verdict"] in ("pass", "FAIL")]
         ratios = [c["timings_ms"]["reference"] / c["timings_ms"]["render_readback"] for c in cs if c["timings_ms"]["render_readback"] > 0]

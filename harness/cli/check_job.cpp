@@ -238,6 +238,8 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "leading '-' and components (\"Light Position.x\", \"255*Object Color\", \"-Light Direction\", "
                     "\"Ambient*Object Color*Light Color\"); a sampler takes a 1x1 texture's colour R,G,B[,A]. "
                     "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
+        ->expected(1)  // one value per --bind, so that shader files after it stay positional
+        ->allow_extra_args(false)
         ->take_all();
     cmd->add_option("--param", args.params,
                     "KEY=VALUE sets a scene parameter in every case (and the project's scene), for shaders that bake "
@@ -245,6 +247,8 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "light.position, light.direction. light.position / light.direction make every case's light that "
                     "point / directional light (direction: towards the light), so point-light cases become "
                     "directional ones and the reverse. A key the task's model does not read is an error")
+        ->expected(1)
+        ->allow_extra_args(false)
         ->take_all();
     add_common_options(cmd, args.common, true);
     cmd->add_option("--precision", args.precision,

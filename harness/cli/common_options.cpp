@@ -37,7 +37,7 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
                     "which cases get result/reference/error PNGs in --report: all (default) or failing (the ones a "
                     "person will look at; much less to write for a class)")
         ->check(CLI::IsMember({"all", "failing"}));
-    app->add_option("--repeat", o.repeat, "render each case N times and report the median GL time (default 1)")
+    app->add_option("--repeat", o.repeat, "render each case N times and report the median GL time (default 1); N > 1 also judges the cases one at a time, so that no render is timed beside a judging thread")
         ->check(CLI::Range(1, 1000));
 }
 

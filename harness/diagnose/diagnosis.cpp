@@ -6,10 +6,27 @@
 
 #include <fmt/format.h>
 
+#include "diagnose/judge.hpp"
+
 namespace glint {
 namespace {
 
-bool counts(const CaseOutcome& c) { return c.verdict == Verdict::failed && c.reference_drift.value_or(0) == 0; }
+bool failed(const CaseOutcome& c) { return c.verdict == Verdict::failed && c.reference_drift.value_or(0) == 0; }
+
+// A case that fails by a handful of pixels beyond even the closest accepted
+// formulation (a narrow highlight, a stiff case's edge) can be explained by no
+// mistake (explains() wants more pixels than that), so it is no evidence for
+// or against one. The diagnosis counts the decisive cases, when there are any.
+bool decisive(const CaseOutcome& c) {
+    return failed(c) &&
+           c.closest_variant_failing_fraction * double(c.metrics.pixels) >= double(kExplainMinFailingPixels);
+}
+
+// Which cases a diagnosis rests on: the decisive ones, or every failing one when none is.
+struct Evidence {
+    bool decisive_only = false;
+    bool operator()(const CaseOutcome& c) const { return decisive_only ? decisive(c) : failed(c); }
+};
 
 // A mistake must explain at least three quarters of the failing cases: a
 // stiff case can fail to be explained for reasons of its own (GLSL leaves
@@ -22,7 +39,7 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::optional<Diagnosis> structural(const std::vector<CaseOutcome>& cases, size_t failing) {
+std::optional<Diagnosis> structural(const std::vector<CaseOutcome>& cases, const Evidence& counts, size_t failing) {
     struct Tally {
         size_t cases = 0;
         double worst_rmse = 0.0, closest = 0.0;
@@ -75,7 +92,7 @@ struct FitSummary {
     bool consistent = true;
 };
 
-FitSummary summarise_fits(const std::vector<CaseOutcome>& cases) {
+FitSummary summarise_fits(const std::vector<CaseOutcome>& cases, const Evidence& counts) {
     FitSummary s;
     std::map<std::string, std::vector<double>> ratios;
     std::map<std::string, size_t> deviation_cases;
@@ -128,10 +145,11 @@ std::string fit_description(const FitSummary& s) {
 }  // namespace
 
 std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& cases) {
+    const Evidence counts{std::any_of(cases.begin(), cases.end(), decisive)};
     const size_t failing = size_t(std::count_if(cases.begin(), cases.end(), counts));
     if (failing == 0) return std::nullopt;
-    const FitSummary fits = summarise_fits(cases);
-    std::optional<Diagnosis> d = structural(cases, failing);
+    const FitSummary fits = summarise_fits(cases, counts);
+    std::optional<Diagnosis> d = structural(cases, counts, failing);
     // A structural mistake from the catalogue is more specific than a fit with
     // free parameters: it wins when it explains the cases.
     const bool fit_diagnoses = fits.explained >= needed(failing) && fits.consistent && !fits.deviations.empty();

@@ -22,7 +22,6 @@ namespace {
 constexpr double kExplainRmseLsb = 3.0;
 constexpr double kExplainFailingFraction = 0.02;
 constexpr double kExplainRatio = 0.25;
-constexpr size_t kExplainMinFailingPixels = 20;
 constexpr double kMeasurablyCloser = 0.8;
 
 // The fp32 spread rescues pixels where a stiff case's evaluation is fragile:
@@ -62,12 +61,18 @@ bool explains(const MistakeMatch& m, const CompareMetrics& closest) {
 namespace {
 
 // Pixels worth screening a formulation on: every fourth pixel in each
-// direction, and the pixels `against` fails — all of them when they are few (a
-// subtle difference shows only there), an even sample of about kScreenFailing
-// when they are many. Indices y * width + x, for compare_images.
+// direction (the grid, an unbiased sample of the image), and the pixels
+// `against` fails — all of them when they are few (a subtle difference shows
+// only there), an even sample of about kScreenFailing when they are many.
+// Indices y * width + x, for compare_images.
 constexpr size_t kScreenFailing = 1024;
 
-std::vector<uint32_t> screening_pixels(const CompareResult& against, double lsb) {
+struct Sample {
+    std::vector<uint32_t> grid;  // every fourth pixel each way
+    std::vector<uint32_t> all;   // the grid and the failing pixels sampled
+};
+
+Sample screening_pixels(const CompareResult& against, double lsb) {
     const int W = against.error_map.width, H = against.error_map.height;
     const auto fails = [&](size_t p) {
         const double e = against.error_map.pixels[p];
@@ -76,13 +81,15 @@ std::vector<uint32_t> screening_pixels(const CompareResult& against, double lsb)
     size_t failing = 0;
     for (size_t p = 0; p < against.error_map.size(); ++p) failing += fails(p);
     const size_t stride = std::max<size_t>(1, failing / kScreenFailing);
-    std::vector<uint32_t> sample;
+    Sample sample;
     size_t seen = 0;
     for (int y = 0; y < H; ++y)
         for (int x = 0; x < W; ++x) {
             const size_t p = size_t(y) * size_t(W) + size_t(x);
             const bool failing_here = fails(p);
-            if ((x % 4 == 0 && y % 4 == 0) || (failing_here && seen % stride == 0)) sample.push_back(uint32_t(p));
+            const bool on_grid = x % 4 == 0 && y % 4 == 0;
+            if (on_grid) sample.grid.push_back(uint32_t(p));
+            if (on_grid || (failing_here && seen % stride == 0)) sample.all.push_back(uint32_t(p));
             seen += failing_here;
         }
     return sample;
@@ -94,31 +101,36 @@ std::vector<uint8_t> candidates_of(const std::vector<uint32_t>& pixels, const Ra
     return mask;
 }
 
-// Formulations `fs` compared with the image on `sample` only: a first, cheap
-// look, shading just the sample's candidates.
-std::vector<CompareMetrics> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
-                                   std::span<const Formulation> fs, const std::vector<uint32_t>& sample,
-                                   const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
-                                   const Conditioning* spread, NanOutput nan_output,
-                                   const std::vector<uint8_t>* undefined_from = nullptr) {
-    const std::vector<uint8_t> candidates = candidates_of(sample, *raster);
-    std::vector<CompareMetrics> out(fs.size());
+// Formulations `fs` compared with the image on the sample only, a first,
+// cheap look that shades just the sample's candidates: each one's figures on
+// the whole sample and (`on_grid`) on its grid.
+struct Screened {
+    CompareMetrics all, grid;
+};
+
+std::vector<Screened> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
+                             std::span<const Formulation> fs, const Sample& sample, const FloatImage& raw,
+                             const Rgba8Image& shown, const Tolerance& tolerance, const Conditioning* spread,
+                             NanOutput nan_output, bool on_grid, const std::vector<uint8_t>* undefined_from = nullptr) {
+    const std::vector<uint8_t> candidates = candidates_of(sample.all, *raster);
+    std::vector<Screened> out(fs.size());
     for_each_shaded(scene, raster, fs, &candidates, [&](size_t i, ReferenceImage&& shaded) {
         if (undefined_from) shaded.candidate_undefined = *undefined_from;
-        out[i] = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample).metrics;
+        out[i].all = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample.all).metrics;
+        if (on_grid) out[i].grid = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample.grid).metrics;
     });
     return out;
 }
 
-// An accepted variant that fails more than this fraction of the sample is not
-// one the student wrote: were it, the sample's pixels (where the reference
-// fails) would match it, but for a stiff case's highlight, which the fp32
-// spread may rescue — and that is a small part of the object.
-constexpr double kVariantRunningFraction = 0.25;
+// An accepted variant is shaded in full unless the grid (an unbiased sample)
+// shows it failing well beyond the fraction that step 3 would still try an
+// fp32 spread on (kNearFailingFraction): a variant the student wrote fails at
+// most a stiff case's highlight.
+constexpr double kVariantRunningFraction = 1.5 * kNearFailingFraction;
 
-bool still_running(const CompareMetrics& on_sample, const Tolerance& tolerance) {
-    return long(on_sample.failing) <= tolerance.max_failing_pixels ||
-           on_sample.failing_fraction <= kVariantRunningFraction;
+bool still_running(const Screened& on_sample, const Tolerance& tolerance) {
+    return long(on_sample.all.failing) <= tolerance.max_failing_pixels ||
+           on_sample.grid.failing_fraction <= kVariantRunningFraction;
 }
 
 // A first, loose look on the sample: only mistakes that come close there are
@@ -174,12 +186,12 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     {
         Stopwatch t;
         const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
-        const std::vector<uint32_t> sample = screening_pixels(cmp[0], tolerance.lsb);
-        const std::vector<CompareMetrics> on_sample =
-            screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails);
+        const Sample sample = screening_pixels(cmp[0], tolerance.lsb);
+        const std::vector<Screened> on_sample =
+            screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails, true);
         size_t closest_on_sample = 0;
         for (size_t i = 0; i < on_sample.size(); ++i) {
-            if (closer(on_sample[i], on_sample[closest_on_sample])) closest_on_sample = i;
+            if (closer(on_sample[i].all, on_sample[closest_on_sample].all)) closest_on_sample = i;
             full[i + 1] = still_running(on_sample[i], tolerance);
         }
         if (!on_sample.empty()) full[closest_on_sample + 1] = true;
@@ -248,18 +260,17 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     //    those pixels.
     Stopwatch diagnose_time;
     const Conditioning* reference_spread = spreads[0].spread.empty() ? nullptr : &spreads[0];
-    const std::vector<uint32_t> sample = screening_pixels(cmp[closest], tolerance.lsb);
+    const Sample sample = screening_pixels(cmp[closest], tolerance.lsb);
     const CompareMetrics closest_on_sample =
         compare_images(raw, shown, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
-                       NanOutput::fails, &sample)
+                       NanOutput::fails, &sample.all)
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
-    const std::vector<CompareMetrics> screened = screen(scene, raster, mistakes, sample, raw, shown, tolerance,
-                                                        reference_spread, NanOutput::matches_nan,
-                                                        &refs[0].candidate_undefined);
+    const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, raw, shown, tolerance,
+                                                  reference_spread, NanOutput::matches_nan, false, &refs[0].candidate_undefined);
     std::vector<Formulation> promising;
     for (size_t i = 0; i < mistakes.size(); ++i)
-        if (worth_a_full_look(screened[i], closest_on_sample)) promising.push_back(mistakes[i]);
+        if (worth_a_full_look(screened[i].all, closest_on_sample)) promising.push_back(mistakes[i]);
     std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
     for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
         shaded.candidate_undefined = refs[0].candidate_undefined;

@@ -47,6 +47,10 @@ struct JudgeOptions {
 Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
                 const JudgeOptions& options = {});
 
+// A mistake explaining an image by its failing pixels needs at least this many
+// failing against the closest accepted formulation: fewer are noise.
+inline constexpr size_t kExplainMinFailingPixels = 20;
+
 // A mistake explains an image when the student's image is close to it in
 // absolute terms and measurably closer than to any accepted variant.
 bool explains(const MistakeMatch& m, const CompareMetrics& closest_variant);

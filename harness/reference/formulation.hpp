@@ -35,6 +35,20 @@ enum class FaceNormal {
 // vector unnormalised (an unnormalised normal brightens under max).
 enum class DotClamp { clamp01, max0 };
 
+// Where the shader's camera position comes from.
+enum class CameraAsWritten {
+    position,                 // the camera position: the reference
+    world_origin,             // v = normalize(-p): the camera assumed at the origin
+    view_translation,         // vMatrix[3].xyz taken as the camera position
+    view_translation_negated, // -vMatrix[3].xyz (right only for an unrotated camera)
+    left_in_world,            // lighting in view space, the camera position not transformed to it
+};
+
+// How I_d's cosine is written: the handout clamps it; students also leave it
+// unclamped (the unlit side eats the ambient), take its absolute value
+// ("two-sided"), or wrap it (Valve's half-Lambert, 0.5 <n,l> + 0.5).
+enum class DiffuseCosine { clamped, unclamped, absolute, half_lambert };
+
 struct Geometry {
     std::optional<EvaluationStage> stage;  // per-vertex for per-fragment, or the reverse
     // --- the normal ---
@@ -43,21 +57,26 @@ struct Geometry {
     bool normal_normalised_per_vertex = false; // per-fragment tasks: normalised before interpolation too
     bool normal_normalised_in_reflect_only = false;  // I_d gets the unnormalised normal, reflect() a normalised one
     FaceNormal face_normal = FaceNormal::derivative;
+    bool face_normal_outward = false;          // accepted: oriented like the vertex normals, not towards the viewer
     bool face_normal_flipped = false;
     // --- the surface point, the light and the camera ---
     bool position_object_space = false;        // the object-space vertex position used for l and v
     bool light_reversed = false;
     bool light_normalised = true;
     bool light_position_as_direction = false;  // l = normalize(lightPosition) for a point light
+    bool light_left_in_world = false;          // lighting in view space, the light not transformed to it
+    bool normal_in_view_space = false;         // the normal (or face normal) in view space, l and v in world space
+    bool face_normal_object_space = false;     // flat: the derivatives of the object-space position
     bool view_reversed = false;
     bool view_normalised = true;
-    bool view_from_origin = false;             // v = normalize(-p): the camera assumed at the world origin
+    CameraAsWritten camera = CameraAsWritten::position;
     bool view_mixed_spaces = false;            // the world camera minus the view-space position
-    bool camera_from_view_translation = false; // vMatrix[3].xyz taken as the camera position
     // --- the specular vector ---
     bool phong_blinn_swapped = false;
     bool reflect_wrong_sign = false;           // reflect(l, n) instead of reflect(-l, n)
     bool reflect_from_clamped_dot = false;     // r = 2 max(<n,l>, 0) n - l
+    bool reflect_builtin = false;              // r = reflect(-l, n): unnormalised when n or l is
+    bool reflect_swapped = false;              // r = 2 <n,l> l - n: n reflected about l
     bool half_not_normalised = false;          // h = l + v
     // --- interpolation ---
     bool colour_flat = false;                  // per-vertex colour through a `flat` varying (the provoking vertex's)
@@ -70,11 +89,18 @@ struct Composition {
     bool specular_times_object_color = false;  // "I_s is sometimes only multiplied with the light color"
     double exponent_factor = 1.0;              // Blinn-Phong's s' = 4s heuristic
     bool gate_specular_by_diffuse = false;     // no highlight where <n,l> <= 0
+    bool colour_clamped = false;               // Gouraud: the vertex colour clamped to [0,1] before interpolation
     // --- known mistakes ---
     DotClamp dot_clamp = DotClamp::clamp01;
+    DiffuseCosine diffuse_cosine = DiffuseCosine::clamped;
     bool unclamped_pow_base = false;           // pow(<r,v>, s) with a negative base: NaN
+    bool ks_inside_pow = false;                // pow(ks <r,v>, s)
     bool ambient_without_object_color = false;
+    bool ambient_without_light_color = false;
+    bool light_color_twice = false;            // (I_a + I_d) objectColor lightColor^2
     bool light_color_ignored = false;
+    bool kd_omitted = false;                   // a coefficient left out (taken as 1)
+    bool ks_omitted = false;
     bool gamma_applied = false;                // pow(colour, 1/2.2) on the output
 
     bool operator==(const Composition&) const = default;

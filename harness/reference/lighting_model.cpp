@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 
 namespace glint {
@@ -23,6 +24,8 @@ T specular_cosine(const ModelInputs<T>& in, const Geometry& g, const Vec3<T>& n,
     }
     const Vec3<T> n_r = g.normal_normalised_in_reflect_only ? glsl_normalize(n) : n;
     Vec3<T> r = g.reflect_from_clamped_dot ? glsl_normalize(T(2) * std::max(glm::dot(n_r, l), T(0)) * n_r - l)
+                : g.reflect_swapped        ? glsl_normalize(T(2) * glm::dot(n_r, l) * l - n_r)
+                : g.reflect_builtin        ? T(2) * glm::dot(n_r, l) * n_r - l
                                            : reflection_vector(n_r, l);
     if (g.reflect_wrong_sign) r = -r;
     return glm::dot(r, v);
@@ -81,9 +84,25 @@ TermSample<T> term_sample(const ModelInputs<T>& in, const Geometry& g, const Sur
     return s;
 }
 
+namespace {
+
+// I_d's cosine as the composition writes it.
+template <typename T>
+T diffuse_cosine(const Composition& c, T n_dot_l) {
+    switch (c.diffuse_cosine) {
+        case DiffuseCosine::clamped: break;
+        case DiffuseCosine::unclamped: return n_dot_l;
+        case DiffuseCosine::absolute: return std::abs(n_dot_l);
+        case DiffuseCosine::half_lambert: return T(0.5) * n_dot_l + T(0.5);
+    }
+    return clamp_as_written(c.dot_clamp, n_dot_l);
+}
+
+}  // namespace
+
 template <typename T>
 Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample<T>& s) {
-    const T n_dot_l = clamp_as_written(c.dot_clamp, s.n_dot_l);
+    const T n_dot_l = diffuse_cosine(c, s.n_dot_l);
     Vec3<T> colour;
     if (in.task == Task::lambert) {
         // Task 1: colour = objectColor * I_d with k_d = 1.
@@ -91,18 +110,24 @@ Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample
     } else {
         const Vec3<T> light_color = c.light_color_ignored ? Vec3<T>(1) : in.light_color;
         const T shininess = in.shininess * T(c.exponent_factor);
-        const T base = c.unclamped_pow_base ? s.specular_dot : clamp_as_written(c.dot_clamp, s.specular_dot);
+        T base = c.unclamped_pow_base ? s.specular_dot : clamp_as_written(c.dot_clamp, s.specular_dot);
+        const T ks = c.ks_omitted ? T(1) : in.ks;
+        if (c.ks_inside_pow) base *= ks;
         const bool blinn = uses_half_vector(in.task);
         const T I_a = ambient_term(in.ka);
-        const T I_d = diffuse_term(in.kd, n_dot_l);
+        const T I_d = diffuse_term(c.kd_omitted ? T(1) : in.kd, n_dot_l);
+        const T specular_k = c.ks_inside_pow ? T(1) : ks;
         const T I_s = c.gate_specular_by_diffuse && s.n_dot_l <= T(0) ? T(0)
-                      : blinn ? blinn_specular_term(in.ks, base, shininess)
-                              : phong_specular_term(in.ks, base, shininess);
-        const Vec3<T> surface = in.object_color * light_color;
-        const Vec3<T> ambient = c.ambient_without_object_color ? I_a * light_color : I_a * surface;
+                      : blinn ? blinn_specular_term(specular_k, base, shininess)
+                              : phong_specular_term(specular_k, base, shininess);
+        const Vec3<T> surface = in.object_color * light_color * (c.light_color_twice ? light_color : Vec3<T>(1));
+        const Vec3<T> ambient = c.ambient_without_object_color  ? I_a * light_color
+                                : c.ambient_without_light_color ? I_a * in.object_color
+                                                                : I_a * surface;
         const Vec3<T> specular_color = c.specular_times_object_color ? surface : light_color;
         colour = ambient + I_d * surface + I_s * specular_color;
     }
+    if (c.colour_clamped) colour = glm::clamp(colour, Vec3<T>(0), Vec3<T>(1));
     return c.gamma_applied ? gamma_corrected(colour) : colour;
 }
 

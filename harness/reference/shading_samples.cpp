@@ -12,12 +12,29 @@ ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster
                                   const std::vector<uint8_t>* only)
     : raster_(raster), mesh_(*scene.mesh), g_(f.geometry), jitter_(jitter), in_(model_inputs<T>(scene)),
       stage_(f.stage_for(scene.task)) {
+    // A shader lighting in view space that leaves the light (or the camera) in
+    // world space: in world terms, the uniform's value taken back through the view matrix.
+    const glm::dmat4 view = scene.view_matrix();
+    const glm::dmat4 world_from_view = glm::inverse(view);
+    if (g_.light_left_in_world) {
+        const glm::dvec3 light(in_.light);
+        in_.light = Vec3<T>(scene.light.type == LightType::point ? glm::dvec3(world_from_view * glm::dvec4(light, 1.0))
+                                                                 : glm::dvec3(world_from_view * glm::dvec4(light, 0.0)));
+    }
     // The scene's values as uploaded (cast to T), nudged in the perturbed evaluations.
     in_.light = jitter_(in_.light, 1);
-    const glm::dvec3 camera = g_.view_from_origin               ? glm::dvec3(0.0)
-                              : g_.camera_from_view_translation ? glm::dvec3(scene.view_matrix()[3])
-                                                                : scene.camera_position();
+    glm::dvec3 camera = scene.camera_position();
+    switch (g_.camera) {
+        case CameraAsWritten::position: break;
+        case CameraAsWritten::world_origin: camera = glm::dvec3(0.0); break;
+        case CameraAsWritten::view_translation: camera = glm::dvec3(view[3]); break;
+        case CameraAsWritten::view_translation_negated: camera = -glm::dvec3(view[3]); break;
+        case CameraAsWritten::left_in_world: camera = glm::dvec3(world_from_view * glm::dvec4(camera, 1.0)); break;
+    }
     camera_ = jitter_(Vec3<T>(camera), 2);
+    view_rotation_ = Mat3<T>(glm::mat<4, 4, T>(view));
+    model_transpose_ = glm::transpose(Mat3<T>(glm::mat<4, 4, T>(scene.model_matrix())));
+    model_mirrors_ = glm::determinant(glm::dmat3(scene.model_matrix())) < 0.0;
     towards_viewer_ = Vec3<T>(scene.camera.position - scene.camera.target);
     eye_ = Vec3<T>(scene.camera_position());
     perspective_ = scene.camera.projection == Projection::perspective;
@@ -54,6 +71,7 @@ void ShadingSamples<T>::evaluate_vertices(const Scene& scene) {
                 case NormalTransform::none: normal_[i] = on; break;
             }
         }
+        if (g_.normal_in_view_space) normal_[i] = view_rotation_ * normal_[i];
         if (g_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment)
             normal_[i] = glsl_normalize(normal_[i]);
         if (!per_vertex) continue;
@@ -94,6 +112,14 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
             // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
             const Vec3<T> towards = perspective_ ? eye_ - p : towards_viewer_;
             if (glm::dot(n, towards) < T(0)) n = -n;
+            // On a visible back face the handout's "orthogonal vector" may as well
+            // point outwards, as the mesh's own normals do.
+            if (g_.face_normal_outward && glm::dot(n, smooth) < T(0)) n = -n;
+            // The same derivatives of another space's position: view space
+            // rotates the normal; object space, p = M^-1 p_world, gives
+            // cross(M^-1 a, M^-1 b) = det(M^-1) M^T cross(a, b).
+            if (g_.normal_in_view_space) n = view_rotation_ * n;
+            if (g_.face_normal_object_space) n = glsl_normalize(model_mirrors_ ? -(model_transpose_ * n) : model_transpose_ * n);
             break;
         }
     }
@@ -108,8 +134,8 @@ SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
     const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world, T(1))) : p;
     Vec3<T> n;
     if (stage_ == EvaluationStage::per_face) {
-        n = face_normal(c.triangle, world, g_.face_normal == FaceNormal::interpolated ? interpolate(normal_, c.triangle, w)
-                                                                                      : Vec3<T>(0));
+        const bool needs_smooth = g_.face_normal == FaceNormal::interpolated || g_.face_normal_outward;
+        n = face_normal(c.triangle, world, needs_smooth ? interpolate(normal_, c.triangle, w) : Vec3<T>(0));
     } else {
         n = interpolate(normal_, c.triangle, w);
         if (g_.renormalise_normal) n = glsl_normalize(n);

@@ -90,6 +90,8 @@ private:
     bool perspective_ = true;
     Vec3<T> camera_{0}, towards_viewer_{0}, eye_{0};
     glm::mat<4, 4, T> view_{1};
+    Mat3<T> view_rotation_{1}, model_transpose_{1};
+    bool model_mirrors_ = false;
     std::vector<Vec3<T>> world_, object_, normal_;
     std::vector<TermSample<T>> samples_;   // per candidate, or per vertex
     std::vector<uint8_t> undefined_;      // parallel to samples_

@@ -70,12 +70,16 @@ const std::array kSemantics{
         if (s.light.type != LightType::directional) return std::nullopt;
         return of(s.light.direction); }},
     Semantic{"Directional Light?", U, GlslType::bool_, [](const S& s) -> std::optional<Value> { return of_bool(s.light.type == LightType::directional); }},
+    // Lambert's model is objectColor * 1 * <n,l>: a shader that writes the
+    // handout's k_d, or a light colour, gets the model's own 1 and white.
     Semantic{"Light Color", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
+        if (!s.light.color && s.task == Task::lambert) return of(glm::dvec3(1.0));
         if (!s.light.color) return std::nullopt;
         return of(*s.light.color); }},
     Semantic{"Object Color", U, GlslType::vec3, [](const S& s) -> std::optional<Value> { return of(s.material.object_color); }},
     Semantic{"Ambient", U, GlslType::float_, [](const S& s) { return of_optional(s.material.ka); }},
-    Semantic{"Diffuse", U, GlslType::float_, [](const S& s) { return of_optional(s.material.kd); }},
+    Semantic{"Diffuse", U, GlslType::float_, [](const S& s) {
+        return s.task == Task::lambert && !s.material.kd ? of_optional(std::optional<double>(1.0)) : of_optional(s.material.kd); }},
     Semantic{"Specular", U, GlslType::float_, [](const S& s) { return of_optional(s.material.ks); }},
     Semantic{"Shininess", U, GlslType::float_, [](const S& s) { return of_optional(s.material.shininess); }},
     // Vertex attributes.

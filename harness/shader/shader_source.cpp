@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "util/error.hpp"
+#include "util/input_limits.hpp"
 
 namespace glint {
 
@@ -209,11 +210,11 @@ std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile*
 std::string student_line(const ShaderFile& file, int line) { return source_line(file, line + file.prelude_lines); }
 
 ShaderFile read_shader_file(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw InputError(fmt::format("{}: cannot read shader file", path));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    return {path, ss.str()};
+    std::string text = read_capped_file(path, kMaxShaderBytes, "shader file");
+    // Editors on Windows save UTF-8 with a byte-order mark, which no browser
+    // editor would pass on to WebGL: it is not part of the shader.
+    if (text.starts_with("\xEF\xBB\xBF")) text.erase(0, 3);
+    return {path, std::move(text)};
 }
 
 }  // namespace glint

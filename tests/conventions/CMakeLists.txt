@@ -192,7 +192,9 @@ glint_convention_test(threejs/raw-default-names 0 --task phong --convention thre
   --bind ambientStrength=Ambient --bind diffuseStrength=Diffuse --bind specularStrength=Specular)
 
 # A uniform the task does not define (a Phong shader handed in for Lambert) is
-# 0 with a warning, judged like any shader: a failing verdict, not an input error.
-glint_convention_test(contract/undefined-by-task-is-zero 1
-  MATCH "task lambert does not define ka \\(Ambient\\), kd \\(Diffuse\\), ks \\(Specular\\), shininess \\(Shininess\\), lightColor \\(Light Color\\): left at 0"
+# 0 with a warning, judged like any shader, not an input error — but Lambert's
+# model has k_d = 1 and no light colour, so kd and lightColor are 1 and white,
+# and a Phong shader with no ambient or specular is Lambert's model: it passes.
+glint_convention_test(contract/undefined-by-task-is-zero 0
+  MATCH "task lambert does not define ka \\(Ambient\\), ks \\(Specular\\), shininess \\(Shininess\\): left at 0"
   --task lambert "${ref}/phong.vert" "${ref}/phong.frag")

@@ -134,7 +134,7 @@ TEST(SweepEndToEnd, HostileShaderEndsItsCurve) {
     plan.series.push_back(reference_series(Task::lambert, Task::lambert));
     plan.vary = parse_vary("size=16,32");
     plan.repeat = 1;
-    const SweepResult r = run_sweep(plan, true, {3.0, size_t(8) << 30});
+    const SweepResult r = run_sweep(plan, true, {6.0, size_t(8) << 30});  // the reference series must finish under a loaded ctest -j2
     ASSERT_EQ(r.rows.size(), 4u);
     EXPECT_TRUE(r.rows[0].status == PointStatus::timed_out || r.rows[0].status == PointStatus::crashed)
         << point_status_name(r.rows[0].status) << ": " << r.rows[0].message;

@@ -1,0 +1,14 @@
+#version 300 es
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+out vec3 fragmentPositionWorld;
+out vec3 fragmentNormalWorld;
+void main() {
+    vec4 p = mMatrix * vec4(vertexPosition, 1.0);
+    fragmentPositionWorld = p.xyz;
+    fragmentNormalWorld = transpose(inverse(mat3(mMatrix))) * vertexNormal;
+    gl_Position = pMatrix * vMatrix * p;
+}

@@ -1,0 +1,17 @@
+#version 300 es
+precision mediump float;
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+out vec3 fragmentPositionWorld;
+out vec3 fragmentNormalWorld;
+out vec3 cameraPositionWorld;
+void main() {
+    vec4 p = mMatrix * vec4(vertexPosition, 1.0);
+    fragmentPositionWorld = p.xyz;
+    fragmentNormalWorld = transpose(inverse(mat3(mMatrix))) * vertexNormal;
+    cameraPositionWorld = vec3(inverse(vMatrix) * vec4(0.0, 0.0, 0.0, 1.0));
+    gl_Position = pMatrix * vMatrix * p;
+}

@@ -1,0 +1,28 @@
+#version 300 es
+precision highp float;
+
+in vec3 fragmentPositionWorld;
+
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec4 fragColor;
+
+void main() {
+    vec3 p = fragmentPositionWorld;
+    vec3 n = cross(dFdx(p), dFdy(p));     // perpendicular to both tangents
+    vec3 l = directionalLight ? normalize(lightDirection) : normalize(lightPosition - p);
+    vec3 v = normalize(cameraPosition - p);
+    vec3 h = normalize(l + v);
+    float diffuse = kd * max(dot(n, l), 0.0);
+    float specular = ks * pow(max(dot(n, h), 0.0), shininess);
+    fragColor = vec4((ka + diffuse) * objectColor * lightColor + specular * lightColor, 1.0);
+}

@@ -1,0 +1,29 @@
+#version 300 es
+precision highp float;
+
+in vec3 posWorld;
+in vec3 posView;
+
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec4 fragColor;
+
+void main() {
+    // face normal from the derivatives of the eye-space position
+    vec3 n = normalize(cross(dFdx(posView), dFdy(posView)));
+    vec3 l = directionalLight ? normalize(lightDirection) : normalize(lightPosition - posWorld);
+    vec3 v = normalize(cameraPosition - posWorld);
+    vec3 h = normalize(l + v);
+    float Id = kd * clamp(dot(n, l), 0.0, 1.0);
+    float Is = ks * pow(clamp(dot(n, h), 0.0, 1.0), shininess);
+    fragColor = vec4((ka + Id) * objectColor * lightColor + Is * lightColor, 1.0);
+}

@@ -1,0 +1,5 @@
+#version 300 es
+precision highp float;
+in vec4 vColor;
+out vec4 fragColor;
+void main() { fragColor = vColor; }

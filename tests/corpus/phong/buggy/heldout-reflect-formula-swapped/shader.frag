@@ -1,0 +1,30 @@
+#version 300 es
+precision highp float;
+
+in vec3 vPosWorld;
+in vec3 vNormalWorld;
+
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec4 fragColor;
+
+void main() {
+    vec3 n = normalize(vNormalWorld);
+    vec3 l = directionalLight ? normalize(lightDirection) : normalize(lightPosition - vPosWorld);
+    vec3 v = normalize(cameraPosition - vPosWorld);
+    // r = (2<n,l> n - l) / ||...||   (from the handout)
+    vec3 r = normalize(2.0 * dot(n, l) * l - n);
+    float I_a = ka;
+    float I_d = kd * clamp(dot(n, l), 0.0, 1.0);
+    float I_s = ks * pow(clamp(dot(r, v), 0.0, 1.0), shininess);
+    fragColor = vec4((I_a + I_d) * objectColor * lightColor + I_s * lightColor, 1.0);
+}
