@@ -179,6 +179,9 @@ glint_cli_test(unbound-uniform 3 "active uniform vec3 tint has no binding; use -
                check --task lambert "${data}/tinted.vert" "${data}/tinted.frag" ${glint_root_args})
 glint_cli_test(bound-uniform 0 "verdict: PASS"
                check --task lambert "${data}/tinted.vert" "${data}/tinted.frag" --bind tint=1,1,1 ${glint_root_args})
+# One value per --bind: the shader files after it are still the pair.
+glint_cli_test(bind-before-files 0 "verdict: PASS"
+               check --task lambert --bind tint=1,1,1 "${data}/tinted.vert" "${data}/tinted.frag" ${glint_root_args})
 glint_cli_test(syntax-error-points-at-line 2 "shader.frag:22: error: syntax error"
                check --task lambert "${CMAKE_CURRENT_SOURCE_DIR}/corpus/lambert/broken/syntax-error/shader.vert"
                "${CMAKE_CURRENT_SOURCE_DIR}/corpus/lambert/broken/syntax-error/shader.frag" ${glint_root_args})
