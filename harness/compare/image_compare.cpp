@@ -12,7 +12,7 @@
 namespace glint {
 namespace {
 
-glm::dvec3 to255(const glm::dvec4& v) { return {on_screen(v.r), on_screen(v.g), on_screen(v.b)}; }
+glm::dvec3 to255(const glm::dvec3& v) { return {on_screen(v.r), on_screen(v.g), on_screen(v.b)}; }
 
 // Largest per-channel distance, in LSB, between a shown RGBA8 pixel and a reference colour.
 double channel_error(const Rgba8& shown, const glm::dvec3& expected) {
@@ -21,7 +21,7 @@ double channel_error(const Rgba8& shown, const glm::dvec3& expected) {
     return e;
 }
 
-bool defined(const glm::dvec4& v) { return std::isfinite(v.r) && std::isfinite(v.g) && std::isfinite(v.b); }
+bool defined(const glm::dvec3& v) { return std::isfinite(v.r) && std::isfinite(v.g) && std::isfinite(v.b); }
 
 const char* coverage_name(Coverage c) {
     switch (c) {
@@ -76,7 +76,7 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
     // A value the pixel may take, with how far a correct fp32 evaluation may
     // land from it and whether the reference met an undefined operation there.
     struct Option {
-        glm::dvec4 colour;
+        glm::dvec3 colour;
         double spread = 0.0;
         uint8_t undefined = 0;
     };
@@ -98,10 +98,10 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
         // The first option is GL's exact coverage: the winner, or the background.
         options.clear();
         if (r.has_winner[p]) options.push_back(candidate(r.first[p]));
-        else options.push_back({kBackground});
+        else options.push_back({glm::dvec3(kBackground)});
         if (cov == Coverage::partial) {
             for (uint32_t c = r.first[p] + (r.has_winner[p] ? 1 : 0); c < r.first[p + 1]; ++c) options.push_back(candidate(c));
-            if (r.background_possible[p] && r.has_winner[p]) options.push_back({kBackground});
+            if (r.background_possible[p] && r.has_winner[p]) options.push_back({glm::dvec3(kBackground)});
         }
         const auto judgeable = [](const Option& o) { return !o.undefined && o.spread <= Conditioning::kIllConditioned; };
         if (!std::all_of(options.begin(), options.end(), judgeable)) {
@@ -120,7 +120,7 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
         }
         // The best option is the one the shown value exceeds by the least, beyond its own spread.
         double best_excess = std::numeric_limits<double>::infinity(), best = 0.0, best_spread = 0.0;
-        glm::dvec3 best_ref = to255(kBackground);
+        glm::dvec3 best_ref = to255(glm::dvec3(kBackground));
         bool best_defined = true, exact_ok = false;
         for (size_t k = 0; k < options.size(); ++k) {
             const Option& o = options[k];

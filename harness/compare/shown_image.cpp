@@ -24,8 +24,6 @@ RawAnomalies scan_raw(const FloatImage& raw) {
     return a;
 }
 
-double on_screen(double v) { return std::isnan(v) ? 0.0 : 255.0 * std::clamp(v, 0.0, 1.0); }
-
 uint8_t to_unorm8(double v) {
     if (std::isnan(v)) return 0;
     return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));

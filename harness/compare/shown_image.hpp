@@ -1,6 +1,8 @@
 #pragma once
 // From the raw RGBA32F render to what a student sees in ShaderLabWeb: its
 // RGBA8 canvas after the Model pass, the R2T copy and the output quad.
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 
 #include "util/image.hpp"
@@ -29,7 +31,8 @@ Rgba8Image shown_image(const FloatImage& fragments);
 
 uint8_t to_unorm8(double v);
 // A reference channel as the canvas shows it, 0..255 before rounding: clamped,
-// and a NaN as 0 (what UNORM conversion gives).
-double on_screen(double v);
+// and a NaN as 0 (what UNORM conversion gives). Inline: the comparison calls
+// it three times per candidate.
+inline double on_screen(double v) { return std::isnan(v) ? 0.0 : 255.0 * std::clamp(v, 0.0, 1.0); }
 
 }  // namespace glint

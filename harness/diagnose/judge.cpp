@@ -111,26 +111,29 @@ struct Screened {
 std::vector<Screened> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
                              std::span<const Formulation> fs, const Sample& sample, const FloatImage& raw,
                              const Rgba8Image& shown, const Tolerance& tolerance, const Conditioning* spread,
-                             NanOutput nan_output, bool on_grid, const std::vector<uint8_t>* undefined_from = nullptr) {
+                             NanOutput nan_output, bool on_grid, VertexCache<double>& cache,
+                             const std::vector<uint8_t>* undefined_from = nullptr) {
     const std::vector<uint8_t> candidates = candidates_of(sample.all, *raster);
     std::vector<Screened> out(fs.size());
     for_each_shaded(scene, raster, fs, &candidates, [&](size_t i, ReferenceImage&& shaded) {
         if (undefined_from) shaded.candidate_undefined = *undefined_from;
         out[i].all = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample.all).metrics;
         if (on_grid) out[i].grid = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample.grid).metrics;
-    });
+    }, &cache);
     return out;
 }
 
-// An accepted variant is shaded in full unless the grid (an unbiased sample)
-// shows it failing well beyond the fraction that step 3 would still try an
-// fp32 spread on (kNearFailingFraction): a variant the student wrote fails at
-// most a stiff case's highlight.
-constexpr double kVariantRunningFraction = 1.5 * kNearFailingFraction;
-
-bool still_running(const Screened& on_sample, const Tolerance& tolerance) {
+// An accepted variant is shaded in full while the sample leaves it in the
+// running: when it fails no more sample pixels than the case allows, or when
+// the grid (an unbiased sample: each of its pixels stands for `scale`) puts
+// its failing pixels well below the reference's. A student who wrote the
+// variant matches it wherever it differs from the reference, so it fails at
+// most a stiff case's highlight; a variant failing about as much as the
+// reference is not what the student wrote. The margin covers the grid's
+// sampling error.
+bool still_running(const Screened& on_sample, const Tolerance& tolerance, size_t reference_failing, double scale) {
     return long(on_sample.all.failing) <= tolerance.max_failing_pixels ||
-           on_sample.grid.failing_fraction <= kVariantRunningFraction;
+           scale * double(on_sample.grid.failing) <= 0.5 * double(reference_failing) + 64.0;
 }
 
 // A first, loose look on the sample: only mistakes that come close there are
@@ -146,6 +149,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     Judgement j;
     Stopwatch reference_time;
     const auto raster = rasterise_scene(scene, tolerance.coverage_margin);
+    VertexCache<double> vertices;
     const std::vector<Formulation> accepted = accepted_formulations(scene.task);
     const auto pass = [&](size_t i, CompareResult&& cmp, std::vector<ReferenceImage>& refs) {
         j.passed = true;
@@ -158,7 +162,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     // 1. The reference alone, at the plain tolerance: most images match it,
     //    and then no fp32 spread is needed anywhere.
     std::vector<ReferenceImage> refs(accepted.size());
-    refs[0] = shade_reference(scene, raster, accepted[0]);
+    refs[0] = std::move(shade_references(scene, raster, std::span(accepted.data(), 1), nullptr, &vertices)[0]);
     j.reference_ms += reference_time.ms();
     std::vector<CompareResult> cmp(accepted.size());
     std::vector<Conditioning> spreads(accepted.size());
@@ -188,17 +192,18 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
         const Sample sample = screening_pixels(cmp[0], tolerance.lsb);
         const std::vector<Screened> on_sample =
-            screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails, true);
+            screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails, true, vertices);
+        const double scale = double(cmp[0].metrics.pixels) / double(std::max<size_t>(1, sample.grid.size()));
         size_t closest_on_sample = 0;
         for (size_t i = 0; i < on_sample.size(); ++i) {
             if (closer(on_sample[i].all, on_sample[closest_on_sample].all)) closest_on_sample = i;
-            full[i + 1] = still_running(on_sample[i], tolerance);
+            full[i + 1] = still_running(on_sample[i], tolerance, cmp[0].metrics.failing, scale);
         }
         if (!on_sample.empty()) full[closest_on_sample + 1] = true;
         std::vector<Formulation> running;
         for (size_t i = 1; i < accepted.size(); ++i)
             if (full[i]) running.push_back(accepted[i]);
-        std::vector<ReferenceImage> shaded = shade_references(scene, raster, running);
+        std::vector<ReferenceImage> shaded = shade_references(scene, raster, running, nullptr, &vertices);
         for (size_t i = 1, k = 0; i < accepted.size(); ++i)
             if (full[i]) refs[i] = std::move(shaded[k++]);
         j.reference_ms += t.ms();
@@ -267,7 +272,8 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
     const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, raw, shown, tolerance,
-                                                  reference_spread, NanOutput::matches_nan, false, &refs[0].candidate_undefined);
+                                                  reference_spread, NanOutput::matches_nan, false, vertices,
+                                                  &refs[0].candidate_undefined);
     std::vector<Formulation> promising;
     for (size_t i = 0; i < mistakes.size(); ++i)
         if (worth_a_full_look(screened[i].all, closest_on_sample)) promising.push_back(mistakes[i]);
@@ -280,7 +286,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         if (!explains(match, j.closest_variant)) return;
         auto it = best.find(match.name);
         if (it == best.end() || match.rmse < it->second.rmse) best[match.name] = match;
-    });
+    }, &vertices);
     for (auto& [name, match] : best) j.explaining.push_back(std::move(match));
     std::sort(j.explaining.begin(), j.explaining.end(), [](const auto& a, const auto& b) { return a.rmse < b.rmse; });
     j.result = std::move(cmp[0]);

@@ -196,7 +196,7 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
             const uint32_t k = raster.first[p];
             if (ref.candidate_undefined[k] || cond.spread[k] > options.max_spread_lsb) continue;
             if (painted.at(x, y) != int32_t(raster.candidates[k].triangle)) continue;
-            const glm::dvec4 v = ref.candidate_colour[k];
+            const glm::dvec3 v = ref.candidate_colour[k];
             eligible.push_back({x, y, {on_screen(v.r) / 255.0, on_screen(v.g) / 255.0, on_screen(v.b) / 255.0},
                                 double(cond.spread[k])});
         }

@@ -27,13 +27,12 @@ ReferenceImage to_image(const Scene& scene, std::shared_ptr<const RasterResult> 
     ReferenceImage ref;
     ref.raster = std::move(raster);
     const RasterResult& r = *ref.raster;
-    ref.candidate_colour.resize(shaded.colour.size());
-    for (size_t i = 0; i < shaded.colour.size(); ++i) ref.candidate_colour[i] = glm::dvec4(shaded.colour[i], 1.0);
+    ref.candidate_colour = std::move(shaded.colour);
     ref.candidate_undefined = std::move(shaded.undefined);
     if (partial) return ref;
     ref.exact = DoubleImage(scene.width, scene.height, kBackground);
     for (size_t p = 0; p < ref.exact.size(); ++p)
-        if (r.has_winner[p]) ref.exact.pixels[p] = ref.candidate_colour[r.first[p]];
+        if (r.has_winner[p]) ref.exact.pixels[p] = glm::dvec4(ref.candidate_colour[r.first[p]], 1.0);
     return ref;
 }
 
@@ -54,9 +53,9 @@ std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double c
 
 void for_each_shaded(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
                      std::span<const Formulation> formulations, const std::vector<uint8_t>* only,
-                     const std::function<void(size_t, ReferenceImage&&)>& use) {
+                     const std::function<void(size_t, ReferenceImage&&)>& use, VertexCache<double>* cache) {
     for (const auto& group : by_geometry(formulations)) {
-        const ShadingSamples<double> samples(scene, *raster, formulations[group[0]], Jitter{}, only);
+        const ShadingSamples<double> samples(scene, *raster, formulations[group[0]], Jitter{}, only, cache);
         for (size_t i : group)
             use(i, to_image(scene, raster, samples.shade(formulations[i].composition, only), only && !only->empty()));
     }
@@ -64,9 +63,10 @@ void for_each_shaded(const Scene& scene, const std::shared_ptr<const RasterResul
 
 std::vector<ReferenceImage> shade_references(const Scene& scene, std::shared_ptr<const RasterResult> raster,
                                              std::span<const Formulation> formulations,
-                                             const std::vector<uint8_t>* only) {
+                                             const std::vector<uint8_t>* only, VertexCache<double>* cache) {
     std::vector<ReferenceImage> out(formulations.size());
-    for_each_shaded(scene, raster, formulations, only, [&](size_t i, ReferenceImage&& ref) { out[i] = std::move(ref); });
+    for_each_shaded(
+        scene, raster, formulations, only, [&](size_t i, ReferenceImage&& ref) { out[i] = std::move(ref); }, cache);
     return out;
 }
 
@@ -93,7 +93,7 @@ std::vector<Conditioning> estimate_conditioning(const Scene& scene, std::span<co
                 for (size_t i = 0; i < r.candidates.size(); ++i) {
                     if (masked && !(*only)[i]) continue;
                     const glm::vec3& c = shaded.colour[i];
-                    const glm::dvec4& expected = ref.candidate_colour[i];
+                    const glm::dvec3& expected = ref.candidate_colour[i];
                     float worst = 0.0f;
                     for (int ch = 0; ch < 3; ++ch) {
                         const bool fp32_nan = std::isnan(c[ch]), fp64_nan = std::isnan(expected[ch]);

@@ -12,6 +12,7 @@
 
 #include "reference/formulation.hpp"
 #include "reference/rasteriser.hpp"
+#include "reference/shading_samples.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
 
@@ -21,7 +22,7 @@ inline constexpr glm::dvec4 kBackground{0.0, 0.0, 0.0, 1.0};
 
 struct ReferenceImage {
     std::shared_ptr<const RasterResult> raster;
-    std::vector<glm::dvec4> candidate_colour;  // parallel to raster->candidates
+    std::vector<glm::dvec3> candidate_colour;  // parallel to raster->candidates (opaque: alpha is 1)
     std::vector<uint8_t> candidate_undefined;  // UndefinedOp bits met while evaluating each candidate
     // GL's exact coverage: the winner's colour or the background. Left empty
     // when only some candidates were shaded (a diagnosis's screening).
@@ -51,15 +52,17 @@ ReferenceImage shade_reference(const Scene& scene, std::shared_ptr<const RasterR
 // Several formulations over one rasterisation; formulations that share a
 // geometry share its evaluation. `only`: shade just the candidates it marks
 // (the others stay black), for comparisons restricted to a sample of pixels.
+// `cache`: the case's vertex data, shared by every call that judges it.
 std::vector<ReferenceImage> shade_references(const Scene& scene, std::shared_ptr<const RasterResult> raster,
                                              std::span<const Formulation> formulations,
-                                             const std::vector<uint8_t>* only = nullptr);
+                                             const std::vector<uint8_t>* only = nullptr,
+                                             VertexCache<double>* cache = nullptr);
 
 // The same, handing each formulation's image to `use` (its index, the image)
 // as soon as it is shaded, so that only one is held at a time.
 void for_each_shaded(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
                      std::span<const Formulation> formulations, const std::vector<uint8_t>* only,
-                     const std::function<void(size_t, ReferenceImage&&)>& use);
+                     const std::function<void(size_t, ReferenceImage&&)>& use, VertexCache<double>* cache = nullptr);
 
 // The spread of each formulation (parallel to `references`), estimated only
 // at the candidates `only` marks (all when null or empty).

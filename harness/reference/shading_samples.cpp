@@ -9,7 +9,7 @@ namespace glint {
 
 template <typename T>
 ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster, const Formulation& f, Jitter jitter,
-                                  const std::vector<uint8_t>* only)
+                                  const std::vector<uint8_t>* only, VertexCache<T>* cache)
     : raster_(raster), mesh_(*scene.mesh), g_(f.geometry), jitter_(jitter), in_(model_inputs<T>(scene)),
       stage_(f.stage_for(scene.task)) {
     // A shader lighting in view space that leaves the light (or the camera) in
@@ -40,49 +40,66 @@ ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster
     perspective_ = scene.camera.projection == Projection::perspective;
     view_ = glm::mat<4, 4, T>(scene.view_matrix());
     colour_flat_ = stage_ == EvaluationStage::per_vertex && g_.colour_flat;
-    evaluate_vertices(scene);
+    evaluate_vertices(scene, cache);
     if (stage_ != EvaluationStage::per_vertex) evaluate_candidates(only);
 }
 
 template <typename T>
-void ShadingSamples<T>::evaluate_vertices(const Scene& scene) {
+VertexData<T> ShadingSamples<T>::transform_vertices(const Scene& scene) const {
     // The matrices as uploaded; (M^-1)^T computed in T, as the shader does.
     const glm::mat<4, 4, T> model(scene.model_matrix());
     const Mat3<T> model3(model);
     const Mat3<T> normal_matrix = glm::transpose(glm::inverse(model3));
     const size_t n = mesh_.vertex_count();
-    world_.resize(n);
-    object_.resize(n);
-    normal_.assign(n, Vec3<T>(0));
-    const bool per_vertex = stage_ == EvaluationStage::per_vertex;
-    if (per_vertex) {
-        samples_.resize(n);
-        undefined_.assign(n, 0);
-    }
+    VertexData<T> v;
+    v.world.resize(n);
+    v.object.resize(n);
+    v.normal.assign(n, Vec3<T>(0));
+    v.undefined.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
         UndefinedScope scope;
-        object_[i] = jitter_(Vec3<T>(mesh_.positions[i]), 100 + 2 * i);
-        world_[i] = Vec3<T>(model * glm::vec<4, T>(object_[i], T(1)));
+        v.object[i] = jitter_(Vec3<T>(mesh_.positions[i]), 100 + 2 * i);
+        v.world[i] = Vec3<T>(model * glm::vec<4, T>(v.object[i], T(1)));
         if (mesh_.has_normals()) {
             const Vec3<T> on = jitter_(Vec3<T>(mesh_.normals[i]), 101 + 2 * i);
             switch (g_.normal_transform) {
-                case NormalTransform::inverse_transpose: normal_[i] = world_normal(normal_matrix, on); break;
-                case NormalTransform::model_matrix: normal_[i] = model3 * on; break;
-                case NormalTransform::none: normal_[i] = on; break;
+                case NormalTransform::inverse_transpose: v.normal[i] = world_normal(normal_matrix, on); break;
+                case NormalTransform::model_matrix: v.normal[i] = model3 * on; break;
+                case NormalTransform::none: v.normal[i] = on; break;
             }
         }
-        if (g_.normal_in_view_space) normal_[i] = view_rotation_ * normal_[i];
+        if (g_.normal_in_view_space) v.normal[i] = view_rotation_ * v.normal[i];
         if (g_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment)
-            normal_[i] = glsl_normalize(normal_[i]);
-        if (!per_vertex) continue;
-        const Vec3<T> p = g_.position_object_space ? object_[i] : world_[i];
-        const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world_[i], T(1))) : p;
-        const Vec3<T> nn = g_.renormalise_normal ? glsl_normalize(normal_[i]) : normal_[i];
+            v.normal[i] = glsl_normalize(v.normal[i]);
+        v.undefined[i] = scope.ops();
+    }
+    return v;
+}
+
+template <typename T>
+void ShadingSamples<T>::evaluate_vertices(const Scene& scene, VertexCache<T>* cache) {
+    const typename VertexCache<T>::Key key{g_.normal_transform, g_.normal_in_view_space,
+                                           g_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment,
+                                           jitter_.k};
+    const auto make = [&] { return transform_vertices(scene); };
+    vertices_ = cache ? cache->get(key, make) : std::make_shared<const VertexData<T>>(make());
+    world_ = &vertices_->world;
+    object_ = &vertices_->object;
+    normal_ = &vertices_->normal;
+    if (stage_ != EvaluationStage::per_vertex) return;
+    const size_t n = mesh_.vertex_count();
+    samples_.resize(n);
+    undefined_.assign(n, 0);
+    for (size_t i = 0; i < n; ++i) {
+        UndefinedScope scope;
+        const Vec3<T> p = g_.position_object_space ? (*object_)[i] : (*world_)[i];
+        const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>((*world_)[i], T(1))) : p;
+        const Vec3<T> nn = g_.renormalise_normal ? glsl_normalize((*normal_)[i]) : (*normal_)[i];
         TermSample<T> s = term_sample(in_, g_, SurfacePoint<T>{p, pv, nn, camera_});
         s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
         s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
         samples_[i] = s;
-        undefined_[i] = scope.ops();
+        undefined_[i] = uint8_t(scope.ops() | vertices_->undefined[i]);
     }
 }
 
@@ -106,9 +123,9 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
     Vec3<T> n;
     switch (g_.face_normal) {
         case FaceNormal::interpolated: n = glsl_normalize(smooth); break;
-        case FaceNormal::provoking_vertex: n = glsl_normalize(normal_[tri[2]]); break;
+        case FaceNormal::provoking_vertex: n = glsl_normalize((*normal_)[tri[2]]); break;
         case FaceNormal::derivative: {
-            n = glsl_normalize(glm::cross(world_[tri[1]] - world_[tri[0]], world_[tri[2]] - world_[tri[0]]));
+            n = glsl_normalize(glm::cross((*world_)[tri[1]] - (*world_)[tri[0]], (*world_)[tri[2]] - (*world_)[tri[0]]));
             // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
             const Vec3<T> towards = perspective_ ? eye_ - p : towards_viewer_;
             if (glm::dot(n, towards) < T(0)) n = -n;
@@ -129,15 +146,15 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
 template <typename T>
 SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
     const Vec3<T> w = weights(c);
-    const Vec3<T> world = interpolate(world_, c.triangle, w);
-    const Vec3<T> p = g_.position_object_space ? interpolate(object_, c.triangle, w) : world;
+    const Vec3<T> world = interpolate(*world_, c.triangle, w);
+    const Vec3<T> p = g_.position_object_space ? interpolate(*object_, c.triangle, w) : world;
     const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world, T(1))) : p;
     Vec3<T> n;
     if (stage_ == EvaluationStage::per_face) {
         const bool needs_smooth = g_.face_normal == FaceNormal::interpolated || g_.face_normal_outward;
-        n = face_normal(c.triangle, world, needs_smooth ? interpolate(normal_, c.triangle, w) : Vec3<T>(0));
+        n = face_normal(c.triangle, world, needs_smooth ? interpolate(*normal_, c.triangle, w) : Vec3<T>(0));
     } else {
-        n = interpolate(normal_, c.triangle, w);
+        n = interpolate(*normal_, c.triangle, w);
         if (g_.renormalise_normal) n = glsl_normalize(n);
     }
     return {p, pv, n, camera_};

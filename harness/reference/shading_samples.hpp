@@ -6,6 +6,8 @@
 // accepted variants that only reweigh them, the parameter fit — is then a
 // cheap pass over these samples, not another evaluation of the geometry.
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <vector>
 
 #include "reference/lighting_model.hpp"
@@ -42,13 +44,44 @@ struct Jitter {
 // and the error GLSL allows pow (exp2(y log2 x)) amplified by the exponent.
 inline constexpr int kCosineUlps = 3;
 
+// The mesh's vertices through the vertex stage's transforms: positions in
+// world and object space and the normals as the geometry transforms them.
+// Many formulations share these (they differ in l, v or the composition), so
+// one case's judgement computes each distinct kind once (VertexCache).
+template <typename T>
+struct VertexData {
+    std::vector<Vec3<T>> world, object, normal;
+    std::vector<uint8_t> undefined;  // UndefinedOp bits met transforming each vertex
+};
+
+template <typename T>
+class VertexCache {
+public:
+    struct Key {
+        NormalTransform transform;
+        bool in_view_space, normalised;
+        unsigned jitter;
+        auto operator<=>(const Key&) const = default;
+    };
+    template <typename Make>
+    std::shared_ptr<const VertexData<T>> get(const Key& key, Make&& make) {
+        auto it = entries_.find(key);
+        if (it == entries_.end()) it = entries_.emplace(key, std::make_shared<const VertexData<T>>(make())).first;
+        return it->second;
+    }
+
+private:
+    std::map<Key, std::shared_ptr<const VertexData<T>>> entries_;
+};
+
 template <typename T>
 class ShadingSamples {
 public:
     // `only`: when not empty, a mask over the raster's candidates; samples are
-    // evaluated for the marked ones only (the others stay zero).
+    // evaluated for the marked ones only (the others stay zero). `cache`: vertex
+    // data shared with the case's other formulations (one thread's, per case).
     ShadingSamples(const Scene& scene, const RasterResult& raster, const Formulation& f, Jitter jitter = {},
-                   const std::vector<uint8_t>* only = nullptr);
+                   const std::vector<uint8_t>* only = nullptr, VertexCache<T>* cache = nullptr);
 
     const ModelInputs<T>& inputs() const { return in_; }
 
@@ -73,7 +106,8 @@ public:
     }
 
 private:
-    void evaluate_vertices(const Scene& scene);
+    VertexData<T> transform_vertices(const Scene& scene) const;
+    void evaluate_vertices(const Scene& scene, VertexCache<T>* cache);
     void evaluate_candidates(const std::vector<uint8_t>* only);
     SurfacePoint<T> fragment_point(const Candidate& c) const;
     Vec3<T> face_normal(uint32_t triangle, const Vec3<T>& p, const Vec3<T>& smooth) const;
@@ -92,7 +126,10 @@ private:
     glm::mat<4, 4, T> view_{1};
     Mat3<T> view_rotation_{1}, model_transpose_{1};
     bool model_mirrors_ = false;
-    std::vector<Vec3<T>> world_, object_, normal_;
+    std::shared_ptr<const VertexData<T>> vertices_;
+    const std::vector<Vec3<T>>* world_ = nullptr;   // into *vertices_
+    const std::vector<Vec3<T>>* object_ = nullptr;
+    const std::vector<Vec3<T>>* normal_ = nullptr;
     std::vector<TermSample<T>> samples_;   // per candidate, or per vertex
     std::vector<uint8_t> undefined_;      // parallel to samples_
 };

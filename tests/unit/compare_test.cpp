@@ -45,7 +45,7 @@ ReferenceImage make_reference(const std::vector<PixelSpec>& specs) {
             c.triangle = uint32_t(i);
             c.depth = 0.5;
             r.candidates.push_back(c);
-            ref.candidate_colour.push_back(s.candidates[i]);
+            ref.candidate_colour.push_back(glm::dvec3(s.candidates[i]));
         }
         r.has_winner.push_back(s.has_winner);
         r.background_possible.push_back(s.background_possible);

@@ -29,7 +29,7 @@ ReferenceImage four_full_pixels() {
         raster->candidates.push_back(Candidate{p, 0.5, {1.0, 0.0, 0.0}});
         raster->has_winner.push_back(1);
         raster->background_possible.push_back(0);
-        ref.candidate_colour.push_back(lsb(100));
+        ref.candidate_colour.push_back(glm::dvec3(lsb(100)));
         ref.candidate_undefined.push_back(0);
     }
     raster->first.push_back(W * H);
@@ -104,7 +104,7 @@ TEST(ConditionedCompare, NanWhereTheReferenceIsDefinedFails) {
 
 TEST(ConditionedCompare, MistakePredictingNanMatchesNanOutput) {
     ReferenceImage mistake = four_full_pixels();
-    mistake.candidate_colour[3] = glm::dvec4(std::numeric_limits<double>::quiet_NaN());
+    mistake.candidate_colour[3] = glm::dvec3(std::numeric_limits<double>::quiet_NaN());
     Output out;
     out.raw.at(1, 1) = glm::vec4(std::numeric_limits<float>::quiet_NaN());
     out.shown.at(1, 1) = {0, 0, 0, 255};
