@@ -189,12 +189,18 @@ bool provides(const Semantic& semantic, GlslType type) {
     if (semantic.type == GlslType::vec3 && type == GlslType::vec4) return vec4_w(semantic).has_value();
     if (semantic.type == GlslType::mat4 && type == GlslType::mat3) return affine_mat4(semantic);
     if (semantic.type == GlslType::mat3 && type == GlslType::mat4) return mat4_form(semantic) != nullptr;
+    // A flag as an int or float 0/1 (`uniform int lightType`, `uniform float isDirectional`).
+    if (semantic.type == GlslType::bool_) return type == GlslType::int_ || type == GlslType::float_;
     return false;
 }
 
 std::optional<Value> evaluate_as(const Semantic& semantic, GlslType type, const Scene& scene) {
     std::optional<Value> v = semantic.evaluate(scene);
     if (!v || semantic.type == type) return v;
+    if (semantic.type == GlslType::bool_) {
+        v->type = type;  // 0 or 1
+        return v;
+    }
     if (type == GlslType::vec4) {
         v->type = GlslType::vec4;
         v->data.push_back(vec4_w(semantic).value_or(1.0));
