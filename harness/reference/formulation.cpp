@@ -195,6 +195,8 @@ std::vector<Formulation> mistake_catalogue(Task task) {
             [](Formulation& f) { f.geometry.face_normal = FaceNormal::provoking_vertex; });
         add("face-normal-object-space", "the face normal comes from the derivatives of the object-space position",
             [](Formulation& f) { f.geometry.face_normal_object_space = true; });
+        add("face-normal-not-normalised", "the face normal cross(dFdx(p), dFdy(p)) is not normalised",
+            [](Formulation& f) { f.geometry.face_normal_unnormalised = true; });
     }
     return out;
 }

@@ -67,6 +67,7 @@ struct Geometry {
     bool light_left_in_world = false;          // lighting in view space, the light not transformed to it
     bool normal_in_view_space = false;         // the normal (or face normal) in view space, l and v in world space
     bool face_normal_object_space = false;     // flat: the derivatives of the object-space position
+    bool face_normal_unnormalised = false;     // flat: cross(dFdx(p), dFdy(p)) as it is, about a pixel's footprint long
     bool view_reversed = false;
     bool view_normalised = true;
     CameraAsWritten camera = CameraAsWritten::position;

@@ -35,6 +35,8 @@ ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster
     view_rotation_ = Mat3<T>(glm::mat<4, 4, T>(view));
     model_transpose_ = glm::transpose(Mat3<T>(glm::mat<4, 4, T>(scene.model_matrix())));
     model_mirrors_ = glm::determinant(glm::dmat3(scene.model_matrix())) < 0.0;
+    clip_from_world_ = glm::mat<4, 4, T>(scene.projection_matrix() * view);
+    viewport_ = {T(scene.width), T(scene.height)};
     towards_viewer_ = Vec3<T>(scene.camera.position - scene.camera.target);
     eye_ = Vec3<T>(scene.camera_position());
     perspective_ = scene.camera.projection == Projection::perspective;
@@ -137,10 +139,26 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
             // cross(M^-1 a, M^-1 b) = det(M^-1) M^T cross(a, b).
             if (g_.normal_in_view_space) n = view_rotation_ * n;
             if (g_.face_normal_object_space) n = glsl_normalize(model_mirrors_ ? -(model_transpose_ * n) : model_transpose_ * n);
+            if (g_.face_normal_unnormalised) n *= derivative_cross_length(tri);
             break;
         }
     }
     return g_.face_normal_flipped ? -n : n;
+}
+
+// |cross(dFdx(p), dFdy(p))|: the surface area one pixel covers, taken per
+// triangle (world area over screen area in pixels; exact for an orthographic
+// camera, the triangle's mean under perspective).
+template <typename T>
+T ShadingSamples<T>::derivative_cross_length(const uint32_t* tri) const {
+    Vec3<T> screen[3];
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec<4, T> clip = clip_from_world_ * glm::vec<4, T>((*world_)[tri[k]], T(1));
+        screen[k] = Vec3<T>(clip.x / clip.w * T(0.5) * viewport_.x, clip.y / clip.w * T(0.5) * viewport_.y, T(0));
+    }
+    const T world = glm::length(glm::cross((*world_)[tri[1]] - (*world_)[tri[0]], (*world_)[tri[2]] - (*world_)[tri[0]]));
+    const T pixels = glm::length(glm::cross(screen[1] - screen[0], screen[2] - screen[0]));
+    return pixels > T(0) ? world / pixels : T(0);
 }
 
 template <typename T>

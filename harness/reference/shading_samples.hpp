@@ -111,6 +111,7 @@ private:
     void evaluate_candidates(const std::vector<uint8_t>* only);
     SurfacePoint<T> fragment_point(const Candidate& c) const;
     Vec3<T> face_normal(uint32_t triangle, const Vec3<T>& p, const Vec3<T>& smooth) const;
+    T derivative_cross_length(const uint32_t* tri) const;
     Vec3<T> interpolate(const std::vector<Vec3<T>>& data, uint32_t triangle, const Vec3<T>& w) const;
     Vec3<T> weights(const Candidate& c) const;
 
@@ -126,6 +127,8 @@ private:
     glm::mat<4, 4, T> view_{1};
     Mat3<T> view_rotation_{1}, model_transpose_{1};
     bool model_mirrors_ = false;
+    glm::mat<4, 4, T> clip_from_world_{1};
+    glm::vec<2, T> viewport_{0};
     std::shared_ptr<const VertexData<T>> vertices_;
     const std::vector<Vec3<T>>* world_ = nullptr;   // into *vertices_
     const std::vector<Vec3<T>>* object_ = nullptr;
