@@ -1,0 +1,17 @@
+#version 300 es
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+
+out vec3 fragmentPositionWorld;
+out vec3 fragmentNormalWorld;
+
+void main() {
+    vec4 positionWorld = mMatrix * vec4(vertexPosition, 1.0);
+    fragmentPositionWorld = positionWorld.xyz;
+    fragmentNormalWorld = transpose(inverse(mat3(mMatrix))) * vertexNormal;
+    gl_Position = pMatrix * vMatrix * positionWorld;
+}

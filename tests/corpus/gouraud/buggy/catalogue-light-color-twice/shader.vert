@@ -1,0 +1,34 @@
+#version 300 es
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec3 vertexColor;
+
+void main() {
+    vec4 positionWorld = mMatrix * vec4(vertexPosition, 1.0);
+    vec3 p = positionWorld.xyz;
+    vec3 n = normalize(transpose(inverse(mat3(mMatrix))) * vertexNormal);
+    vec3 l = directionalLight ? normalize(lightDirection) : normalize(lightPosition - p);
+    vec3 v = normalize(cameraPosition - p);
+    vec3 r = normalize(2.0 * dot(n, l) * n - l);
+
+    vec3 ambient = ka * lightColor;
+    vec3 diffuse = kd * clamp(dot(n, l), 0.0, 1.0) * lightColor;
+    vec3 specular = ks * pow(clamp(dot(r, v), 0.0, 1.0), shininess) * lightColor;
+    vertexColor = (ambient + diffuse) * objectColor * lightColor + specular;
+    gl_Position = pMatrix * vMatrix * positionWorld;
+}

@@ -1,0 +1,36 @@
+#version 300 es
+in vec3 vertexPosition;
+in vec3 vertexNormal;
+
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec3 vertexColor;
+
+void main() {
+    // everything in eye space: the camera sits at the origin
+    mat4 modelView = vMatrix * mMatrix;
+    vec4 positionView = modelView * vec4(vertexPosition, 1.0);
+    vec3 p = positionView.xyz;
+    vec3 n = normalize(transpose(inverse(mat3(modelView))) * vertexNormal);
+    vec3 l = directionalLight ? normalize(lightDirection) : normalize(lightPosition - p);
+    vec3 v = normalize(-p);
+    vec3 r = normalize(2.0 * dot(n, l) * n - l);
+
+    float I_a = ka;
+    float I_d = kd * clamp(dot(n, l), 0.0, 1.0);
+    float I_s = ks * pow(clamp(dot(r, v), 0.0, 1.0), shininess);
+    vertexColor = (I_a + I_d) * objectColor * lightColor + I_s * lightColor;
+    gl_Position = pMatrix * positionView;
+}
