@@ -179,6 +179,12 @@ glint_cli_test(unbound-uniform 3 "active uniform vec3 tint has no binding; use -
                check --task lambert "${data}/tinted.vert" "${data}/tinted.frag" ${glint_root_args})
 glint_cli_test(bound-uniform 0 "verdict: PASS"
                check --task lambert "${data}/tinted.vert" "${data}/tinted.frag" --bind tint=1,1,1 ${glint_root_args})
+# A correct Blinn-Phong shader written with the accepted 4s exponent, every case
+# at shininess 10^5: it passes (issue 10 saw it fail a pixel and get a diagnosis).
+glint_cli_test(four-s-at-shininess-1e5 0 "verdict: PASS"
+               check --task blinn-phong "${CMAKE_CURRENT_SOURCE_DIR}/corpus/blinn-phong/valid/exponent-4s/shader.vert"
+               "${CMAKE_CURRENT_SOURCE_DIR}/corpus/blinn-phong/valid/exponent-4s/shader.frag" --param shininess=100000
+               --timeout 60 ${glint_root_args} ${glint_mesh_args})
 # One value per --bind: the shader files after it are still the pair.
 glint_cli_test(bind-before-files 0 "verdict: PASS"
                check --task lambert --bind tint=1,1,1 "${data}/tinted.vert" "${data}/tinted.frag" ${glint_root_args})
