@@ -152,6 +152,61 @@ TEST(FormulationVariant, GateLeavesLitSurfaceAlone) {
     EXPECT_TRUE(near3(shade(phong_family_scene(Task::phong), gated, kOrigin, kUp, kCamera), {0.656, 0.57, 0.267}));
 }
 
+// Mistakes in the composition, on the common geometry: I_a + I_d = 0.5, <r,v>^2 = 0.64.
+Formulation composed(void (*tweak)(Composition&)) {
+    Formulation f;
+    tweak(f.composition);
+    return f;
+}
+
+TEST(CompositionMistake, CoefficientsLeftOutOrInsideThePower) {
+    const Scene s = phong_family_scene(Task::phong);
+    // pow(ks <r,v>, s) = 0.4^2 = 0.16: (0.4,0.25,0.075) + 0.16*(0.8,1,0.6).
+    EXPECT_TRUE(near3(shade(s, composed([](Composition& c) { c.ks_inside_pow = true; }), kOrigin, kUp, kCamera),
+                      {0.528, 0.41, 0.171}));
+    // I_s = 0.64: (0.4,0.25,0.075) + 0.64*(0.8,1,0.6).
+    EXPECT_TRUE(near3(shade(s, composed([](Composition& c) { c.ks_omitted = true; }), kOrigin, kUp, kCamera),
+                      {0.912, 0.89, 0.459}));
+    // I_d = 0.8: 0.9*(0.8,0.5,0.15) + 0.32*(0.8,1,0.6).
+    EXPECT_TRUE(near3(shade(s, composed([](Composition& c) { c.kd_omitted = true; }), kOrigin, kUp, kCamera),
+                      {0.976, 0.77, 0.327}));
+}
+
+TEST(CompositionMistake, LightColourLeftOutOfTheAmbientOrAppliedTwice) {
+    const Scene s = phong_family_scene(Task::phong);
+    // 0.1*(1,0.5,0.25) + 0.4*(0.8,0.5,0.15) + 0.32*(0.8,1,0.6).
+    EXPECT_TRUE(near3(shade(s, composed([](Composition& c) { c.ambient_without_light_color = true; }), kOrigin, kUp,
+                            kCamera),
+                      {0.676, 0.57, 0.277}));
+    // 0.5*objectColor*lightColor^2 = 0.5*(0.64,0.5,0.09), plus the specular.
+    EXPECT_TRUE(near3(shade(s, composed([](Composition& c) { c.light_color_twice = true; }), kOrigin, kUp, kCamera),
+                      {0.576, 0.57, 0.237}));
+}
+
+TEST(CompositionMistake, DiffuseCosineAsWritten) {
+    // Light below the surface: <n,l> = -0.8, <r,v> = -0.8 (no highlight).
+    Scene s = phong_family_scene(Task::phong);
+    s.light.position = {0.0, 3.0, -4.0};
+    const auto with = [&](DiffuseCosine d) {
+        Formulation f;
+        f.composition.diffuse_cosine = d;
+        return shade(s, f, kOrigin, kUp, kCamera);
+    };
+    EXPECT_TRUE(near3(with(DiffuseCosine::clamped), {0.08, 0.05, 0.015}));        // ambient only
+    EXPECT_TRUE(near3(with(DiffuseCosine::unclamped), {-0.24, -0.15, -0.045}));   // (0.1 - 0.4)*(0.8,0.5,0.15)
+    EXPECT_TRUE(near3(with(DiffuseCosine::absolute), {0.4, 0.25, 0.075}));        // (0.1 + 0.4)*...
+    EXPECT_TRUE(near3(with(DiffuseCosine::half_lambert), {0.12, 0.075, 0.0225})); // (0.1 + 0.5*0.1)*...
+}
+
+TEST(FormulationVariant, VertexColourClampedBeforeInterpolation) {
+    Scene s = phong_family_scene(Task::gouraud);
+    s.material.ks = 2.0;  // I_s = 1.28: (0.4,0.25,0.075) + 1.28*(0.8,1,0.6) = (1.424, 1.53, 0.843)
+    Formulation clamped;
+    clamped.composition.colour_clamped = true;
+    EXPECT_TRUE(near3(shade(s, {}, kOrigin, kUp, kCamera), {1.424, 1.53, 0.843}));
+    EXPECT_TRUE(near3(shade(s, clamped, kOrigin, kUp, kCamera), {1.0, 1.0, 0.843}));
+}
+
 TEST(EvaluationStageTest, PerTask) {
     EXPECT_EQ(evaluation_stage(Task::lambert), EvaluationStage::per_fragment);
     EXPECT_EQ(evaluation_stage(Task::gouraud), EvaluationStage::per_vertex);
