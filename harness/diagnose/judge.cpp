@@ -136,6 +136,31 @@ bool still_running(const Screened& on_sample, const Tolerance& tolerance, size_t
            scale * double(on_sample.grid.failing) <= 0.5 * double(reference_failing) + 64.0;
 }
 
+// Whether the case is stiff where the reference fails: at a tenth or more of
+// the sampled failing pixels, the reference's own fp32 spread passes an LSB.
+// There a correct variant may fail at the plain tolerance as much as a wrong
+// one (a highlight over a whole plane at shininess 10^6), so the grid cannot
+// tell them apart and every variant is judged in full, its spread included.
+bool stiff_where_failing(const Scene& scene, const RasterResult& r, const ReferenceImage& reference,
+                         const Formulation& f, const CompareResult& against, const Sample& sample, double lsb) {
+    std::vector<uint32_t> failing;
+    for (uint32_t p : sample.all) {
+        const double e = against.error_map.pixels[p];
+        if (std::isnan(e) || e > lsb) failing.push_back(p);
+    }
+    if (failing.empty()) return false;
+    const std::vector<uint8_t> mask = candidates_of(failing, r);
+    const Conditioning c = std::move(estimate_conditioning(scene, std::span(&reference, 1), std::span(&f, 1), &mask)[0]);
+    size_t stiff = 0;
+    for (uint32_t p : failing)
+        for (uint32_t k = r.first[p]; k < r.first[p + 1]; ++k)
+            if (c.spread[k] > kStiffSpreadLsb) {
+                ++stiff;
+                break;
+            }
+    return 10 * stiff >= failing.size();
+}
+
 // A first, loose look on the sample: only mistakes that come close there are
 // shaded in full and held to explains().
 bool worth_a_full_look(const CompareMetrics& m, const CompareMetrics& closest) {
@@ -194,10 +219,11 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         const std::vector<Screened> on_sample =
             screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails, true, vertices);
         const double scale = double(cmp[0].metrics.pixels) / double(std::max<size_t>(1, sample.grid.size()));
+        const bool stiff = stiff_where_failing(scene, *raster, refs[0], accepted[0], cmp[0], sample, tolerance.lsb);
         size_t closest_on_sample = 0;
         for (size_t i = 0; i < on_sample.size(); ++i) {
             if (closer(on_sample[i].all, on_sample[closest_on_sample].all)) closest_on_sample = i;
-            full[i + 1] = still_running(on_sample[i], tolerance, cmp[0].metrics.failing, scale);
+            full[i + 1] = stiff || still_running(on_sample[i], tolerance, cmp[0].metrics.failing, scale);
         }
         if (!on_sample.empty()) full[closest_on_sample + 1] = true;
         std::vector<Formulation> running;
