@@ -68,8 +68,9 @@ namespace {
 constexpr size_t kScreenFailing = 1024;
 
 struct Sample {
-    std::vector<uint32_t> grid;  // every fourth pixel each way
-    std::vector<uint32_t> all;   // the grid and the failing pixels sampled
+    std::vector<uint32_t> grid;     // every fourth pixel each way
+    std::vector<uint32_t> all;      // the grid and the failing pixels sampled
+    std::vector<uint32_t> failing;  // the pixels of `all` that `against` fails
 };
 
 Sample screening_pixels(const CompareResult& against, double lsb) {
@@ -89,7 +90,10 @@ Sample screening_pixels(const CompareResult& against, double lsb) {
             const bool failing_here = fails(p);
             const bool on_grid = x % 4 == 0 && y % 4 == 0;
             if (on_grid) sample.grid.push_back(uint32_t(p));
-            if (on_grid || (failing_here && seen % stride == 0)) sample.all.push_back(uint32_t(p));
+            if (on_grid || (failing_here && seen % stride == 0)) {
+                sample.all.push_back(uint32_t(p));
+                if (failing_here) sample.failing.push_back(uint32_t(p));
+            }
             seen += failing_here;
         }
     return sample;
@@ -142,12 +146,8 @@ bool still_running(const Screened& on_sample, const Tolerance& tolerance, size_t
 // one (a highlight over a whole plane at shininess 10^6), so the grid cannot
 // tell them apart and every variant is judged in full, its spread included.
 bool stiff_where_failing(const Scene& scene, const RasterResult& r, const ReferenceImage& reference,
-                         const Formulation& f, const CompareResult& against, const Sample& sample, double lsb) {
-    std::vector<uint32_t> failing;
-    for (uint32_t p : sample.all) {
-        const double e = against.error_map.pixels[p];
-        if (std::isnan(e) || e > lsb) failing.push_back(p);
-    }
+                         const Formulation& f, const Sample& sample) {
+    const std::vector<uint32_t>& failing = sample.failing;
     if (failing.empty()) return false;
     const std::vector<uint8_t> mask = candidates_of(failing, r);
     const Conditioning c = std::move(estimate_conditioning(scene, std::span(&reference, 1), std::span(&f, 1), &mask)[0]);
@@ -219,7 +219,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         const std::vector<Screened> on_sample =
             screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails, true, vertices);
         const double scale = double(cmp[0].metrics.pixels) / double(std::max<size_t>(1, sample.grid.size()));
-        const bool stiff = stiff_where_failing(scene, *raster, refs[0], accepted[0], cmp[0], sample, tolerance.lsb);
+        const bool stiff = stiff_where_failing(scene, *raster, refs[0], accepted[0], sample);
         size_t closest_on_sample = 0;
         for (size_t i = 0; i < on_sample.size(); ++i) {
             if (closer(on_sample[i].all, on_sample[closest_on_sample].all)) closest_on_sample = i;

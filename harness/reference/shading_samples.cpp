@@ -85,18 +85,15 @@ void ShadingSamples<T>::evaluate_vertices(const Scene& scene, VertexCache<T>* ca
                                            jitter_.k};
     const auto make = [&] { return transform_vertices(scene); };
     vertices_ = cache ? cache->get(key, make) : std::make_shared<const VertexData<T>>(make());
-    world_ = &vertices_->world;
-    object_ = &vertices_->object;
-    normal_ = &vertices_->normal;
     if (stage_ != EvaluationStage::per_vertex) return;
     const size_t n = mesh_.vertex_count();
     samples_.resize(n);
     undefined_.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
         UndefinedScope scope;
-        const Vec3<T> p = g_.position_object_space ? (*object_)[i] : (*world_)[i];
-        const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>((*world_)[i], T(1))) : p;
-        const Vec3<T> nn = g_.renormalise_normal ? glsl_normalize((*normal_)[i]) : (*normal_)[i];
+        const Vec3<T> p = g_.position_object_space ? vertices_->object[i] : vertices_->world[i];
+        const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(vertices_->world[i], T(1))) : p;
+        const Vec3<T> nn = g_.renormalise_normal ? glsl_normalize(vertices_->normal[i]) : vertices_->normal[i];
         TermSample<T> s = term_sample(in_, g_, SurfacePoint<T>{p, pv, nn, camera_});
         s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
         s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
@@ -125,9 +122,9 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
     Vec3<T> n;
     switch (g_.face_normal) {
         case FaceNormal::interpolated: n = glsl_normalize(smooth); break;
-        case FaceNormal::provoking_vertex: n = glsl_normalize((*normal_)[tri[2]]); break;
+        case FaceNormal::provoking_vertex: n = glsl_normalize(vertices_->normal[tri[2]]); break;
         case FaceNormal::derivative: {
-            n = glsl_normalize(glm::cross((*world_)[tri[1]] - (*world_)[tri[0]], (*world_)[tri[2]] - (*world_)[tri[0]]));
+            n = glsl_normalize(glm::cross(vertices_->world[tri[1]] - vertices_->world[tri[0]], vertices_->world[tri[2]] - vertices_->world[tri[0]]));
             // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
             const Vec3<T> towards = perspective_ ? eye_ - p : towards_viewer_;
             if (glm::dot(n, towards) < T(0)) n = -n;
@@ -153,10 +150,10 @@ template <typename T>
 T ShadingSamples<T>::derivative_cross_length(const uint32_t* tri) const {
     Vec3<T> screen[3];
     for (int k = 0; k < 3; ++k) {
-        const glm::vec<4, T> clip = clip_from_world_ * glm::vec<4, T>((*world_)[tri[k]], T(1));
+        const glm::vec<4, T> clip = clip_from_world_ * glm::vec<4, T>(vertices_->world[tri[k]], T(1));
         screen[k] = Vec3<T>(clip.x / clip.w * T(0.5) * viewport_.x, clip.y / clip.w * T(0.5) * viewport_.y, T(0));
     }
-    const T world = glm::length(glm::cross((*world_)[tri[1]] - (*world_)[tri[0]], (*world_)[tri[2]] - (*world_)[tri[0]]));
+    const T world = glm::length(glm::cross(vertices_->world[tri[1]] - vertices_->world[tri[0]], vertices_->world[tri[2]] - vertices_->world[tri[0]]));
     const T pixels = glm::length(glm::cross(screen[1] - screen[0], screen[2] - screen[0]));
     return pixels > T(0) ? world / pixels : T(0);
 }
@@ -164,15 +161,15 @@ T ShadingSamples<T>::derivative_cross_length(const uint32_t* tri) const {
 template <typename T>
 SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
     const Vec3<T> w = weights(c);
-    const Vec3<T> world = interpolate(*world_, c.triangle, w);
-    const Vec3<T> p = g_.position_object_space ? interpolate(*object_, c.triangle, w) : world;
+    const Vec3<T> world = interpolate(vertices_->world, c.triangle, w);
+    const Vec3<T> p = g_.position_object_space ? interpolate(vertices_->object, c.triangle, w) : world;
     const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world, T(1))) : p;
     Vec3<T> n;
     if (stage_ == EvaluationStage::per_face) {
         const bool needs_smooth = g_.face_normal == FaceNormal::interpolated || g_.face_normal_outward;
-        n = face_normal(c.triangle, world, needs_smooth ? interpolate(*normal_, c.triangle, w) : Vec3<T>(0));
+        n = face_normal(c.triangle, world, needs_smooth ? interpolate(vertices_->normal, c.triangle, w) : Vec3<T>(0));
     } else {
-        n = interpolate(*normal_, c.triangle, w);
+        n = interpolate(vertices_->normal, c.triangle, w);
         if (g_.renormalise_normal) n = glsl_normalize(n);
     }
     return {p, pv, n, camera_};

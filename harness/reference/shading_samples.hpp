@@ -130,9 +130,6 @@ private:
     glm::mat<4, 4, T> clip_from_world_{1};
     glm::vec<2, T> viewport_{0};
     std::shared_ptr<const VertexData<T>> vertices_;
-    const std::vector<Vec3<T>>* world_ = nullptr;   // into *vertices_
-    const std::vector<Vec3<T>>* object_ = nullptr;
-    const std::vector<Vec3<T>>* normal_ = nullptr;
     std::vector<TermSample<T>> samples_;   // per candidate, or per vertex
     std::vector<uint8_t> undefined_;      // parallel to samples_
 };
