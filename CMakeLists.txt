@@ -103,3 +103,9 @@ endif()
 if(GLINT_FUZZ)
   add_subdirectory(fuzz)
 endif()
+# bench/: the reference's stages under Google Benchmark (bench/run.sh runs it
+# beside the whole-process bench). Built when libbenchmark-dev is present.
+find_package(benchmark CONFIG QUIET)
+if(benchmark_FOUND)
+  add_subdirectory(bench)
+endif()

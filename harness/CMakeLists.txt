@@ -5,6 +5,7 @@
 # project/ reads ShaderLabWeb's saved projects (.json, or .zip through libzip).
 add_library(glint_core STATIC
   util/allocator_tuning.cpp
+  util/parallel.cpp
   util/atomic_file.cpp
   util/input_limits.cpp
   case/case_file.cpp

@@ -11,6 +11,7 @@ packages=(
   libglm-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
   libpng-dev libtinyobjloader-dev libzip-dev
   libgtest-dev libgmock-dev librapidcheck-dev
+  libbenchmark-dev  # bench/reference_bench.cpp: the reference's stages (bench/run.sh)
   gnuplot-nox
   chromium  # --cross-check browser (WebGL 2 on SwiftShader); tests/report and tests/crosscheck
   piglit    # glint export --piglit: its shader_runner checks the exported files (tests/piglit, bench/)

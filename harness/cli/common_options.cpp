@@ -70,8 +70,11 @@ RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool chec
     ro.repeat = o.repeat;
     ro.estimate_spread = o.estimate_spread;
     // Judging on every core, except when timing renders (--repeat): a render
-    // timed beside busy judging threads would measure the contention.
-    ro.judge_threads = o.repeat > 1 ? 1 : int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    // timed beside busy judging threads would measure the contention. The
+    // cores that judging cases side by side leaves idle go to each case's reference.
+    const int cores = int(std::clamp(std::thread::hardware_concurrency(), 1u, 4u));
+    ro.judge_threads = o.repeat > 1 ? 1 : cores;
+    ro.reference_threads = std::max(1, cores / ro.judge_threads);
     return ro;
 }
 

@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include "util/parallel.hpp"
+
 namespace glint {
 namespace {
 
@@ -105,82 +107,146 @@ int64_t edge_value(const ScreenTriangle& t, int e, int64_t px, int64_t py) {
 }
 
 struct Fragment {
+    double depth;
     uint32_t pixel;
     uint32_t tri;        // screen triangle
     uint32_t depth24;    // for the LESS test
-    double depth;
     bool exact;          // GL's fill rule gives it the sample
     bool robust;         // inside by more than the margin on every edge
     uint8_t near_edges;  // bit e: the sample is within the margin of edge e
 };
-
 struct Setup {
     std::vector<ScreenTriangle> tris;
     std::vector<double> vars;  // screen arena
 };
 
-Setup set_up(const RasterInput& in) {
-    Setup s;
+// A clip-space vertex in window coordinates, snapped to the sub-pixel grid.
+struct Projected {
+    glm::dvec3 window;  // x, y in pixels; z in [0,1]
+    double inv_w = 0.0;
+    int64_t fx = 0, fy = 0;
+    bool drawable = false;
+};
+
+Projected project(const glm::dvec4& p, int width, int height) {
+    Projected v;
+    const double iw = 1.0 / p.w;
+    v.window = {(p.x * iw + 1.0) * 0.5 * width, (p.y * iw + 1.0) * 0.5 * height, (p.z * iw + 1.0) * 0.5};
+    v.inv_w = iw;
+    v.drawable = usable(v.window) && std::isfinite(iw);
+    if (!v.drawable) return v;
+    // Round half to even (the FPU's default mode), as llvmpipe's snapping does.
+    v.fx = std::llrint(v.window.x * kSubpixelScale);
+    v.fy = std::llrint(v.window.y * kSubpixelScale);
+    return v;
+}
+
+bool inside_view_volume(const glm::dvec4& c) {
+    for (PlaneFn p : kPlanes)
+        if (!(p(c, 1.0) >= 0)) return false;
+    return true;
+}
+
+// One screen triangle from three projected vertices and their barycentrics in
+// the source triangle (3 x k values each), unless GL draws nothing of it.
+void add_triangle(Setup& s, uint32_t source, const std::array<const Projected*, 3>& v,
+                  const std::array<const double*, 3>& vars) {
     constexpr int k = Clipper::k;
+    if (!v[0]->drawable || !v[1]->drawable || !v[2]->drawable) return;
+    const int64_t area = (v[1]->fx - v[0]->fx) * (v[2]->fy - v[0]->fy) - (v[2]->fx - v[0]->fx) * (v[1]->fy - v[0]->fy);
+    if (area == 0) return;  // zero area after snapping: GL draws nothing
+    std::array<int, 3> order{0, 1, 2};
+    if (area < 0) order = {0, 2, 1};  // both faces are drawn: orient every triangle the same way
+    ScreenTriangle o{};
+    o.source = source;
+    o.var = uint32_t(s.vars.size());
+    for (int c = 0; c < 3; ++c) {
+        const Projected& pv = *v[order[c]];
+        o.window[c] = pv.window;
+        o.inv_w[c] = pv.inv_w;
+        o.fx[c] = pv.fx;
+        o.fy[c] = pv.fy;
+        s.vars.insert(s.vars.end(), vars[order[c]], vars[order[c]] + k);
+    }
+    for (int e = 0; e < 3; ++e) {
+        const int b = (e + 1) % 3;
+        const int64_t dx = o.fx[b] - o.fx[e], dy = o.fy[b] - o.fy[e];
+        // Rows count upwards from the bottom of the framebuffer, and llvmpipe
+        // calls the lower rows "top" there: an edge owns its samples if the
+        // interior lies towards +x (a left edge) or, when horizontal, towards +y.
+        o.top_left[e] = dy < 0 || (dy == 0 && dx > 0);
+        o.edge_length[e] = std::sqrt(double(dx) * double(dx) + double(dy) * double(dy));
+    }
+    s.tris.push_back(o);
+}
+
+// Triangles [begin, end) of the input, given their vertices projected where
+// they lie inside the view volume; the others are clipped here.
+void set_up_triangles(const RasterInput& in, const std::vector<Projected>& projected, const std::vector<uint8_t>& inside,
+                      size_t begin, size_t end, Setup& s) {
+    static constexpr double kCorner[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     Clipper clipper{1.0, {}, 0};
     clipper.next_id = in.clip.size();
-    const size_t triangles = in.indices.size() / 3;
-    for (size_t t = 0; t < triangles; ++t) {
-        std::vector<ClipVertex> poly;
+    s.tris.reserve(end - begin);
+    s.vars.reserve((end - begin) * 3 * Clipper::k);
+    std::vector<ClipVertex> poly;
+    std::vector<Projected> clipped;
+    for (size_t t = begin; t < end; ++t) {
+        const uint32_t* idx = &in.indices[3 * t];
+        if (inside[idx[0]] && inside[idx[1]] && inside[idx[2]]) {
+            add_triangle(s, uint32_t(t), {&projected[idx[0]], &projected[idx[1]], &projected[idx[2]]},
+                         {kCorner[0], kCorner[1], kCorner[2]});
+            continue;
+        }
+        poly.clear();
         clipper.arena.clear();
-        bool inside = true;
         for (int c = 0; c < 3; ++c) {
-            const uint32_t v = in.indices[3 * t + c];
-            poly.push_back({in.clip[v], uint32_t(clipper.arena.size()), v});
-            for (int e = 0; e < 3; ++e) clipper.arena.push_back(e == c ? 1.0 : 0.0);
-            for (PlaneFn p : kPlanes) inside = inside && p(in.clip[v], clipper.guard) >= 0;
+            poly.push_back({in.clip[idx[c]], uint32_t(clipper.arena.size()), idx[c]});
+            clipper.arena.insert(clipper.arena.end(), kCorner[c], kCorner[c] + 3);
         }
-        if (!inside) poly = clipper.clip(std::move(poly));
-        for (size_t f = 1; f + 1 < poly.size(); ++f) {
-            const ClipVertex* v[3] = {&poly[0], &poly[f], &poly[f + 1]};
-            ScreenTriangle st{};
-            st.source = uint32_t(t);
-            bool drawable = true;
-            for (int c = 0; c < 3; ++c) {
-                const glm::dvec4& p = v[c]->clip;
-                const double iw = 1.0 / p.w;
-                st.window[c] = {(p.x * iw + 1.0) * 0.5 * in.width, (p.y * iw + 1.0) * 0.5 * in.height,
-                                (p.z * iw + 1.0) * 0.5};
-                st.inv_w[c] = iw;
-                drawable = drawable && usable(st.window[c]) && std::isfinite(iw);
-                if (!drawable) break;
-                // Round half to even (the FPU's default mode), as llvmpipe's snapping does.
-                st.fx[c] = std::llrint(st.window[c].x * kSubpixelScale);
-                st.fy[c] = std::llrint(st.window[c].y * kSubpixelScale);
-            }
-            if (!drawable) continue;
-            const int64_t area = (st.fx[1] - st.fx[0]) * (st.fy[2] - st.fy[0]) -
-                                 (st.fx[2] - st.fx[0]) * (st.fy[1] - st.fy[0]);
-            if (area == 0) continue;  // zero area after snapping: GL draws nothing
-            std::array<int, 3> order{0, 1, 2};
-            if (area < 0) order = {0, 2, 1};  // both faces are drawn: orient every triangle the same way
-            ScreenTriangle o = st;
-            st.var = uint32_t(s.vars.size());
-            for (int c = 0; c < 3; ++c) {
-                o.window[c] = st.window[order[c]];
-                o.inv_w[c] = st.inv_w[order[c]];
-                o.fx[c] = st.fx[order[c]];
-                o.fy[c] = st.fy[order[c]];
-                const double* src = clipper.arena.data() + v[order[c]]->var;
-                s.vars.insert(s.vars.end(), src, src + k);
-            }
-            o.var = st.var;
-            for (int e = 0; e < 3; ++e) {
-                const int b = (e + 1) % 3;
-                const int64_t dx = o.fx[b] - o.fx[e], dy = o.fy[b] - o.fy[e];
-                // Rows count upwards from the bottom of the framebuffer, and llvmpipe
-                // calls the lower rows "top" there: an edge owns its samples if the
-                // interior lies towards +x (a left edge) or, when horizontal, towards +y.
-                o.top_left[e] = dy < 0 || (dy == 0 && dx > 0);
-                o.edge_length[e] = std::sqrt(double(dx) * double(dx) + double(dy) * double(dy));
-            }
-            s.tris.push_back(o);
+        poly = clipper.clip(std::move(poly));
+        clipped.clear();
+        for (const ClipVertex& v : poly) clipped.push_back(project(v.clip, in.width, in.height));
+        for (size_t f = 1; f + 1 < poly.size(); ++f)
+            add_triangle(s, uint32_t(t), {&clipped[0], &clipped[f], &clipped[f + 1]},
+                         {clipper.arena.data() + poly[0].var, clipper.arena.data() + poly[f].var,
+                          clipper.arena.data() + poly[f + 1].var});
+    }
+}
+
+Setup set_up(const RasterInput& in) {
+    // Most triangles lie inside the view volume: their vertices are projected
+    // once each, however many triangles share them.
+    const size_t vertices = in.clip.size();
+    std::vector<Projected> projected(vertices);
+    std::vector<uint8_t> inside(vertices);
+    parallel_for(vertices, 4096, [&](size_t, size_t begin, size_t end) {
+        for (size_t v = begin; v < end; ++v) {
+            inside[v] = inside_view_volume(in.clip[v]);
+            if (inside[v]) projected[v] = project(in.clip[v], in.width, in.height);
         }
+    });
+    // Clipping ids only order a triangle's own vertices, so ranges of
+    // triangles set up apart give what one pass would.
+    const size_t triangles = in.indices.size() / 3;
+    constexpr size_t kMinTriangles = 1024;
+    std::vector<Setup> parts(parallel_chunks(triangles, kMinTriangles));
+    parallel_for(triangles, kMinTriangles, [&](size_t part, size_t begin, size_t end) {
+        set_up_triangles(in, projected, inside, begin, end, parts[part]);
+    });
+    if (parts.size() == 1) return std::move(parts[0]);
+    Setup s;
+    size_t tris = 0, vars = 0;
+    for (const Setup& p : parts) tris += p.tris.size(), vars += p.vars.size();
+    s.tris.reserve(tris);
+    s.vars.reserve(vars);
+    for (const Setup& p : parts) {
+        const auto offset = uint32_t(s.vars.size());
+        for (ScreenTriangle t : p.tris) {
+            t.var += offset;
+            s.tris.push_back(t);
+        }
+        s.vars.insert(s.vars.end(), p.vars.begin(), p.vars.end());
     }
     return s;
 }
@@ -232,98 +298,184 @@ bool covers(const Setup& s, const std::vector<const Fragment*>& set) {
     return true;
 }
 
-}  // namespace
 
-RasterResult rasterise(const RasterInput& in) {
-    const Setup s = set_up(in);
-    const int W = in.width, H = in.height;
-    constexpr int k = Clipper::k;
-    const double margin = in.coverage_margin * kSubpixelScale;  // in sub-pixel units
-
-    std::vector<Fragment> frags;
-    for (uint32_t ti = 0; ti < s.tris.size(); ++ti) {
-        const ScreenTriangle& t = s.tris[ti];
-        const auto [minx, maxx] = std::minmax({t.fx[0], t.fx[1], t.fx[2]});
-        const auto [miny, maxy] = std::minmax({t.fy[0], t.fy[1], t.fy[2]});
-        const auto lo = [&](int64_t v) { return int(std::ceil((double(v) - margin - kHalfPixel) / kSubpixelScale)); };
-        const auto hi = [&](int64_t v) { return int(std::floor((double(v) + margin - kHalfPixel) / kSubpixelScale)); };
-        const int x0 = std::max(0, lo(minx)), x1 = std::min(W - 1, hi(maxx));
-        const int y0 = std::max(0, lo(miny)), y1 = std::min(H - 1, hi(maxy));
-        for (int y = y0; y <= y1; ++y) {
-            const int64_t py = int64_t(y) * (1 << kSubpixelBits) + kHalfPixel;
-            for (int x = x0; x <= x1; ++x) {
-                const int64_t px = int64_t(x) * (1 << kSubpixelBits) + kHalfPixel;
-                bool exact = true, robust = true, may = true;
-                uint8_t near = 0;
-                for (int e = 0; e < 3; ++e) {
-                    const int64_t v = edge_value(t, e, px, py);
-                    exact = exact && (v > 0 || (v == 0 && t.top_left[e]));
-                    const double dist = double(v) / t.edge_length[e];
-                    may = may && dist >= -margin;
-                    robust = robust && dist >= margin;
-                    if (std::abs(dist) < margin) near |= uint8_t(1u << e);
-                }
-                if (!may) continue;
-                double depth = 0.0;
-                perspective_weights(t, x + 0.5, y + 0.5, &depth);
-                const double clamped = std::clamp(depth, 0.0, 1.0);
-                const auto depth24 = uint32_t(std::llround(clamped * 16777215.0));
-                // Depth LESS against the cleared 1.0: a fragment at the far end (0xFFFFFF) is never drawn.
-                if (depth24 >= 16777215u) continue;
-                frags.push_back({uint32_t(y * W + x), ti, depth24, depth, exact, robust, near});
+// Every fragment of one triangle that a rasteriser within the margin could
+// produce, in scan order. The edge functions step exactly, in integers, as the
+// snapped edges GL's fill rule is defined on.
+void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, int row_end, double margin,
+                   std::vector<Fragment>& frags) {
+    const auto [minx, maxx] = std::minmax({t.fx[0], t.fx[1], t.fx[2]});
+    const auto [miny, maxy] = std::minmax({t.fy[0], t.fy[1], t.fy[2]});
+    const auto lo = [&](int64_t v) { return int(std::ceil((double(v) - margin - kHalfPixel) / kSubpixelScale)); };
+    const auto hi = [&](int64_t v) { return int(std::floor((double(v) + margin - kHalfPixel) / kSubpixelScale)); };
+    const int x0 = std::max(0, lo(minx)), x1 = std::min(W - 1, hi(maxx));
+    const int y0 = std::max(row_begin, lo(miny)), y1 = std::min(row_end - 1, hi(maxy));
+    if (x0 > x1 || y0 > y1) return;
+    constexpr int64_t kStep = 1 << kSubpixelBits;
+    std::array<int64_t, 3> dx{}, dy{};
+    for (int e = 0; e < 3; ++e) {
+        const int b = (e + 1) % 3;
+        dx[e] = t.fx[b] - t.fx[e];
+        dy[e] = t.fy[b] - t.fy[e];
+    }
+    // The margin as an edge-function value: the signed distance v / |edge| is
+    // within the margin where |v| < margin |edge|.
+    std::array<double, 3> reach{};
+    for (int e = 0; e < 3; ++e) reach[e] = margin * t.edge_length[e];
+    // Window depth, a plane over the pixel centres (as perspective_weights
+    // computes it, with the area's reciprocal taken once).
+    const auto& a = t.window[0];
+    const auto& b = t.window[1];
+    const auto& c = t.window[2];
+    const double area = (b.x - a.x) * (c.y - a.y) - (c.x - a.x) * (b.y - a.y);
+    const double inv_area = area != 0.0 ? 1.0 / area : 0.0;
+    const auto depth_at = [&](double px, double py) {
+        if (area == 0.0) return a.z + (b.z - a.z) / 3.0 + (c.z - a.z) / 3.0;
+        const double l1 = ((px - a.x) * (c.y - a.y) - (c.x - a.x) * (py - a.y)) * inv_area;
+        const double l2 = ((b.x - a.x) * (py - a.y) - (px - a.x) * (b.y - a.y)) * inv_area;
+        return a.z + l1 * (b.z - a.z) + l2 * (c.z - a.z);
+    };
+    const int64_t px0 = int64_t(x0) * kStep + kHalfPixel;
+    for (int y = y0; y <= y1; ++y) {
+        const int64_t py = int64_t(y) * kStep + kHalfPixel;
+        std::array<int64_t, 3> v;
+        for (int e = 0; e < 3; ++e) v[e] = edge_value(t, e, px0, py);
+        for (int x = x0; x <= x1; ++x, v[0] -= dy[0] * kStep, v[1] -= dy[1] * kStep, v[2] -= dy[2] * kStep) {
+            bool exact = true, robust = true, may = true;
+            uint8_t near = 0;
+            for (int e = 0; e < 3 && may; ++e) {
+                exact = exact && (v[e] > 0 || (v[e] == 0 && t.top_left[e]));
+                const double d = double(v[e]);
+                may = d >= -reach[e];
+                robust = robust && d >= reach[e];
+                if (std::abs(d) < reach[e]) near |= uint8_t(1u << e);
             }
+            if (!may) continue;
+            const double depth = depth_at(x + 0.5, y + 0.5);
+            const double clamped = std::clamp(depth, 0.0, 1.0);
+            const auto depth24 = uint32_t(std::llround(clamped * 16777215.0));
+            // Depth LESS against the cleared 1.0: a fragment at the far end (0xFFFFFF) is never drawn.
+            if (depth24 >= 16777215u) continue;
+            frags.push_back({depth, uint32_t(y * W + x), ti, depth24, exact, robust, near});
         }
     }
+}
 
-    // Group by pixel, each group in depth-test order: nearest first, earlier draw first on ties.
-    std::sort(frags.begin(), frags.end(), [](const Fragment& a, const Fragment& b) {
-        if (a.pixel != b.pixel) return a.pixel < b.pixel;
-        if (a.depth24 != b.depth24) return a.depth24 < b.depth24;
-        return a.tri < b.tri;
-    });
+// Working memory of the rasteriser, kept per thread from case to case: a
+// case's fragments run to megabytes, and allocating them afresh each time
+// costs more than scanning them.
+struct Scratch {
+    std::vector<Fragment> frags;
+    std::vector<uint32_t> end;    // per pixel: one past its last fragment in `order`
+    std::vector<uint32_t> order;  // fragment indices grouped by pixel
+    std::vector<const Fragment*> set, group;
+};
 
-    RasterResult r;
-    r.width = W;
-    r.height = H;
-    r.coverage = Image<Coverage>(W, H, Coverage::none);
-    r.first.assign(size_t(W) * H + 1, 0);
-    r.has_winner.assign(size_t(W) * H, 0);
-    r.background_possible.assign(size_t(W) * H, 1);
+// Rows [row_begin, row_end) of the result: per pixel its candidates, appended
+// to `candidates` (first[] relative to the band's first candidate), its
+// coverage class and whether it has a winner or may stay background.
+void rasterise_rows(const Setup& s, int W, int row_begin, int row_end, double margin, RasterResult& r,
+                    std::vector<Candidate>& candidates) {
+    constexpr int k = Clipper::k;
+    const size_t band_first = size_t(row_begin) * size_t(W);
+    const size_t band_pixels = size_t(row_end - row_begin) * size_t(W);
+    thread_local Scratch scratch;
+    std::vector<Fragment>& frags = scratch.frags;
+    frags.clear();
+    for (uint32_t ti = 0; ti < s.tris.size(); ++ti) scan_triangle(s.tris[ti], ti, W, row_begin, row_end, margin, frags);
 
-    std::vector<const Fragment*> set;
-    size_t i = 0;
-    for (uint32_t p = 0; p < uint32_t(W) * uint32_t(H); ++p) {
-        r.first[p] = uint32_t(r.candidates.size());
-        size_t j = i;
-        while (j < frags.size() && frags[j].pixel == p) ++j;
+    // Group by pixel (a counting sort: the fragments of a pixel keep their draw
+    // order), then each group in depth-test order: nearest first, earlier draw first on ties.
+    std::vector<uint32_t>& end = scratch.end;
+    end.assign(band_pixels, 0);
+    for (const Fragment& f : frags) ++end[f.pixel - band_first];
+    for (size_t p = 1; p < band_pixels; ++p) end[p] += end[p - 1];
+    std::vector<uint32_t>& order = scratch.order;
+    order.resize(frags.size());
+    for (size_t f = frags.size(); f-- > 0;) order[--end[frags[f].pixel - band_first]] = uint32_t(f);
+    // `end` now holds each pixel's first index; one past the last is the next pixel's first.
+
+    std::vector<const Fragment*>& set = scratch.set;
+    std::vector<const Fragment*>& group = scratch.group;
+    for (size_t q = 0; q < band_pixels; ++q) {
+        const size_t p = band_first + q;
+        r.first[p] = uint32_t(candidates.size());
+        const uint32_t i = end[q], j = q + 1 < band_pixels ? end[q + 1] : uint32_t(frags.size());
         if (j == i) continue;
+        group.clear();
+        for (uint32_t f = i; f < j; ++f) group.push_back(&frags[order[f]]);
+        // Insertion sort: a handful per pixel, and stable, as draw order breaks ties.
+        for (size_t a = 1; a < group.size(); ++a)
+            for (size_t b = a; b > 0 && group[b]->depth24 < group[b - 1]->depth24; --b) std::swap(group[b], group[b - 1]);
         // The sample goes to the nearest fragment that covers it (first in order).
         const Fragment* winner = nullptr;
-        for (size_t f = i; f < j && !winner; ++f)
-            if (frags[f].exact) winner = &frags[f];
+        for (const Fragment* f : group)
+            if (f->exact) {
+                winner = f;
+                break;
+            }
         set.clear();
         if (winner) set.push_back(winner);
         bool covered = false;
-        for (size_t f = i; f < j && !covered; ++f) {
-            if (&frags[f] != winner) set.push_back(&frags[f]);
+        for (size_t f = 0; f < group.size() && !covered; ++f) {
+            if (group[f] != winner) set.push_back(group[f]);
             covered = covers(s, set);
         }
         // Anything behind the point where the front surface certainly covers the sample is hidden.
         r.background_possible[p] = !covered || !winner;
         r.has_winner[p] = winner != nullptr;
-        const int x = int(p % uint32_t(W)), y = int(p / uint32_t(W));
+        const int x = int(p % size_t(W)), y = int(p / size_t(W));
         for (const Fragment* f : set) {
             const ScreenTriangle& t = s.tris[f->tri];
             const auto w = perspective_weights(t, x + 0.5, y + 0.5, nullptr);
             Candidate c{t.source, f->depth, {}};
             for (int v = 0; v < k; ++v)
                 c.weights[v] = w[0] * s.vars[t.var + v] + w[1] * s.vars[t.var + k + v] + w[2] * s.vars[t.var + 2 * k + v];
-            r.candidates.push_back(c);
+            candidates.push_back(c);
         }
-        r.coverage.at(x, y) = set.size() == 1 && !r.background_possible[p] ? Coverage::full : Coverage::partial;
-        i = j;
+        r.coverage.pixels[p] = set.size() == 1 && !r.background_possible[p] ? Coverage::full : Coverage::partial;
     }
-    r.first[size_t(W) * H] = uint32_t(r.candidates.size());
+}
+
+}  // namespace
+
+RasterResult rasterise(const RasterInput& in) {
+    const Setup s = set_up(in);
+    const int W = in.width, H = in.height;
+    const size_t pixels = size_t(W) * size_t(H);
+    const double margin = in.coverage_margin * kSubpixelScale;  // in sub-pixel units
+
+    RasterResult r;
+    r.width = W;
+    r.height = H;
+    r.coverage = Image<Coverage>(W, H, Coverage::none);
+    r.first.assign(pixels + 1, 0);
+    r.has_winner.assign(pixels, 0);
+    r.background_possible.assign(pixels, 1);
+
+    // Bands of rows, each scanning every triangle that reaches it: a pixel's
+    // candidates depend only on the fragments at that pixel.
+    constexpr size_t kMinRows = 16;
+    const size_t bands = parallel_chunks(size_t(H), kMinRows);
+    std::vector<std::vector<Candidate>> band_candidates(bands);
+    std::vector<size_t> band_rows(bands + 1, size_t(H));
+    parallel_for(size_t(H), kMinRows, [&](size_t band, size_t y0, size_t y1) {
+        band_rows[band] = y0;
+        rasterise_rows(s, W, int(y0), int(y1), margin, r, band_candidates[band]);
+    });
+    if (bands == 1) {
+        r.candidates = std::move(band_candidates[0]);
+    } else {
+        size_t total = 0;
+        for (const auto& c : band_candidates) total += c.size();
+        r.candidates.reserve(total);
+        for (size_t b = 0; b < bands; ++b) {
+            const auto offset = uint32_t(r.candidates.size());
+            for (size_t p = band_rows[b] * size_t(W); p < band_rows[b + 1] * size_t(W); ++p) r.first[p] += offset;
+            r.candidates.insert(r.candidates.end(), band_candidates[b].begin(), band_candidates[b].end());
+        }
+    }
+    r.first[pixels] = uint32_t(r.candidates.size());
     return r;
 }
 

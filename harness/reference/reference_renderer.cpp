@@ -5,6 +5,7 @@
 
 #include "compare/shown_image.hpp"
 #include "reference/shading_samples.hpp"
+#include "util/parallel.hpp"
 
 namespace glint {
 namespace {
@@ -31,8 +32,10 @@ ReferenceImage to_image(const Scene& scene, std::shared_ptr<const RasterResult> 
     ref.candidate_undefined = std::move(shaded.undefined);
     if (partial) return ref;
     ref.exact = DoubleImage(scene.width, scene.height, kBackground);
-    for (size_t p = 0; p < ref.exact.size(); ++p)
-        if (r.has_winner[p]) ref.exact.pixels[p] = glm::dvec4(ref.candidate_colour[r.first[p]], 1.0);
+    parallel_for(ref.exact.size(), 16384, [&](size_t, size_t begin, size_t end) {
+        for (size_t p = begin; p < end; ++p)
+            if (r.has_winner[p]) ref.exact.pixels[p] = glm::dvec4(ref.candidate_colour[r.first[p]], 1.0);
+    });
     return ref;
 }
 

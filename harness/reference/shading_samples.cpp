@@ -4,8 +4,15 @@
 #include <glm/matrix.hpp>
 
 #include "reference/undefined_ops.hpp"
+#include "util/parallel.hpp"
 
 namespace glint {
+
+namespace {
+// Candidates per chunk of work at least: below a few thousand, a second
+// thread costs more than it saves.
+constexpr size_t kGrain = 4096;
+}  // namespace
 
 template <typename T>
 ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster, const Formulation& f, Jitter jitter,
@@ -180,15 +187,17 @@ void ShadingSamples<T>::evaluate_candidates(const std::vector<uint8_t>* only) {
     const size_t count = raster_.candidates.size();
     samples_.assign(count, TermSample<T>{});
     undefined_.assign(count, 0);
-    for (size_t i = 0; i < count; ++i) {
-        if (only && !only->empty() && !(*only)[i]) continue;
-        UndefinedScope scope;
-        TermSample<T> s = term_sample(in_, g_, fragment_point(raster_.candidates[i]));
-        s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
-        s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
-        samples_[i] = s;
-        undefined_[i] = scope.ops();
-    }
+    parallel_for(count, kGrain, [&](size_t, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            if (only && !only->empty() && !(*only)[i]) continue;
+            UndefinedScope scope;
+            TermSample<T> s = term_sample(in_, g_, fragment_point(raster_.candidates[i]));
+            s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
+            s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
+            samples_[i] = s;
+            undefined_[i] = scope.ops();
+        }
+    });
 }
 
 template <typename T>
@@ -207,26 +216,30 @@ typename ShadingSamples<T>::Shaded ShadingSamples<T>::shade(const Composition& c
             vertex_colour[v] = compose(in_, c, samples_[v]);
             vertex_undefined[v] = uint8_t(scope.ops() | undefined_[v]);
         }
-        for (size_t i = 0; i < count; ++i) {
-            if (masked && !(*only)[i]) continue;
-            const Candidate& cand = raster_.candidates[i];
-            const uint32_t* tri = &mesh_.indices[3 * size_t(cand.triangle)];
-            if (colour_flat_) {
-                out.colour[i] = vertex_colour[tri[2]];
-                out.undefined[i] = vertex_undefined[tri[2]];
-            } else {
-                out.colour[i] = interpolate(vertex_colour, cand.triangle, weights(cand));
-                out.undefined[i] = uint8_t(vertex_undefined[tri[0]] | vertex_undefined[tri[1]] | vertex_undefined[tri[2]]);
+        parallel_for(count, kGrain, [&](size_t, size_t begin, size_t end) {
+            for (size_t i = begin; i < end; ++i) {
+                if (masked && !(*only)[i]) continue;
+                const Candidate& cand = raster_.candidates[i];
+                const uint32_t* tri = &mesh_.indices[3 * size_t(cand.triangle)];
+                if (colour_flat_) {
+                    out.colour[i] = vertex_colour[tri[2]];
+                    out.undefined[i] = vertex_undefined[tri[2]];
+                } else {
+                    out.colour[i] = interpolate(vertex_colour, cand.triangle, weights(cand));
+                    out.undefined[i] = uint8_t(vertex_undefined[tri[0]] | vertex_undefined[tri[1]] | vertex_undefined[tri[2]]);
+                }
             }
-        }
+        });
         return out;
     }
-    for (size_t i = 0; i < count; ++i) {
-        if (masked && !(*only)[i]) continue;
-        UndefinedScope scope;
-        out.colour[i] = compose(in_, c, samples_[i]);
-        out.undefined[i] = uint8_t(scope.ops() | undefined_[i]);
-    }
+    parallel_for(count, kGrain, [&](size_t, size_t begin, size_t end) {
+        for (size_t i = begin; i < end; ++i) {
+            if (masked && !(*only)[i]) continue;
+            UndefinedScope scope;
+            out.colour[i] = compose(in_, c, samples_[i]);
+            out.undefined[i] = uint8_t(scope.ops() | undefined_[i]);
+        }
+    });
     return out;
 }
 

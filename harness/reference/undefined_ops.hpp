@@ -17,16 +17,20 @@ std::string undefined_op_name(UndefinedOp op);
 
 class UndefinedScope {
 public:
-    UndefinedScope();
-    ~UndefinedScope();
+    UndefinedScope() : outer_(current_) { current_ = this; }
+    ~UndefinedScope() { current_ = outer_; }
     UndefinedScope(const UndefinedScope&) = delete;
     UndefinedScope& operator=(const UndefinedScope&) = delete;
     uint8_t ops() const { return ops_; }
     void clear() { ops_ = 0; }
 
-    static void record(UndefinedOp op);
+    static void record(UndefinedOp op) {
+        if (current_) current_->ops_ |= op;
+    }
 
 private:
+    // Inline: a scope opens and closes around every sample the reference evaluates.
+    static inline thread_local UndefinedScope* current_ = nullptr;
     uint8_t ops_ = 0;
     UndefinedScope* outer_;
 };

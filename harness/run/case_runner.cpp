@@ -10,6 +10,7 @@
 #include "run/reference_images.hpp"
 #include "scene/param_overrides.hpp"
 #include "util/error.hpp"
+#include "util/parallel.hpp"
 #include "util/stopwatch.hpp"
 
 namespace glint {
@@ -161,6 +162,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
         out.raw = scan_raw(raw);
         // Opaque fragments: the RGBA8 target would hold the float render quantised.
         const Rgba8Image shown = rendered.model_pass.width ? shown_image(rendered.model_pass) : shown_image(raw);
+        const ParallelScope reference_threads(unsigned(options.reference_threads));
         Judgement j = judge(scene, raw, shown, c.tolerance, {options.diagnose, options.estimate_spread});
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;

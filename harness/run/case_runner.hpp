@@ -20,6 +20,7 @@ struct RunOptions {
     int repeat = 1;                         // renders per case; the reported GL time is their median
     int progress_fd = -1;                   // isolated child: JSON lines about each shader and case, as they finish
     int judge_threads = 1;                  // cases judged at once, beside the GL thread rendering the next
+    int reference_threads = 1;              // threads one case's reference may use (util/parallel.hpp)
 };
 
 CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);

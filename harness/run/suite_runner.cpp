@@ -287,6 +287,7 @@ void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOp
             child_options.progress_fd = fd;
             // Parallel workers share the cores their judging threads would use.
             child_options.judge_threads = std::max(1, job.options.judge_threads / std::max(1, pool.workers));
+            child_options.reference_threads = std::max(1, job.options.reference_threads / std::max(1, pool.workers));
             RunReport partial;
             try {
                 run_group(job.groups[slots[k].group], child_options, partial);

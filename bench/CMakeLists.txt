@@ -1,0 +1,3 @@
+add_executable(glint_reference_bench reference_bench.cpp)
+target_link_libraries(glint_reference_bench PRIVATE glint_core benchmark::benchmark)
+target_compile_definitions(glint_reference_bench PRIVATE GLINT_BENCH_DATA_DIR="${GLINT_DATA_DIR}")

@@ -1,0 +1,100 @@
+// The CPU reference's stages per case, in one process and without GL:
+// rasterising the scene, shading the reference formulation over the
+// rasterisation, both together (what a passing case's reference costs), and
+// the plain comparison with an image equal to the reference. Every case of a
+// task at 128², 256² and 512²; the reference's stages on one thread and on two
+// (threads:N), as glint gives them when it judges one case at a time.
+//
+//   build/release/bench/glint_reference_bench [--task phong] [--meshes DIR] [google-benchmark flags]
+//
+// bench/run.sh runs it beside the whole-process bench (docs/performance.md).
+#include <benchmark/benchmark.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "case/case_file.hpp"
+#include "compare/image_compare.hpp"
+#include "compare/shown_image.hpp"
+#include "mesh/mesh_spec.hpp"
+#include "reference/formulation.hpp"
+#include "reference/reference_renderer.hpp"
+#include "scene/task.hpp"
+#include "util/allocator_tuning.hpp"
+#include "util/parallel.hpp"
+
+namespace {
+
+struct Options {
+    std::string task = "phong";
+    std::filesystem::path root = GLINT_BENCH_DATA_DIR;
+    std::filesystem::path meshes = std::filesystem::path(GLINT_BENCH_DATA_DIR) / "../shared/meshes";
+};
+
+// Our own flags, taken out of argv before Google Benchmark reads the rest.
+Options take_options(int& argc, char** argv) {
+    Options o;
+    int kept = 1;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if ((a == "--task" || a == "--meshes" || a == "--root") && i + 1 < argc) {
+            const std::string v = argv[++i];
+            if (a == "--task") o.task = v;
+            else if (a == "--meshes") o.meshes = v;
+            else o.root = v;
+        } else {
+            argv[kept++] = argv[i];
+        }
+    }
+    argc = kept;
+    return o;
+}
+
+glint::Scene scene_of(const glint::CaseFile& c, const std::filesystem::path& meshes, int size) {
+    glint::Scene s = c.scene;
+    s.mesh = glint::build_mesh(c.mesh, meshes);
+    s.width = s.height = size;
+    return s;
+}
+
+void register_case(const glint::CaseFile& c, const glint::Scene& scene) {
+    const std::string suffix = "/" + c.name + "/" + std::to_string(scene.width);
+    const double margin = c.tolerance.coverage_margin;
+    const glint::Formulation reference;
+    benchmark::RegisterBenchmark(("rasterise" + suffix).c_str(), [=](benchmark::State& st) {
+        const glint::ParallelScope threads(unsigned(st.range(0)));
+        for (auto _ : st) benchmark::DoNotOptimize(glint::rasterise_scene(scene, margin));
+    })->Unit(benchmark::kMillisecond)->ArgName("threads")->Arg(1)->Arg(2);
+    benchmark::RegisterBenchmark(("shade" + suffix).c_str(), [=](benchmark::State& st) {
+        const glint::ParallelScope threads(unsigned(st.range(0)));
+        const auto raster = glint::rasterise_scene(scene, margin);
+        for (auto _ : st) benchmark::DoNotOptimize(glint::shade_reference(scene, raster, reference));
+    })->Unit(benchmark::kMillisecond)->ArgName("threads")->Arg(1)->Arg(2);
+    benchmark::RegisterBenchmark(("reference" + suffix).c_str(), [=](benchmark::State& st) {
+        const glint::ParallelScope threads(unsigned(st.range(0)));
+        for (auto _ : st) benchmark::DoNotOptimize(glint::render_reference(scene, reference, margin));
+    })->Unit(benchmark::kMillisecond)->ArgName("threads")->Arg(1)->Arg(2);
+    benchmark::RegisterBenchmark(("compare" + suffix).c_str(), [=](benchmark::State& st) {
+        const glint::ReferenceImage ref = glint::render_reference(scene, reference, margin);
+        glint::FloatImage raw(ref.width(), ref.height());
+        for (size_t p = 0; p < raw.size(); ++p) raw.pixels[p] = glm::vec4(ref.exact.pixels[p]);
+        const glint::Rgba8Image shown = glint::shown_image(raw);
+        for (auto _ : st) benchmark::DoNotOptimize(glint::compare_images(raw, shown, ref, c.tolerance));
+    })->Unit(benchmark::kMillisecond);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    glint::keep_freed_memory();  // as glint itself runs
+    const Options o = take_options(argc, argv);
+    std::vector<glint::Scene> scenes;
+    for (const glint::CaseFile& c : glint::load_cases(o.root / "cases" / o.task, o.root / "cases"))
+        for (int size : {128, 256, 512}) register_case(c, scene_of(c, o.meshes, size));
+    benchmark::Initialize(&argc, argv);
+    benchmark::RunSpecifiedBenchmarks();
+    benchmark::Shutdown();
+    return 0;
+}

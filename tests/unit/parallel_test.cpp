@@ -1,0 +1,154 @@
+// util/parallel: every item once, the budget scoped to its thread, errors
+// carried back; and the reference built on several threads is the one built
+// on one, bit for bit (rasteriser bands, set-up ranges, shading chunks).
+#include <algorithm>
+#include <atomic>
+#include <cstring>
+#include <stdexcept>
+#include <thread>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "mesh/procedural.hpp"
+#include "reference/reference_renderer.hpp"
+#include "util/parallel.hpp"
+
+namespace glint {
+namespace {
+
+TEST(ParallelFor, OutsideAnyScopeRunsOneChunkOnTheCallingThread) {
+    EXPECT_EQ(parallel_threads(), 1u);
+    const auto caller = std::this_thread::get_id();
+    size_t calls = 0;
+    parallel_for(100000, 1, [&](size_t chunk, size_t begin, size_t end) {
+        EXPECT_EQ(std::this_thread::get_id(), caller);
+        EXPECT_EQ(chunk, 0u);
+        EXPECT_EQ(begin, 0u);
+        EXPECT_EQ(end, 100000u);
+        ++calls;
+    });
+    EXPECT_EQ(calls, 1u);
+}
+
+TEST(ParallelFor, EveryItemExactlyOnceInContiguousChunks) {
+    const ParallelScope scope(3);
+    for (size_t n : {0u, 1u, 7u, 4096u, 100003u}) {
+        std::vector<std::atomic<int>> seen(n);
+        const size_t chunks = parallel_chunks(n, 64);
+        std::vector<std::pair<size_t, size_t>> bounds(chunks, {1, 0});
+        parallel_for(n, 64, [&](size_t chunk, size_t begin, size_t end) {
+            ASSERT_LT(chunk, chunks);
+            bounds[chunk] = {begin, end};
+            for (size_t i = begin; i < end; ++i) seen[i]++;
+        });
+        for (size_t i = 0; i < n; ++i) ASSERT_EQ(seen[i].load(), 1) << "item " << i << " of " << n;
+        for (size_t k = 0; n > 0 && k < chunks; ++k) {
+            EXPECT_EQ(bounds[k].first, n * k / chunks);
+            EXPECT_EQ(bounds[k].second, n * (k + 1) / chunks);
+        }
+    }
+}
+
+TEST(ParallelFor, UsesMoreThanOneThreadAndNothingNests) {
+    const ParallelScope scope(2);
+    EXPECT_EQ(parallel_threads(), 2u);
+    std::mutex m;
+    std::vector<std::thread::id> ids;
+    std::atomic<unsigned> inner_budget_max{0};
+    parallel_for(64, 1, [&](size_t, size_t, size_t) {
+        inner_budget_max = std::max(inner_budget_max.load(), parallel_threads());
+        std::this_thread::sleep_for(std::chrono::milliseconds(2));  // long enough for the pool to take a chunk
+        const std::lock_guard lock(m);
+        ids.push_back(std::this_thread::get_id());
+    });
+    std::sort(ids.begin(), ids.end());
+    EXPECT_GE(std::unique(ids.begin(), ids.end()) - ids.begin(), 2);
+    EXPECT_EQ(inner_budget_max.load(), 1u);
+    EXPECT_EQ(parallel_threads(), 2u);  // restored on the caller after the loop
+}
+
+TEST(ParallelFor, AnExceptionInAChunkReachesTheCallerAfterAllChunksEnd) {
+    const ParallelScope scope(2);
+    std::atomic<int> finished{0};
+    EXPECT_THROW(parallel_for(64, 1,
+                              [&](size_t chunk, size_t, size_t) {
+                                  if (chunk == 3) throw std::runtime_error("chunk 3");
+                                  ++finished;
+                              }),
+                 std::runtime_error);
+    EXPECT_EQ(finished.load(), int(parallel_chunks(64, 1)) - 1);
+}
+
+TEST(ParallelFor, AForkedChildStartsItsOwnPool) {
+    const ParallelScope scope(2);
+    parallel_for(64, 1, [](size_t, size_t, size_t) {});  // the parent's pool is running
+    const pid_t child = fork();
+    ASSERT_GE(child, 0);
+    if (child == 0) {
+        alarm(20);  // a pool inherited without its threads would wait for ever
+        std::atomic<int> sum{0};
+        parallel_for(64, 1, [&](size_t, size_t begin, size_t end) { sum += int(end - begin); });
+        _exit(sum == 64 ? 0 : 1);
+    }
+    int status = 0;
+    ASSERT_EQ(waitpid(child, &status, 0), child);
+    ASSERT_TRUE(WIFEXITED(status)) << "child killed by signal " << (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+    EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+Scene scene_for(Task task, int segments) {
+    Scene s;
+    s.task = task;
+    s.mesh = std::make_shared<Mesh>(make_sphere(segments, segments / 2));
+    s.width = 200;
+    s.height = 150;
+    s.camera.position = {0.4, 0.7, 2.2};  // close: the sphere fills the frame and is clipped at its sides
+    s.light.position = {2.0, 3.0, 4.0};
+    s.material.object_color = {0.9, 0.6, 0.3};
+    if (task != Task::lambert) {
+        s.light.color = glm::dvec3(1.0, 0.9, 0.8);
+        s.material.ka = 0.1;
+        s.material.kd = 0.7;
+        s.material.ks = 0.5;
+        s.material.shininess = 20.0;
+    }
+    return s;
+}
+
+template <typename T>
+bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
+    return a.size() == b.size() && (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0);
+}
+
+TEST(ParallelReference, SeveralThreadsGiveTheOneThreadReferenceBitForBit) {
+    for (Task task : {Task::phong, Task::gouraud, Task::flat}) {
+        const Scene scene = scene_for(task, 96);  // 4.5k triangles: several set-up ranges
+        const ReferenceImage one = render_reference(scene);
+        ReferenceImage three;
+        {
+            const ParallelScope scope(3);
+            three = render_reference(scene);
+        }
+        const RasterResult& a = *one.raster;
+        const RasterResult& b = *three.raster;
+        ASSERT_GT(a.candidates.size(), 10000u);
+        EXPECT_TRUE(same_bytes(a.coverage.pixels, b.coverage.pixels));
+        EXPECT_TRUE(same_bytes(a.first, b.first));
+        EXPECT_TRUE(same_bytes(a.has_winner, b.has_winner));
+        EXPECT_TRUE(same_bytes(a.background_possible, b.background_possible));
+        ASSERT_EQ(a.candidates.size(), b.candidates.size());
+        for (size_t i = 0; i < a.candidates.size(); ++i) {
+            const Candidate &x = a.candidates[i], &y = b.candidates[i];
+            ASSERT_TRUE(x.triangle == y.triangle && x.depth == y.depth && x.weights == y.weights) << "candidate " << i;
+        }
+        EXPECT_TRUE(same_bytes(one.candidate_colour, three.candidate_colour)) << task_info(task).name;
+        EXPECT_TRUE(same_bytes(one.candidate_undefined, three.candidate_undefined));
+        EXPECT_TRUE(same_bytes(one.exact.pixels, three.exact.pixels));
+    }
+}
+
+}  // namespace
+}  // namespace glint
