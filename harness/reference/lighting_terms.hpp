@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <type_traits>
 
 #include <glm/geometric.hpp>
 #include <glm/mat3x3.hpp>
@@ -35,6 +36,10 @@ Vec3<T> glsl_normalize(const Vec3<T>& v) {
         UndefinedScope::record(kNormalizeZero);
         return Vec3<T>(std::numeric_limits<T>::quiet_NaN());
     }
+    // The fp64 reference multiplies by the reciprocal: one division, not three,
+    // for a last-bit difference (about 1e-13 LSB). fp32 divides, as written.
+    if constexpr (std::is_same_v<T, double>)
+        if (length > 1e-300) return v * (1.0 / length);
     return v / length;
 }
 

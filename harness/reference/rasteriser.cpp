@@ -340,7 +340,25 @@ void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, i
         const int64_t py = int64_t(y) * kStep + kHalfPixel;
         std::array<int64_t, 3> v;
         for (int e = 0; e < 3; ++e) v[e] = edge_value(t, e, px0, py);
-        for (int x = x0; x <= x1; ++x, v[0] -= dy[0] * kStep, v[1] -= dy[1] * kStep, v[2] -= dy[2] * kStep) {
+        // The row's span where every edge may reach the sample: v_e falls by
+        // dy_e per sub-pixel along x. Widened by a pixel against rounding; the
+        // test below stays exact.
+        int xa = x0, xb = x1;
+        for (int e = 0; e < 3; ++e) {
+            const double step = -double(dy[e]) * double(kStep);  // change of v_e per pixel
+            const double need = -reach[e] - double(v[e]);        // what v_e must gain from x0
+            const double width = double(x1 - x0) + 1.0;
+            if (step == 0.0) {
+                if (need > 0.0) xb = x0 - 1;
+            } else if (step > 0.0) {  // x - x0 >= need / step
+                xa = std::max(xa, x0 + int(std::clamp(std::floor(need / step) - 1.0, -1.0, width)));
+            } else {  // x - x0 <= need / step
+                xb = std::min(xb, x0 + int(std::clamp(std::ceil(need / step) + 1.0, -1.0, width)));
+            }
+        }
+        if (xa > xb) continue;
+        for (int e = 0; e < 3; ++e) v[e] -= dy[e] * kStep * (xa - x0);
+        for (int x = xa; x <= xb; ++x, v[0] -= dy[0] * kStep, v[1] -= dy[1] * kStep, v[2] -= dy[2] * kStep) {
             bool exact = true, robust = true, may = true;
             uint8_t near = 0;
             for (int e = 0; e < 3 && may; ++e) {
@@ -352,8 +370,10 @@ void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, i
             }
             if (!may) continue;
             const double depth = depth_at(x + 0.5, y + 0.5);
-            const double clamped = std::clamp(depth, 0.0, 1.0);
-            const auto depth24 = uint32_t(std::llround(clamped * 16777215.0));
+            // llround for the non-negative: the nearest integer, halves away from zero.
+            const double scaled = std::clamp(depth, 0.0, 1.0) * 16777215.0;
+            auto depth24 = uint32_t(scaled);
+            if (scaled - double(depth24) >= 0.5) ++depth24;
             // Depth LESS against the cleared 1.0: a fragment at the far end (0xFFFFFF) is never drawn.
             if (depth24 >= 16777215u) continue;
             frags.push_back({depth, uint32_t(y * W + x), ti, depth24, exact, robust, near});

@@ -2,13 +2,14 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <deque>
 #include <exception>
+#include <memory>
 #include <mutex>
 #include <pthread.h>
 #include <thread>
-#include <vector>
 
 namespace glint {
 namespace {
@@ -19,10 +20,14 @@ thread_local unsigned budget = 1;
 // taking one costs nothing.
 constexpr unsigned kChunksPerThread = 4;
 
-// Workers started on first use and kept for the process: a case's reference
-// is a millisecond or two, so starting threads per call would cost a tenth of it.
-// They never exit. A forked child (a worker process) inherits none of them,
-// and perhaps a mutex some thread held at the fork, so it starts afresh.
+// How long an idle worker keeps looking for work before it sleeps: one case's
+// reference is a handful of loops a few hundred microseconds apart, and waking
+// a sleeping thread costs tens of microseconds on a VM.
+constexpr auto kSpin = std::chrono::microseconds(300);
+
+// Workers started on first use and kept for the process. They never exit. A
+// forked child (a worker process) inherits none of them, and perhaps a mutex
+// some thread held at the fork, so it starts afresh.
 class Pool {
 public:
     static Pool& get() {
@@ -43,40 +48,86 @@ public:
     }
 
     void run(std::function<void()> task) {
+        bool wake = false;
         {
             const std::lock_guard lock(mutex_);
             tasks_.push_back(std::move(task));
-            if (idle_ == 0 && workers_.size() < kMaxWorkers) start_worker();
+            queued_.fetch_add(1);
+            if (idle_ == 0 && started_ < kMaxWorkers) start_worker();
+            wake = sleeping_ > 0;
         }
-        wake_.notify_one();
+        if (wake) wake_.notify_one();
     }
 
 private:
-    static constexpr size_t kMaxWorkers = 8;
+    static constexpr unsigned kMaxWorkers = 8;
+    static inline std::atomic<Pool*> instance{nullptr};  // the old one, after a fork, is leaked on purpose
 
-    void start_worker() {
-        workers_.emplace_back([this] {
-            std::unique_lock lock(mutex_);
-            for (;;) {
-                ++idle_;
-                wake_.wait(lock, [this] { return !tasks_.empty(); });
-                --idle_;
-                std::function<void()> task = std::move(tasks_.front());
-                tasks_.pop_front();
-                lock.unlock();
-                task();
-                lock.lock();
-            }
-        });
-        workers_.back().detach();
+    // Under the lock: the next task, if any.
+    bool take(std::function<void()>& task) {
+        if (tasks_.empty()) return false;
+        task = std::move(tasks_.front());
+        tasks_.pop_front();
+        queued_.fetch_sub(1);
+        return true;
     }
 
-    static inline std::atomic<Pool*> instance{nullptr};  // the old one, after a fork, is leaked on purpose
+    void start_worker() {
+        ++started_;
+        std::thread([this] {
+            std::function<void()> task;
+            std::unique_lock lock(mutex_);
+            for (;;) {
+                if (!take(task)) {
+                    ++idle_;
+                    lock.unlock();
+                    const auto until = std::chrono::steady_clock::now() + kSpin;
+                    while (queued_.load() == 0 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+                    lock.lock();
+                    if (tasks_.empty()) {
+                        ++sleeping_;
+                        wake_.wait(lock, [this] { return !tasks_.empty(); });
+                        --sleeping_;
+                    }
+                    --idle_;
+                    continue;
+                }
+                lock.unlock();
+                task();
+                task = nullptr;
+                lock.lock();
+            }
+        }).detach();
+    }
+
     std::mutex mutex_;
     std::condition_variable wake_;
     std::deque<std::function<void()>> tasks_;
-    std::vector<std::thread> workers_;
-    size_t idle_ = 0;
+    std::atomic<size_t> queued_{0};
+    unsigned started_ = 0, idle_ = 0, sleeping_ = 0;
+};
+
+// One parallel_for's chunks. Shared with the pool's tasks, which may start
+// after every chunk is done (the caller took them all) and then touch only this.
+struct Loop {
+    size_t n = 0, chunks = 0;
+    const std::function<void(size_t, size_t, size_t)>* body = nullptr;
+    std::atomic<size_t> next{0}, completed{0};
+    std::mutex mutex;
+    std::exception_ptr error;
+
+    void work() {
+        const ParallelScope serial(1);
+        for (size_t k; (k = next.fetch_add(1)) < chunks;) {
+            try {
+                (*body)(k, n * k / chunks, n * (k + 1) / chunks);
+            } catch (...) {
+                const std::lock_guard lock(mutex);
+                if (!error) error = std::current_exception();
+            }
+            completed.fetch_add(1);
+        }
+    }
 };
 
 }  // namespace
@@ -101,32 +152,15 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_
     }
     // Each thread takes the next chunk until none is left: uneven chunks (a
     // band of rows the object barely reaches) even out.
-    std::atomic<size_t> next{0};
-    std::mutex mutex;
-    std::condition_variable done;
-    unsigned remaining = threads - 1;
-    std::exception_ptr error;
-    const auto work = [&] {
-        const ParallelScope serial(1);
-        for (size_t k; (k = next.fetch_add(1)) < chunks;) {
-            try {
-                body(k, n * k / chunks, n * (k + 1) / chunks);
-            } catch (...) {
-                const std::lock_guard lock(mutex);
-                if (!error) error = std::current_exception();
-            }
-        }
-    };
-    for (unsigned t = 1; t < threads; ++t)
-        Pool::get().run([&] {
-            work();
-            const std::lock_guard lock(mutex);
-            if (--remaining == 0) done.notify_one();
-        });
-    work();
-    std::unique_lock lock(mutex);
-    done.wait(lock, [&] { return remaining == 0; });
-    if (error) std::rethrow_exception(error);
+    const auto loop = std::make_shared<Loop>();
+    loop->n = n;
+    loop->chunks = chunks;
+    loop->body = &body;
+    for (unsigned t = 1; t < threads; ++t) Pool::get().run([loop] { loop->work(); });
+    loop->work();
+    // Every chunk is taken; wait for those still running on the pool.
+    while (loop->completed.load() < chunks) std::this_thread::yield();
+    if (loop->error) std::rethrow_exception(loop->error);
 }
 
 }  // namespace glint
