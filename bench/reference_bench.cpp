@@ -79,7 +79,8 @@ void register_case(const glint::CaseFile& c, const glint::Scene& scene) {
     benchmark::RegisterBenchmark(("compare" + suffix).c_str(), [=](benchmark::State& st) {
         const glint::ReferenceImage ref = glint::render_reference(scene, reference, margin);
         glint::FloatImage raw(ref.width(), ref.height());
-        for (size_t p = 0; p < raw.size(); ++p) raw.pixels[p] = glm::vec4(ref.exact.pixels[p]);
+        const glint::DoubleImage exact = glint::exact_image(ref);
+        for (size_t p = 0; p < raw.size(); ++p) raw.pixels[p] = glm::vec4(exact.pixels[p]);
         const glint::Rgba8Image shown = glint::shown_image(raw);
         for (auto _ : st) benchmark::DoNotOptimize(glint::compare_images(raw, shown, ref, c.tolerance));
     })->Unit(benchmark::kMillisecond);

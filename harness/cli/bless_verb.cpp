@@ -30,7 +30,7 @@ int run_bless(const BlessArgs& a) {
         }
         const Scene scene = build_scene(c, paths.meshes);
         const ReferenceImage ref = render_reference(scene, Formulation{}, c.tolerance.coverage_margin);
-        bless_reference(ref.exact, paths.references(), c.name);
+        bless_reference(exact_image(ref), paths.references(), c.name);
         std::cout << fmt::format("blessed {}\n", reference_path(paths.references(), c.name).string());
         ++written;
     }

@@ -5,7 +5,6 @@
 
 #include "compare/shown_image.hpp"
 #include "reference/shading_samples.hpp"
-#include "util/parallel.hpp"
 
 namespace glint {
 namespace {
@@ -23,23 +22,23 @@ std::vector<std::vector<size_t>> by_geometry(std::span<const Formulation> fs) {
     return groups;
 }
 
-ReferenceImage to_image(const Scene& scene, std::shared_ptr<const RasterResult> raster,
-                        ShadingSamples<double>::Shaded&& shaded, bool partial) {
+ReferenceImage to_image(std::shared_ptr<const RasterResult> raster, ShadingSamples<double>::Shaded&& shaded) {
     ReferenceImage ref;
     ref.raster = std::move(raster);
-    const RasterResult& r = *ref.raster;
     ref.candidate_colour = std::move(shaded.colour);
     ref.candidate_undefined = std::move(shaded.undefined);
-    if (partial) return ref;
-    ref.exact = DoubleImage(scene.width, scene.height, kBackground);
-    parallel_for(ref.exact.size(), 16384, [&](size_t, size_t begin, size_t end) {
-        for (size_t p = begin; p < end; ++p)
-            if (r.has_winner[p]) ref.exact.pixels[p] = glm::dvec4(ref.candidate_colour[r.first[p]], 1.0);
-    });
     return ref;
 }
 
 }  // namespace
+
+DoubleImage exact_image(const ReferenceImage& ref) {
+    const RasterResult& r = *ref.raster;
+    DoubleImage exact(r.width, r.height, kBackground);
+    for (size_t p = 0; p < exact.size(); ++p)
+        if (r.has_winner[p]) exact.pixels[p] = glm::dvec4(ref.candidate_colour[r.first[p]], 1.0);
+    return exact;
+}
 
 std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double coverage_margin) {
     const Mesh& mesh = *scene.mesh;
@@ -60,7 +59,7 @@ void for_each_shaded(const Scene& scene, const std::shared_ptr<const RasterResul
     for (const auto& group : by_geometry(formulations)) {
         const ShadingSamples<double> samples(scene, *raster, formulations[group[0]], Jitter{}, only, cache);
         for (size_t i : group)
-            use(i, to_image(scene, raster, samples.shade(formulations[i].composition, only), only && !only->empty()));
+            use(i, to_image(raster, samples.shade(formulations[i].composition, only)));
     }
 }
 

@@ -24,9 +24,6 @@ struct ReferenceImage {
     std::shared_ptr<const RasterResult> raster;
     std::vector<glm::dvec3> candidate_colour;  // parallel to raster->candidates (opaque: alpha is 1)
     std::vector<uint8_t> candidate_undefined;  // UndefinedOp bits met while evaluating each candidate
-    // GL's exact coverage: the winner's colour or the background. Left empty
-    // when only some candidates were shaded (a diagnosis's screening).
-    DoubleImage exact;
 
     int width() const { return raster->coverage.width; }
     int height() const { return raster->coverage.height; }
@@ -42,6 +39,12 @@ struct Conditioning {
     std::vector<float> spread;  // parallel to raster->candidates; 0 where not estimated
     static constexpr float kIllConditioned = 127.5f;  // half the range: beyond judging
 };
+
+// GL's exact coverage: per pixel the winner's colour, or the background. Made
+// only where a picture is wanted (report images, glint bless, the stored
+// references' drift): judging reads the candidates, and at 512² this image
+// would be 8 MB of fresh pages per formulation shaded.
+DoubleImage exact_image(const ReferenceImage& reference);
 
 // The scene's geometry through the vertex transform and the rasteriser.
 std::shared_ptr<const RasterResult> rasterise_scene(const Scene& scene, double coverage_margin);

@@ -200,7 +200,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
             out.warnings.push_back(fmt::format("{} px left without a verdict: ill-conditioned (a correct fp32 evaluation "
                                                "may land more than half the range away)", cmp.metrics.ill_conditioned));
         if (!options.references_dir.empty()) {
-            out.reference_drift = reference_drift(ref.exact, options.references_dir, c.name);
+            out.reference_drift = reference_drift(exact_image(ref), options.references_dir, c.name);
             if (*out.reference_drift > 0) {
                 out.verdict = Verdict::failed;
                 out.reason = fmt::format("the CPU reference no longer reproduces references/{}.png at {} px "
@@ -209,7 +209,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
         }
         if (!options.image_dir.empty()) {
             out.shown = shown;
-            out.reference = ref.exact;
+            out.reference = exact_image(ref);
             out.error_map = std::move(cmp.error_map);
             out.coverage = ref.raster->coverage;
         }

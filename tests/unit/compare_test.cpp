@@ -35,7 +35,6 @@ ReferenceImage make_reference(const std::vector<PixelSpec>& specs) {
     r.width = W;
     r.height = H;
     r.coverage = Image<Coverage>(W, H);
-    ref.exact = DoubleImage(W, H, kBackground);
     for (size_t p = 0; p < specs.size(); ++p) {
         const PixelSpec& s = specs[p];
         r.coverage.pixels[p] = s.coverage;
@@ -49,7 +48,6 @@ ReferenceImage make_reference(const std::vector<PixelSpec>& specs) {
         }
         r.has_winner.push_back(s.has_winner);
         r.background_possible.push_back(s.background_possible);
-        if (s.has_winner) ref.exact.pixels[p] = s.candidates.front();
     }
     r.first.push_back(uint32_t(r.candidates.size()));
     ref.raster = std::move(raster);
@@ -69,7 +67,8 @@ void set_pixel(Student& s, size_t p, const glm::dvec4& c) {
 }
 Student matching(const ReferenceImage& ref) {
     Student s{FloatImage(W, H), Rgba8Image(W, H)};
-    for (size_t p = 0; p < ref.exact.size(); ++p) set_pixel(s, p, ref.exact.pixels[p]);
+    const DoubleImage exact = exact_image(ref);
+    for (size_t p = 0; p < exact.size(); ++p) set_pixel(s, p, exact.pixels[p]);
     return s;
 }
 

@@ -23,7 +23,6 @@ ReferenceImage four_full_pixels() {
     raster->width = W;
     raster->height = H;
     raster->coverage = Image<Coverage>(W, H, Coverage::full);
-    ref.exact = DoubleImage(W, H, lsb(100));
     for (uint32_t p = 0; p < W * H; ++p) {
         raster->first.push_back(p);
         raster->candidates.push_back(Candidate{p, 0.5, {1.0, 0.0, 0.0}});

@@ -146,7 +146,7 @@ TEST(ParallelReference, SeveralThreadsGiveTheOneThreadReferenceBitForBit) {
         }
         EXPECT_TRUE(same_bytes(one.candidate_colour, three.candidate_colour)) << task_info(task).name;
         EXPECT_TRUE(same_bytes(one.candidate_undefined, three.candidate_undefined));
-        EXPECT_TRUE(same_bytes(one.exact.pixels, three.exact.pixels));
+        EXPECT_TRUE(same_bytes(exact_image(one).pixels, exact_image(three).pixels));
     }
 }
 

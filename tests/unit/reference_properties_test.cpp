@@ -85,13 +85,14 @@ RC_GTEST_PROP(RigidMotion, ImageIsInvariantUnderAMotionOfTheWholeScene, ()) {
 
     const ReferenceImage ra = render_reference(a), rb = render_reference(b);
     const Conditioning ca = estimate_conditioning(a, ra, Formulation{});
+    const DoubleImage ea = exact_image(ra), eb = exact_image(rb);
     size_t compared = 0;
-    for (size_t p = 0; p < ra.exact.size(); ++p) {
+    for (size_t p = 0; p < ea.size(); ++p) {
         if (ra.raster->coverage.pixels[p] != Coverage::full || rb.raster->coverage.pixels[p] != Coverage::full) continue;
         // The two sides of a full pixel are the same surface point up to rounding:
         // within the estimated fp32 spread plus a hair for fp64's own rounding.
         const double allowed = (ca.spread[ra.raster->first[p]] + 1e-3) / 255.0;
-        for (int c = 0; c < 3; ++c) RC_ASSERT(std::abs(ra.exact.pixels[p][c] - rb.exact.pixels[p][c]) <= allowed);
+        for (int c = 0; c < 3; ++c) RC_ASSERT(std::abs(ea.pixels[p][c] - eb.pixels[p][c]) <= allowed);
         ++compared;
     }
     RC_ASSERT(compared > 100u);  // the sphere covers a good part of the image
