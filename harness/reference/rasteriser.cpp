@@ -477,23 +477,25 @@ RasterResult rasterise(const RasterInput& in) {
     // candidates depend only on the fragments at that pixel.
     constexpr size_t kMinRows = 16;
     const size_t bands = parallel_chunks(size_t(H), kMinRows);
-    std::vector<std::vector<Candidate>> band_candidates(bands);
+    // Kept from case to case, as the scratch is: the bands' candidates are copied out.
+    // (The loop's threads reach it through this reference: by name, each would see its own.)
+    thread_local std::vector<std::vector<Candidate>> kept_candidates;
+    std::vector<std::vector<Candidate>>& band_candidates = kept_candidates;
+    band_candidates.resize(std::max(bands, band_candidates.size()));
+    for (size_t b = 0; b < bands; ++b) band_candidates[b].clear();
     std::vector<size_t> band_rows(bands + 1, size_t(H));
     parallel_for(size_t(H), kMinRows, [&](size_t band, size_t y0, size_t y1) {
         band_rows[band] = y0;
         rasterise_rows(s, W, int(y0), int(y1), margin, r, band_candidates[band]);
     });
-    if (bands == 1) {
-        r.candidates = std::move(band_candidates[0]);
-    } else {
-        size_t total = 0;
-        for (const auto& c : band_candidates) total += c.size();
-        r.candidates.reserve(total);
-        for (size_t b = 0; b < bands; ++b) {
-            const auto offset = uint32_t(r.candidates.size());
+    size_t total = 0;
+    for (size_t b = 0; b < bands; ++b) total += band_candidates[b].size();
+    r.candidates.reserve(total);
+    for (size_t b = 0; b < bands; ++b) {
+        const auto offset = uint32_t(r.candidates.size());
+        if (offset > 0)
             for (size_t p = band_rows[b] * size_t(W); p < band_rows[b + 1] * size_t(W); ++p) r.first[p] += offset;
-            r.candidates.insert(r.candidates.end(), band_candidates[b].begin(), band_candidates[b].end());
-        }
+        r.candidates.insert(r.candidates.end(), band_candidates[b].begin(), band_candidates[b].end());
     }
     r.first[pixels] = uint32_t(r.candidates.size());
     return r;
