@@ -69,8 +69,8 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
     CompareMetrics& m = out.metrics;
     m.spread_estimated = conditioning != nullptr;
     m.pixels = sampled ? pixels->size() : size_t(W) * size_t(H);
-    std::vector<double> errors;
-    errors.reserve(m.pixels);
+    std::vector<double> errors;  // for the 99th percentile (not in a sampled comparison: screening needs none)
+    if (!sampled) errors.reserve(m.pixels);
     double sum_sq = 0.0;
 
     // A value the pixel may take, with how far a correct fp32 evaluation may
@@ -86,6 +86,35 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
     };
     std::vector<Option> options;
 
+    // A judged pixel's figures: the chosen option's error, beyond its own spread (excess) and as is.
+    const auto record = [&](int x, int y, const Rgba8& s, const glm::vec4& raw_px, Coverage cov, double best_excess,
+                            double best, double best_spread, const glm::dvec3& best_ref, bool best_defined) {
+        m.max_spread = std::max(m.max_spread, best_spread);
+        // A NaN or Inf in the output fails wherever the reference is defined (every
+        // judged pixel), unless the formulation under test predicts it there.
+        const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
+                                !(nan_output == NanOutput::matches_nan && !best_defined);
+        const bool fails = best_excess > tolerance.lsb || non_finite;
+        if (non_finite) ++m.nan_inf;
+        if (!sampled) {
+            out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;
+            errors.push_back(best);
+        }
+        ++m.judged;
+        m.max_error = std::max(m.max_error, best);
+        for (int c = 0; c < 3; ++c) {
+            const double d = double(s[c]) - best_ref[c];
+            sum_sq += d * d;
+        }
+        if (fails) {
+            ++m.failing;
+            if (cov == Coverage::full) ++m.full_failing;
+            if (m.first_failures.size() < 8)
+                m.first_failures.push_back({x, H - 1 - y, best_ref, {double(s.r), double(s.g), double(s.b)}, best,
+                                            coverage_name(cov)});
+        }
+    };
+
     const auto visit = [&](int x, int y) {
         const size_t p = r.pixel(x, y);
         const Rgba8& s = shown.at(x, y);
@@ -96,9 +125,19 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
         m.none += cov == Coverage::none;
 
         // The first option is GL's exact coverage: the winner, or the background.
+        // A full pixel has that one only (most pixels: no list to build).
         options.clear();
         if (r.has_winner[p]) options.push_back(candidate(r.first[p]));
         else options.push_back({glm::dvec3(kBackground)});
+        if (cov == Coverage::full) {
+            const Option& o = options[0];
+            if (!o.undefined && o.spread <= Conditioning::kIllConditioned) {
+                const glm::dvec3 expected = to255(o.colour);
+                const double e = channel_error(s, expected);
+                record(x, y, s, raw_px, cov, e - o.spread, e, o.spread, expected, defined(o.colour));
+                return;
+            }
+        }
         if (cov == Coverage::partial) {
             for (uint32_t c = r.first[p] + (r.has_winner[p] ? 1 : 0); c < r.first[p + 1]; ++c) options.push_back(candidate(c));
             if (r.background_possible[p] && r.has_winner[p]) options.push_back({glm::dvec3(kBackground)});
@@ -137,27 +176,7 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
             }
         }
         if (cov == Coverage::partial && best_excess <= tolerance.lsb && !exact_ok) ++m.partial_exact_differs;
-        m.max_spread = std::max(m.max_spread, best_spread);
-        // A NaN or Inf in the output fails wherever the reference is defined (every
-        // judged pixel), unless the formulation under test predicts it there.
-        const bool non_finite = (!std::isfinite(raw_px.r) || !std::isfinite(raw_px.g) || !std::isfinite(raw_px.b)) &&
-                                !(nan_output == NanOutput::matches_nan && !best_defined);
-        const bool fails = best_excess > tolerance.lsb || non_finite;
-        if (non_finite) ++m.nan_inf;
-        if (!sampled) out.error_map.at(x, y) = non_finite ? std::numeric_limits<double>::quiet_NaN() : best;
-        errors.push_back(best);
-        m.max_error = std::max(m.max_error, best);
-        for (int c = 0; c < 3; ++c) {
-            const double d = double(s[c]) - best_ref[c];
-            sum_sq += d * d;
-        }
-        if (fails) {
-            ++m.failing;
-            if (cov == Coverage::full) ++m.full_failing;
-            if (m.first_failures.size() < 8)
-                m.first_failures.push_back({x, H - 1 - y, best_ref, {double(s.r), double(s.g), double(s.b)}, best,
-                                            coverage_name(cov)});
-        }
+        record(x, y, s, raw_px, cov, best_excess, best, best_spread, best_ref, best_defined);
     };
     if (sampled) {
         for (uint32_t p : *pixels) visit(int(p % uint32_t(W)), int(p / uint32_t(W)));
@@ -165,7 +184,6 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
         for (int y = 0; y < H; ++y)
             for (int x = 0; x < W; ++x) visit(x, y);
     }
-    m.judged = errors.size();
     m.rmse = m.judged ? std::sqrt(sum_sq / double(3 * m.judged)) : 0.0;
     if (!errors.empty()) {
         const size_t k = std::min(errors.size() - 1, size_t(std::ceil(0.99 * double(errors.size()))) - 1);

@@ -69,7 +69,7 @@ enum class NanOutput { fails, matches_nan };
 
 // `pixels`: when given, only these pixels (indices y * width + x) are compared
 // and counted, and only the metrics are computed (error_map and status stay
-// empty): a diagnosis screens its formulations on a sample, and the
+// empty, p99_error 0): a diagnosis screens its formulations on a sample, and the
 // reference's colours elsewhere need not exist.
 CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
                              const Tolerance& tolerance, const Conditioning* conditioning = nullptr,
