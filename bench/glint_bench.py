@@ -27,6 +27,7 @@ def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--root", required=True)
     ap.add_argument("--glint", default=None)
+    ap.add_argument("--reference-bench", default=None, help="bench/reference_bench.cpp's binary (default: the release build's)")
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--submissions", type=int, default=20)
     ap.add_argument("--task", default="phong")
@@ -130,6 +131,27 @@ def main():
         gl_ms = statistics.median(c["timings_ms"]["render_readback"] for c in cs)
         say(f"{size}x{size}: CPU reference / GL render per case (median)", statistics.median(ratios), "x",
             f"ref {ref_ms:.1f} ms, GL {gl_ms:.1f} ms")
+
+    # 3b. The reference's stages in one process (Google Benchmark, bench/reference_bench.cpp):
+    #     the same top-level cases, hot, on one thread and on two.
+    gbench = a.reference_bench or os.path.join(root, "build/release/bench/glint_reference_bench")
+    if os.path.exists(gbench):
+        out = os.path.join(work, "stages.json")
+        run([gbench, "--task", task, "--root", root, "--meshes", meshes, f"--benchmark_out={out}",
+             "--benchmark_out_format=json", "--benchmark_min_time=0.2",
+             f"--benchmark_filter=^(rasterise|shade|reference)/{task}/[a-z-]+/"])
+        stages = {}
+        for b in json.load(open(out))["benchmarks"]:
+            stage, *_, size, threads = b["name"].split("/")
+            stages.setdefault((stage, size, threads), []).append(b["real_time"])
+        for size in ("128", "256", "512"):
+            for threads in ("threads:1", "threads:2"):
+                cells = [f"{st} {statistics.median(stages[(st, size, threads)]):.2f}" for st in ("rasterise", "shade", "reference")
+                         if (st, size, threads) in stages]
+                say(f"{size}x{size} reference stages, {threads}, median ms", statistics.median(stages[("reference", size, threads)]),
+                    "ms", ", ".join(cells))
+    else:
+        print(f"(no {gbench}: libbenchmark-dev missing, stage timings skipped)")
 
     # 4. Failing vs passing check.
     t_fail = median_wall([glint, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag"] + common, R, ok=(1,))
