@@ -187,6 +187,8 @@ void set_up_triangles(const RasterInput& in, const std::vector<Projected>& proje
     static constexpr double kCorner[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     Clipper clipper{1.0, {}, 0};
     clipper.next_id = in.clip.size();
+    s.tris.clear();
+    s.vars.clear();
     s.tris.reserve(end - begin);
     s.vars.reserve((end - begin) * 3 * Clipper::k);
     std::vector<ClipVertex> poly;
@@ -214,41 +216,34 @@ void set_up_triangles(const RasterInput& in, const std::vector<Projected>& proje
     }
 }
 
-Setup set_up(const RasterInput& in) {
+// The set-up's arrays, kept per thread from case to case as the scan's are:
+// a mesh of 6000 triangles sets up 1.5 MB, and a fresh page costs as much as
+// scanning a few hundred fragments (about 12 µs on the project's VMs).
+struct SetupScratch {
+    std::vector<Projected> projected;
+    std::vector<uint8_t> inside;
+    Setup setup;
+};
+
+// Valid until the calling thread sets up again. The triangles are set up on
+// one thread: split, their parts would need merging into a second copy, whose
+// fresh pages cost more than the split saves.
+const Setup& set_up(const RasterInput& in) {
+    thread_local SetupScratch scratch;
+    SetupScratch& w = scratch;  // the loop's threads reach it through this (by name, each would see its own)
     // Most triangles lie inside the view volume: their vertices are projected
     // once each, however many triangles share them.
     const size_t vertices = in.clip.size();
-    std::vector<Projected> projected(vertices);
-    std::vector<uint8_t> inside(vertices);
+    w.projected.resize(vertices);
+    w.inside.resize(vertices);
     parallel_for(vertices, 4096, [&](size_t, size_t begin, size_t end) {
         for (size_t v = begin; v < end; ++v) {
-            inside[v] = inside_view_volume(in.clip[v]);
-            if (inside[v]) projected[v] = project(in.clip[v], in.width, in.height);
+            w.inside[v] = inside_view_volume(in.clip[v]);
+            if (w.inside[v]) w.projected[v] = project(in.clip[v], in.width, in.height);
         }
     });
-    // Clipping ids only order a triangle's own vertices, so ranges of
-    // triangles set up apart give what one pass would.
-    const size_t triangles = in.indices.size() / 3;
-    constexpr size_t kMinTriangles = 1024;
-    std::vector<Setup> parts(parallel_chunks(triangles, kMinTriangles));
-    parallel_for(triangles, kMinTriangles, [&](size_t part, size_t begin, size_t end) {
-        set_up_triangles(in, projected, inside, begin, end, parts[part]);
-    });
-    if (parts.size() == 1) return std::move(parts[0]);
-    Setup s;
-    size_t tris = 0, vars = 0;
-    for (const Setup& p : parts) tris += p.tris.size(), vars += p.vars.size();
-    s.tris.reserve(tris);
-    s.vars.reserve(vars);
-    for (const Setup& p : parts) {
-        const auto offset = uint32_t(s.vars.size());
-        for (ScreenTriangle t : p.tris) {
-            t.var += offset;
-            s.tris.push_back(t);
-        }
-        s.vars.insert(s.vars.end(), p.vars.begin(), p.vars.end());
-    }
-    return s;
+    set_up_triangles(in, w.projected, w.inside, 0, in.indices.size() / 3, w.setup);
+    return w.setup;
 }
 
 // Screen-space barycentrics of the pixel centre (unsnapped positions, as
@@ -460,7 +455,7 @@ void rasterise_rows(const Setup& s, int W, int row_begin, int row_end, double ma
 }  // namespace
 
 RasterResult rasterise(const RasterInput& in) {
-    const Setup s = set_up(in);
+    const Setup& s = set_up(in);
     const int W = in.width, H = in.height;
     const size_t pixels = size_t(W) * size_t(H);
     const double margin = in.coverage_margin * kSubpixelScale;  // in sub-pixel units

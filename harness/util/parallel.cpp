@@ -47,13 +47,20 @@ public:
         return *pool;
     }
 
+    // At least n workers (up to kMaxWorkers), started once: a fixed set, so
+    // that each keeps its thread-local working memory warm from case to case
+    // (a worker started per busy moment would grow its arrays afresh).
+    void reserve(unsigned n) {
+        const std::lock_guard lock(mutex_);
+        while (started_ < std::min(n, kMaxWorkers)) start_worker();
+    }
+
     void run(std::function<void()> task) {
         bool wake = false;
         {
             const std::lock_guard lock(mutex_);
             tasks_.push_back(std::move(task));
             queued_.fetch_add(1);
-            if (idle_ == 0 && started_ < kMaxWorkers) start_worker();
             wake = sleeping_ > 0;
         }
         if (wake) wake_.notify_one();
@@ -79,7 +86,6 @@ private:
             std::unique_lock lock(mutex_);
             for (;;) {
                 if (!take(task)) {
-                    ++idle_;
                     lock.unlock();
                     const auto until = std::chrono::steady_clock::now() + kSpin;
                     while (queued_.load() == 0 && std::chrono::steady_clock::now() < until) std::this_thread::yield();
@@ -89,7 +95,6 @@ private:
                         wake_.wait(lock, [this] { return !tasks_.empty(); });
                         --sleeping_;
                     }
-                    --idle_;
                     continue;
                 }
                 lock.unlock();
@@ -104,7 +109,7 @@ private:
     std::condition_variable wake_;
     std::deque<std::function<void()>> tasks_;
     std::atomic<size_t> queued_{0};
-    unsigned started_ = 0, idle_ = 0, sleeping_ = 0;
+    unsigned started_ = 0, sleeping_ = 0;
 };
 
 // One parallel_for's chunks. Shared with the pool's tasks, which may start
@@ -156,7 +161,9 @@ void parallel_for(size_t n, size_t grain, const std::function<void(size_t, size_
     loop->n = n;
     loop->chunks = chunks;
     loop->body = &body;
-    for (unsigned t = 1; t < threads; ++t) Pool::get().run([loop] { loop->work(); });
+    Pool& pool = Pool::get();
+    pool.reserve(threads - 1);
+    for (unsigned t = 1; t < threads; ++t) pool.run([loop] { loop->work(); });
     loop->work();
     // Every chunk is taken; wait for those still running on the pool.
     while (loop->completed.load() < chunks) std::this_thread::yield();
