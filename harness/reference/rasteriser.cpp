@@ -180,20 +180,21 @@ void add_triangle(Setup& s, uint32_t source, const std::array<const Projected*, 
     s.tris.push_back(o);
 }
 
-// Triangles [begin, end) of the input, given their vertices projected where
-// they lie inside the view volume; the others are clipped here.
+// Every triangle of the input, given its vertices projected where they lie
+// inside the view volume; the others are clipped here.
 void set_up_triangles(const RasterInput& in, const std::vector<Projected>& projected, const std::vector<uint8_t>& inside,
-                      size_t begin, size_t end, Setup& s) {
+                      Setup& s) {
     static constexpr double kCorner[3][3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
     Clipper clipper{1.0, {}, 0};
     clipper.next_id = in.clip.size();
     s.tris.clear();
     s.vars.clear();
-    s.tris.reserve(end - begin);
-    s.vars.reserve((end - begin) * 3 * Clipper::k);
+    const size_t triangles = in.indices.size() / 3;
+    s.tris.reserve(triangles);
+    s.vars.reserve(triangles * 3 * Clipper::k);
     std::vector<ClipVertex> poly;
     std::vector<Projected> clipped;
-    for (size_t t = begin; t < end; ++t) {
+    for (size_t t = 0; t < triangles; ++t) {
         const uint32_t* idx = &in.indices[3 * t];
         if (inside[idx[0]] && inside[idx[1]] && inside[idx[2]]) {
             add_triangle(s, uint32_t(t), {&projected[idx[0]], &projected[idx[1]], &projected[idx[2]]},
@@ -242,13 +243,13 @@ const Setup& set_up(const RasterInput& in) {
             if (w.inside[v]) w.projected[v] = project(in.clip[v], in.width, in.height);
         }
     });
-    set_up_triangles(in, w.projected, w.inside, 0, in.indices.size() / 3, w.setup);
+    set_up_triangles(in, w.projected, w.inside, w.setup);
     return w.setup;
 }
 
 // Screen-space barycentrics of the pixel centre (unsnapped positions, as
 // attribute interpolation uses), then the perspective-correct weights.
-std::array<double, 3> perspective_weights(const ScreenTriangle& t, double px, double py, double* depth) {
+std::array<double, 3> perspective_weights(const ScreenTriangle& t, double px, double py) {
     const auto& a = t.window[0];
     const auto& b = t.window[1];
     const auto& c = t.window[2];
@@ -259,9 +260,6 @@ std::array<double, 3> perspective_weights(const ScreenTriangle& t, double px, do
         l[2] = ((b.x - a.x) * (py - a.y) - (px - a.x) * (b.y - a.y)) / area;
         l[0] = 1.0 - l[1] - l[2];
     }
-    // Relative to vertex a: coplanar triangles then agree exactly on the depth
-    // of a shared plane, so the 24-bit rounding keeps the draw order.
-    if (depth) *depth = a.z + l[1] * (b.z - a.z) + l[2] * (c.z - a.z);
     const double p0 = l[0] * t.inv_w[0], p1 = l[1] * t.inv_w[1], p2 = l[2] * t.inv_w[2];
     const double sum = p0 + p1 + p2;
     return {p0 / sum, p1 / sum, p2 / sum};
@@ -317,8 +315,10 @@ void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, i
     // within the margin where |v| < margin |edge|.
     std::array<double, 3> reach{};
     for (int e = 0; e < 3; ++e) reach[e] = margin * t.edge_length[e];
-    // Window depth, a plane over the pixel centres (as perspective_weights
-    // computes it, with the area's reciprocal taken once).
+    // Window depth, a plane over the pixel centres, in the screen-space
+    // barycentrics perspective_weights uses (the area's reciprocal taken once).
+    // Relative to vertex a: coplanar triangles then agree exactly on the depth
+    // of a shared plane, so the 24-bit rounding keeps the draw order.
     const auto& a = t.window[0];
     const auto& b = t.window[1];
     const auto& c = t.window[2];
@@ -331,6 +331,7 @@ void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, i
         return a.z + l1 * (b.z - a.z) + l2 * (c.z - a.z);
     };
     const int64_t px0 = int64_t(x0) * kStep + kHalfPixel;
+    const double width = double(x1 - x0) + 1.0;
     for (int y = y0; y <= y1; ++y) {
         const int64_t py = int64_t(y) * kStep + kHalfPixel;
         std::array<int64_t, 3> v;
@@ -342,7 +343,6 @@ void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, i
         for (int e = 0; e < 3; ++e) {
             const double step = -double(dy[e]) * double(kStep);  // change of v_e per pixel
             const double need = -reach[e] - double(v[e]);        // what v_e must gain from x0
-            const double width = double(x1 - x0) + 1.0;
             if (step == 0.0) {
                 if (need > 0.0) xb = x0 - 1;
             } else if (step > 0.0) {  // x - x0 >= need / step
@@ -442,7 +442,7 @@ void rasterise_rows(const Setup& s, int W, int row_begin, int row_end, double ma
         const int x = int(p % size_t(W)), y = int(p / size_t(W));
         for (const Fragment* f : set) {
             const ScreenTriangle& t = s.tris[f->tri];
-            const auto w = perspective_weights(t, x + 0.5, y + 0.5, nullptr);
+            const auto w = perspective_weights(t, x + 0.5, y + 0.5);
             Candidate c{t.source, f->depth, {}};
             for (int v = 0; v < k; ++v)
                 c.weights[v] = w[0] * s.vars[t.var + v] + w[1] * s.vars[t.var + k + v] + w[2] * s.vars[t.var + 2 * k + v];
@@ -478,18 +478,18 @@ RasterResult rasterise(const RasterInput& in) {
     std::vector<std::vector<Candidate>>& band_candidates = kept_candidates;
     band_candidates.resize(std::max(bands, band_candidates.size()));
     for (size_t b = 0; b < bands; ++b) band_candidates[b].clear();
-    std::vector<size_t> band_rows(bands + 1, size_t(H));
     parallel_for(size_t(H), kMinRows, [&](size_t band, size_t y0, size_t y1) {
-        band_rows[band] = y0;
         rasterise_rows(s, W, int(y0), int(y1), margin, r, band_candidates[band]);
     });
     size_t total = 0;
     for (size_t b = 0; b < bands; ++b) total += band_candidates[b].size();
     r.candidates.reserve(total);
     for (size_t b = 0; b < bands; ++b) {
+        // Band b is parallel_for's chunk b: rows [H b / bands, H (b + 1) / bands).
         const auto offset = uint32_t(r.candidates.size());
+        const size_t first_row = size_t(H) * b / bands, end_row = size_t(H) * (b + 1) / bands;
         if (offset > 0)
-            for (size_t p = band_rows[b] * size_t(W); p < band_rows[b + 1] * size_t(W); ++p) r.first[p] += offset;
+            for (size_t p = first_row * size_t(W); p < end_row * size_t(W); ++p) r.first[p] += offset;
         r.candidates.insert(r.candidates.end(), band_candidates[b].begin(), band_candidates[b].end());
     }
     r.first[pixels] = uint32_t(r.candidates.size());

@@ -12,9 +12,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "mesh/procedural.hpp"
 #include "reference/reference_renderer.hpp"
 #include "util/parallel.hpp"
+#include "test_support.hpp"
 
 namespace glint {
 namespace {
@@ -99,24 +99,6 @@ TEST(ParallelFor, AForkedChildStartsItsOwnPool) {
     EXPECT_EQ(WEXITSTATUS(status), 0);
 }
 
-Scene scene_for(Task task, int segments) {
-    Scene s;
-    s.task = task;
-    s.mesh = std::make_shared<Mesh>(make_sphere(segments, segments / 2));
-    s.width = 200;
-    s.height = 150;
-    s.camera.position = {0.4, 0.7, 2.2};  // close: the sphere fills the frame and is clipped at its sides
-    s.light.position = {2.0, 3.0, 4.0};
-    s.material.object_color = {0.9, 0.6, 0.3};
-    if (task != Task::lambert) {
-        s.light.color = glm::dvec3(1.0, 0.9, 0.8);
-        s.material.ka = 0.1;
-        s.material.kd = 0.7;
-        s.material.ks = 0.5;
-        s.material.shininess = 20.0;
-    }
-    return s;
-}
 
 template <typename T>
 bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
@@ -125,7 +107,8 @@ bool same_bytes(const std::vector<T>& a, const std::vector<T>& b) {
 
 TEST(ParallelReference, SeveralThreadsGiveTheOneThreadReferenceBitForBit) {
     for (Task task : {Task::phong, Task::gouraud, Task::flat}) {
-        const Scene scene = scene_for(task, 96);  // 4.5k triangles: several set-up ranges
+        // 4.5k triangles, seen from close: the sphere fills the frame and is clipped at its sides.
+        const Scene scene = test::lit_sphere(task, 96, 48, 200, 150, {0.4, 0.7, 2.2});
         const ReferenceImage one = render_reference(scene);
         ReferenceImage three;
         {

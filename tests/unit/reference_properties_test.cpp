@@ -15,6 +15,7 @@
 #include "reference/lighting_model.hpp"
 #include "reference/lighting_terms.hpp"
 #include "reference/reference_renderer.hpp"
+#include "test_support.hpp"
 
 namespace glint {
 namespace {
@@ -47,24 +48,7 @@ RC_GTEST_PROP(TermBounds, EachTermStaysWithinItsBounds, ()) {
     RC_ASSERT(std::abs(glm::length(reflection_vector(n, l)) - 1.0) < 1e-12);
 }
 
-Scene small_scene(Task task) {
-    Scene s;
-    s.task = task;
-    s.mesh = std::make_shared<Mesh>(make_sphere(16, 8));
-    s.width = s.height = 32;
-    s.camera.position = {0.3, 0.4, 4.0};
-    s.light.type = LightType::point;
-    s.light.position = {2.0, 3.0, 4.0};
-    s.material.object_color = {0.9, 0.6, 0.3};
-    if (task != Task::lambert) {
-        s.light.color = glm::dvec3(1.0, 0.9, 0.8);
-        s.material.ka = 0.1;
-        s.material.kd = 0.7;
-        s.material.ks = 0.5;
-        s.material.shininess = 20.0;
-    }
-    return s;
-}
+Scene small_scene(Task task) { return test::lit_sphere(task, 16, 8, 32, 32, {0.3, 0.4, 4.0}); }
 
 // ShaderLabWeb's lookAt fixes up = (0,1,0), so the motions that leave the
 // image unchanged are rotations about the vertical axis and translations.

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,7 +12,32 @@
 
 #include <glm/vec3.hpp>
 
+#include "mesh/procedural.hpp"
+#include "scene/scene.hpp"
+
 namespace glint::test {
+
+// A UV sphere under a point light, lit with the task's material (Lambert reads
+// only the object colour), seen from `camera`: the reference tests' scene.
+inline Scene lit_sphere(Task task, int segments, int rings, int width, int height, const glm::dvec3& camera) {
+    Scene s;
+    s.task = task;
+    s.mesh = std::make_shared<Mesh>(make_sphere(segments, rings));
+    s.width = width;
+    s.height = height;
+    s.camera.position = camera;
+    s.light.type = LightType::point;
+    s.light.position = {2.0, 3.0, 4.0};
+    s.material.object_color = {0.9, 0.6, 0.3};
+    if (task != Task::lambert) {
+        s.light.color = glm::dvec3(1.0, 0.9, 0.8);
+        s.material.ka = 0.1;
+        s.material.kd = 0.7;
+        s.material.ks = 0.5;
+        s.material.shininess = 20.0;
+    }
+    return s;
+}
 
 inline ::testing::AssertionResult near3(const glm::dvec3& actual, const glm::dvec3& expected, double eps = 1e-12) {
     for (int i = 0; i < 3; ++i) {
