@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config ccache
   clang-14 clang libclang-rt-14-dev  # the sanitize preset: ASan/UBSan runtimes, libFuzzer (-fsanitize=fuzzer)
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libepoxy-dev
   glslang-dev glslang-tools  # glslang-tools: the CMake package config insists on glslangValidator
