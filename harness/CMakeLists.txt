@@ -7,11 +7,14 @@ add_library(glint_core STATIC
   util/allocator_tuning.cpp
   util/parallel.cpp
   util/atomic_file.cpp
+  util/json_dump.cpp
+  util/base64.cpp
   util/input_limits.cpp
   case/case_file.cpp
+  case/case_scene.cpp
   scene/task.cpp
   scene/scene.cpp
-  scene/value.cpp
+  shader/glsl_value.cpp
   scene/semantics.cpp
   scene/binding.cpp
   scene/bind_expression.cpp
@@ -45,10 +48,12 @@ add_library(glint_core STATIC
   diagnose/diagnosis.cpp
   compare/shown_image.cpp
   compare/image_compare.cpp
-  report/png_io.cpp
-  report/run_report.cpp
+  util/png_io.cpp
+  outcome/verdict.cpp
+  outcome/case_outcome.cpp
+  outcome/run_report.cpp
+  outcome/outcome_json.cpp
   report/text_report.cpp
-  report/json_report.cpp
   report/image_report.cpp
   report/outcome_text.cpp
   report/html_report.cpp
@@ -58,10 +63,16 @@ add_library(glint_core STATIC
   run/case_runner.cpp
   run/reference_images.cpp
   run/suite_runner.cpp
-  grade/submission.cpp
+  check/data_paths.cpp
+  check/check_args.cpp
+  check/check_run.cpp
+  check/check_job.cpp
+  check/check_batch.cpp
+  check/submission.cpp
   grade/grade_result.cpp
   grade/grade_runner.cpp
   grade/autograder_script.cpp
+  grade/grade_in_workers.cpp
   sweep/knob.cpp
   sweep/sweep.cpp
   sweep/sweep_output.cpp
@@ -84,32 +95,30 @@ target_link_libraries(glint_core PUBLIC
   PkgConfig::EGL
   PNG::PNG
   PkgConfig::LIBZIP
+  CLI11::CLI11
 )
 target_compile_definitions(glint_core PUBLIC GLM_FORCE_CTOR_INIT)
+# Only the file that resolves the data root sees the source tree's path, so a
+# move of the tree recompiles one object.
+set_source_files_properties(check/data_paths.cpp PROPERTIES COMPILE_DEFINITIONS GLINT_DATA_DIR="${GLINT_DATA_DIR}")
 
 add_executable(glint
   cli/main.cpp
-  cli/paths.cpp
   cli/version.cpp
-  cli/common_options.cpp
-  cli/check_job.cpp
   cli/check_verb.cpp
-  cli/check_batch.cpp
   cli/batch_verb.cpp
   cli/export_verb.cpp
   cli/run_verb.cpp
   cli/bless_verb.cpp
   cli/stability_verb.cpp
   cli/grade_verb.cpp
-  cli/grade_in_workers.cpp
   cli/sweep_verb.cpp
   cli/autograder_verb.cpp
 )
 string(REPLACE ";" " " glint_runtime_packages "${GLINT_RUNTIME_PACKAGES}")
 target_compile_definitions(glint PRIVATE
-  GLINT_DATA_DIR="${GLINT_DATA_DIR}"
   GLINT_VERSION="${PROJECT_VERSION}"
   GLINT_BUILD_EGL_VERSION="${EGL_VERSION}"
   GLINT_BUILD_MESA_VERSION="${GLINT_BUILD_MESA_VERSION}"
   GLINT_RUNTIME_PACKAGES="${glint_runtime_packages}")
-target_link_libraries(glint PRIVATE glint_core CLI11::CLI11)
+target_link_libraries(glint PRIVATE glint_core)

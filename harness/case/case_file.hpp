@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "compare/tolerance.hpp"
+#include "case/tolerance.hpp"
 #include "mesh/mesh_spec.hpp"
 #include "scene/scene.hpp"
 

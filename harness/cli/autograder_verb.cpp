@@ -37,7 +37,7 @@ void write_executable(const fs::path& path, const std::string& text) {
                               fs::perms::others_read | fs::perms::others_exec);
 }
 
-int run_autograder_verb(const AutograderArgs& a) {
+ExitCode run_autograder_verb(const AutograderArgs& a) {
     const auto task = parse_task(a.task);
     if (!task) throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
     // The flags are checked now, not when the first student submits.
@@ -64,7 +64,7 @@ int run_autograder_verb(const AutograderArgs& a) {
     std::cout << fmt::format("wrote {0}/run_autograder and {0}/setup.sh for --task {1}{2}\n"
                              "zip them with glint's .deb (cpack -G DEB in build/release) and upload the zip to Gradescope\n",
                              out.string(), a.task, spec.deb_file.empty() ? "" : " and " + spec.deb_file);
-    return 0;
+    return ExitCode::pass;
 }
 
 }  // namespace

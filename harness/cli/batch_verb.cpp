@@ -14,7 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/check_batch.hpp"
+#include "check/check_batch.hpp"
 #include "cli/verbs.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -61,7 +61,7 @@ std::vector<Named> read_list(const std::string& file) {
     return out;
 }
 
-int run_batch(const BatchArgs& a) {
+ExitCode run_batch(const BatchArgs& a) {
     auto entries = read_list(a.list);
     const fs::path out = fs::absolute(a.out);
     for (auto& n : entries) {
@@ -80,14 +80,14 @@ int run_batch(const BatchArgs& a) {
     run_check_batch(plain, pool, [&](size_t i, BatchEntryResult r) {
         const std::string base = (out / entries[i].name).string();
         write_file_atomically(base + ".out", r.output);
-        write_file_atomically(base + ".exit", fmt::format("{}\n", r.exit_code));
-        ++tally[r.exit_code];
+        write_file_atomically(base + ".exit", fmt::format("{}\n", exit_status(r.exit_code)));
+        ++tally[exit_status(r.exit_code)];
     });
     std::string counts;
     for (const auto& [code, n] : tally) counts += fmt::format("{}{} exited {}", counts.empty() ? "" : ", ", n, code);
     std::cout << fmt::format("{} checks: {}; results in {}/\n", entries.size(), counts.empty() ? "none" : counts,
                              out.string());
-    return 0;
+    return ExitCode::pass;
 }
 
 }  // namespace

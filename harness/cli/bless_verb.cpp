@@ -18,7 +18,7 @@ struct BlessArgs {
     std::vector<std::string> files;
 };
 
-int run_bless(const BlessArgs& a) {
+ExitCode run_bless(const BlessArgs& a) {
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const auto cases = cases_from_args(paths, a.files);
     size_t written = 0, skipped = 0;
@@ -35,7 +35,7 @@ int run_bless(const BlessArgs& a) {
         ++written;
     }
     std::cout << fmt::format("{} reference images written, {} skipped\n", written, skipped);
-    return skipped ? 1 : 0;
+    return skipped ? ExitCode::fail : ExitCode::pass;
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include <fmt/format.h>
 
-#include "cli/check_job.hpp"
+#include "check/check_job.hpp"
 #include "cli/verbs.hpp"
 #include "report/gradescope_report.hpp"
 #include "report/text_report.hpp"
@@ -16,7 +16,7 @@ namespace glint {
 
 namespace {
 
-int run_check(const CheckArgs& a) {
+ExitCode run_check(const CheckArgs& a) {
     CheckJob job(a);
     const SuiteJob suite = job.suite();
     RunReport report;

@@ -28,7 +28,7 @@ struct ExportArgs {
     int probes = 48;
 };
 
-int run_export(const ExportArgs& a) {
+ExitCode run_export(const ExportArgs& a) {
     if (!a.piglit) throw InputError("export needs a format: --piglit (the only one so far)");
     const auto task = parse_task(a.task);
     if (!task) throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
@@ -40,7 +40,7 @@ int run_export(const ExportArgs& a) {
     if (!v.ok) {
         for (const auto& d : v.diagnostics) std::cerr << d.format() << "\n";
         std::cerr << "glint: glslang rejects the shaders: nothing to export\n";
-        return 2;
+        return ExitCode::rejected;
     }
     const Binding binding = resolve_binding(v.reflection, parse_bind_flags(a.binds));
     const LightSupport light = light_support(binding);
@@ -63,7 +63,7 @@ int run_export(const ExportArgs& a) {
         ++written;
     }
     std::cout << fmt::format("{} piglit tests written to {} ({} cases skipped)\n", written, a.out, skipped);
-    return written ? 0 : kExitUsage;
+    return written ? ExitCode::pass : ExitCode::usage;
 }
 
 }  // namespace

@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "cli/verbs.hpp"
-#include "cli/grade_in_workers.hpp"
+#include "grade/grade_in_workers.hpp"
 #include "grade/grade_runner.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
@@ -111,7 +111,7 @@ void print_table(std::ostream& out, const std::vector<GradeResult>& results, boo
     }
 }
 
-int run_grade(const GradeArgs& a) {
+ExitCode run_grade(const GradeArgs& a) {
     if (!parse_task(a.task))
         throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
     if (!fs::is_directory(a.dir)) throw InputError(fmt::format("{}: not a directory of submissions", a.dir));
@@ -181,9 +181,9 @@ int run_grade(const GradeArgs& a) {
     std::cout << "summary written to " << (out / "summary.csv").string() << ", reports in " << out.string() << "/\n";
     if (g_stop) {
         std::cerr << "glint: grade interrupted; the summary lists the submissions graded so far\n";
-        return 130;
+        return ExitCode::interrupted;
     }
-    return 0;
+    return ExitCode::pass;
 }
 
 }  // namespace

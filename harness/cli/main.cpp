@@ -33,26 +33,26 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         app.exit(e);
-        return kExitUsage;
+        return exit_status(ExitCode::usage);
     }
     try {
         for (const Verb& v : verbs)
-            if (*v.command) return v.run();
+            if (*v.command) return exit_status(v.run());
     } catch (const InputError& e) {
         std::cerr << "glint: " << e.what() << "\n";
-        return kExitUsage;
+        return exit_status(ExitCode::usage);
     } catch (const OutputError& e) {
         // A report that cannot be written is neither the shader's fault nor a pass.
         std::cerr << "glint: output error: " << e.what() << "\n";
-        return kExitUsage;
+        return exit_status(ExitCode::usage);
     } catch (const std::bad_alloc&) {
         // With the parent's inputs capped (util/input_limits.hpp), running out of
         // memory here is an input too large to hold, not a bug in glint.
         std::cerr << "glint: out of memory reading the input (is a file far larger than it should be?)\n";
-        return kExitUsage;
+        return exit_status(ExitCode::usage);
     } catch (const std::exception& e) {
         std::cerr << "glint: internal error: " << e.what() << "\n";
-        return 4;
+        return exit_status(ExitCode::internal);
     }
-    return kExitUsage;
+    return exit_status(ExitCode::usage);
 }

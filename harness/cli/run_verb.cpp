@@ -15,7 +15,7 @@ struct RunArgs {
     bool no_reference_check = false;
 };
 
-int run_run(const RunArgs& a) {
+ExitCode run_run(const RunArgs& a) {
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const auto cases = cases_from_args(paths, a.files);
     const std::vector<SuiteGroup> groups = reference_groups(paths, cases);

@@ -11,7 +11,7 @@
 
 #include "cli/verbs.hpp"
 #include "compare/image_compare.hpp"
-#include "report/json_report.hpp"
+#include "outcome/outcome_json.hpp"
 #include "util/atomic_file.hpp"
 
 namespace glint {
@@ -23,7 +23,7 @@ struct StabilityArgs {
     std::vector<std::string> files;
 };
 
-int run_stability(const StabilityArgs& a) {
+ExitCode run_stability(const StabilityArgs& a) {
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const auto cases = cases_from_args(paths, a.files);
     const std::vector<SuiteGroup> groups = reference_groups(paths, cases);

@@ -105,7 +105,7 @@ void print_summary(std::ostream& out, const SweepPlan& plan, const SweepResult& 
                            fmt_opt(c.vs_reference[1]), fmt_opt(c.gl_vs_measure), fmt_opt(c.reference_vs_measure));
 }
 
-int run_sweep_verb(const SweepArgs& a) {
+ExitCode run_sweep_verb(const SweepArgs& a) {
     const DataPaths paths = resolve_paths(a.root, a.meshes);
     SweepPlan plan;
     plan.vary = parse_vary(a.vary);

@@ -4,7 +4,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "cli/paths.hpp"
+#include "check/data_paths.hpp"
 #include "gl/egl_context.hpp"
 #include "isolate/supervisor.hpp"
 

@@ -10,7 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "compare/shown_image.hpp"
-#include "compare/tolerance.hpp"
+#include "case/tolerance.hpp"
 #include "reference/reference_renderer.hpp"
 #include "util/image.hpp"
 

@@ -24,11 +24,6 @@ RawAnomalies scan_raw(const FloatImage& raw) {
     return a;
 }
 
-uint8_t to_unorm8(double v) {
-    if (std::isnan(v)) return 0;
-    return static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 1.0) * 255.0));
-}
-
 Rgba8Image shown_image(const Rgba8Image& model_pass) {
     Rgba8Image out(model_pass.width, model_pass.height);
     const auto q = [](double v) { return double(to_unorm8(v)) / 255.0; };

@@ -6,6 +6,7 @@
 #include <cstddef>
 
 #include "util/image.hpp"
+#include "util/unorm8.hpp"
 
 namespace glint {
 
@@ -28,11 +29,5 @@ Rgba8Image shown_image(const Rgba8Image& model_pass);
 // The same from float colours (one fragment layer over the black clear): clamp
 // and quantise as the RGBA8 target stores them (NaN becomes 0), then the passes.
 Rgba8Image shown_image(const FloatImage& fragments);
-
-uint8_t to_unorm8(double v);
-// A reference channel as the canvas shows it, 0..255 before rounding: clamped,
-// and a NaN as 0 (what UNORM conversion gives). Inline: the comparison calls
-// it three times per candidate.
-inline double on_screen(double v) { return std::isnan(v) ? 0.0 : 255.0 * std::clamp(v, 0.0, 1.0); }
 
 }  // namespace glint

@@ -6,6 +6,8 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "util/base64.hpp"
+
 namespace glint {
 
 namespace {
@@ -250,41 +252,6 @@ std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCas
     h += "<script type=\"application/json\" id=\"glint-data\">" + safe + "</script>\n";
     h += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
     return h;
-}
-
-std::vector<uint8_t> decode_base64(std::string_view text) {
-    static const auto table = [] {
-        std::array<int, 256> t{};
-        t.fill(-1);
-        const std::string_view alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-        for (size_t i = 0; i < alphabet.size(); ++i) t[static_cast<unsigned char>(alphabet[i])] = int(i);
-        return t;
-    }();
-    std::vector<uint8_t> out;
-    out.reserve(text.size() / 4 * 3);
-    uint32_t bits = 0;
-    int count = 0;
-    for (char ch : text) {
-        if (ch == '=') break;
-        if (ch == '\n' || ch == '\r' || ch == ' ') continue;
-        const int v = table[static_cast<unsigned char>(ch)];
-        if (v < 0) throw std::runtime_error(fmt::format("base64: unexpected character 0x{:02x}", int(uint8_t(ch))));
-        bits = (bits << 6) | uint32_t(v);
-        if (++count == 4) {
-            out.push_back(uint8_t(bits >> 16));
-            out.push_back(uint8_t(bits >> 8));
-            out.push_back(uint8_t(bits));
-            bits = 0;
-            count = 0;
-        }
-    }
-    if (count == 1) throw std::runtime_error("base64: truncated");
-    if (count == 2) out.push_back(uint8_t(bits >> 4));
-    if (count == 3) {
-        out.push_back(uint8_t(bits >> 10));
-        out.push_back(uint8_t(bits >> 2));
-    }
-    return out;
 }
 
 BrowserRun parse_browser_dom(const std::string& dom, size_t case_count) {

@@ -44,7 +44,4 @@ struct BrowserRun {
 // Reads the results back out of Chromium's --dump-dom output.
 BrowserRun parse_browser_dom(const std::string& dom, size_t case_count);
 
-// RFC 4648 base64, as the page's btoa writes it. Throws std::runtime_error on bad input.
-std::vector<uint8_t> decode_base64(std::string_view text);
-
 }  // namespace glint

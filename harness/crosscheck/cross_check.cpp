@@ -9,8 +9,7 @@
 #include "crosscheck/browser_page.hpp"
 #include "crosscheck/chromium.hpp"
 #include "reference/reference_renderer.hpp"
-#include "report/png_io.hpp"
-#include "run/case_runner.hpp"
+#include "case/case_scene.hpp"
 #include "shader/glslang_validator.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -35,47 +34,35 @@ struct Scratch {
     }
 };
 
-Rgba8Image read_rgba8(const fs::path& png) {
-    const Rgba16Image wide = read_png16(png);
-    Rgba8Image out(wide.width, wide.height);
-    for (size_t i = 0; i < wide.size(); ++i) {
-        const auto& p = wide.pixels[i];
-        out.pixels[i] = {uint8_t(p[0] / 257), uint8_t(p[1] / 257), uint8_t(p[2] / 257), uint8_t(p[3] / 257)};
-    }
-    return out;
-}
-
-bool compared(const CaseOutcome& c) { return c.verdict == Verdict::passed || c.verdict == Verdict::failed; }
-
 std::string short_renderer(const std::string& r) {
     return r.find("SwiftShader") != std::string::npos ? "ANGLE on SwiftShader" : r;
 }
 
 struct Planned {
-    CaseOutcome* outcome;
-    const CaseFile* file;
+    const CrossCheckCase* in;
     Image<Coverage> coverage;
-    Rgba8Image llvmpipe;
 };
 
 }  // namespace
 
-size_t CrossCheckSummary::flagged() const {
+size_t CrossCheckSummary::compared() const {
     size_t n = 0;
-    for (const auto& [name, a] : rows) n += a.implementation_dependent();
+    for (const auto& c : cases) n += c.agreement.has_value();
     return n;
 }
 
-CrossCheckSummary cross_check_browser(RunReport& report, const CrossCheckInput& in) {
+size_t CrossCheckSummary::flagged() const {
+    size_t n = 0;
+    for (const auto& c : cases) n += c.agreement && c.agreement->implementation_dependent();
+    return n;
+}
+
+CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
     CrossCheckSummary s;
     const auto chromium = find_chromium();
     if (!chromium) {
         s.not_run = std::getenv("GLINT_CHROMIUM") ? "$GLINT_CHROMIUM is not an executable"
                                                   : "no Chromium on PATH (Debian: apt-get install chromium; or set $GLINT_CHROMIUM)";
-        return s;
-    }
-    if (report.any_rejected()) {
-        s.not_run = "the shaders were rejected, so there is nothing to compare";
         return s;
     }
     const ValidationResult v = validate_with_glslang(in.shaders);
@@ -92,23 +79,16 @@ CrossCheckSummary cross_check_browser(RunReport& report, const CrossCheckInput& 
 
     std::vector<Planned> planned;
     std::vector<BrowserCase> page_cases;
-    for (auto& outcome : report.cases) {
-        if (!compared(outcome)) continue;
-        const fs::path result_png = in.images_dir / outcome.name / "result.png";
-        const CaseFile* file = nullptr;
-        for (const CaseFile* c : in.cases)
-            if (c->name == outcome.name) file = c;
-        if (!file || !fs::is_regular_file(result_png)) continue;
+    for (const CrossCheckCase& c : in.cases) {
+        if (!c.file || c.llvmpipe.pixels.empty()) continue;
         try {
-            const Scene scene = build_scene(*file, in.mesh_dir);
-            BrowserCase bc{outcome.name, scene.width, scene.height, scene.mesh, binding.attributes,
+            const Scene scene = build_scene(*c.file, in.mesh_dir);
+            BrowserCase bc{c.file->name, scene.width, scene.height, scene.mesh, binding.attributes,
                            evaluate_uniforms(binding, scene)};
-            Planned p{&outcome, file, rasterise_scene(scene, file->tolerance.coverage_margin)->coverage,
-                      read_rgba8(result_png)};
-            planned.push_back(std::move(p));
+            planned.push_back({&c, rasterise_scene(scene, c.file->tolerance.coverage_margin)->coverage});
             page_cases.push_back(std::move(bc));
         } catch (const std::exception& e) {
-            s.notes.push_back(fmt::format("{}: not cross-checked: {}", outcome.name, e.what()));
+            s.notes.push_back(fmt::format("{}: not cross-checked: {}", c.file->name, e.what()));
         }
     }
     if (planned.empty()) {
@@ -117,10 +97,9 @@ CrossCheckSummary cross_check_browser(RunReport& report, const CrossCheckInput& 
     }
 
     Scratch scratch;
-    const std::string page = browser_page(in.shaders, page_cases);
+    s.page = browser_page(in.shaders, page_cases);
     const fs::path page_file = scratch.path / "cross-check.html";
-    write_file_atomically(page_file, page);
-    if (!in.report_dir.empty()) write_file_atomically(in.report_dir / "cross-check.html", page);
+    write_file_atomically(page_file, s.page);
     // A launch costs a few seconds, a case a second or two on SwiftShader; a
     // loaded machine needs more.
     const double timeout_s = 120.0 + 20.0 * double(planned.size());
@@ -139,44 +118,45 @@ CrossCheckSummary cross_check_browser(RunReport& report, const CrossCheckInput& 
     s.ran = true;
     std::string program_error;
     for (size_t i = 0; i < planned.size(); ++i) {
-        Planned& p = planned[i];
+        const Planned& p = planned[i];
+        const std::string& name = p.in->file->name;
         const BrowserResult& r = br.cases[i];
-        const int w = p.llvmpipe.width, h = p.llvmpipe.height;
+        const Rgba8Image& llvmpipe = p.in->llvmpipe;
+        const int w = llvmpipe.width, h = llvmpipe.height;
         if (!r.ok || r.model_pass.pixels.size() != size_t(w) * size_t(h)) {
             const std::string why = r.ok ? fmt::format("{} pixels read back, expected {}x{}", r.model_pass.pixels.size(), w, h)
                                          : r.error.empty() ? "no result in the page" : r.error;
             if (why.starts_with("vertex shader:") || why.starts_with("fragment shader:") || why.starts_with("link:")) {
                 program_error = why;  // the same for every case: said once, on the shaders
             } else {
-                p.outcome->warnings.push_back("cross-check: Chromium's WebGL 2 could not draw this case: " + why);
-                s.notes.push_back(fmt::format("{}: {}", p.outcome->name, why));
+                s.cases.push_back({name, std::nullopt, "cross-check: Chromium's WebGL 2 could not draw this case: " + why, {}, {}});
+                s.notes.push_back(fmt::format("{}: {}", name, why));
             }
             continue;
         }
         Rgba8Image model_pass = r.model_pass;
         model_pass.width = w;
         model_pass.height = h;
+        CaseAgreement out{name, std::nullopt, "", {}, {}};
         const Rgba8Image browser = shown_image(model_pass);
         // Two correct fp32 implementations may each be a tolerance from the exact value.
-        const double threshold = 2.0 * p.file->tolerance.lsb;
-        BrowserAgreement a = measure_agreement(p.llvmpipe, browser, p.coverage, threshold);
+        const double threshold = 2.0 * p.in->file->tolerance.lsb;
+        BrowserAgreement a = measure_agreement(llvmpipe, browser, p.coverage, threshold);
         a.browser = short_renderer(br.renderer);
         if (a.implementation_dependent()) {
-            p.outcome->warnings.push_back(agreement_warning(a));
-            if (!in.report_dir.empty()) {
-                write_png(in.report_dir / p.outcome->name / "browser.png", browser);
-                write_png(in.report_dir / p.outcome->name / "browser-diff.png",
-                          agreement_map(p.llvmpipe, browser, p.coverage, threshold));
+            out.warning = agreement_warning(a);
+            if (in.keep_images) {
+                out.browser = browser;
+                out.difference = agreement_map(llvmpipe, browser, p.coverage, threshold);
             }
         }
-        p.outcome->cross_check = a;
-        s.rows.emplace_back(p.outcome->name, a);
+        out.agreement = a;
+        s.cases.push_back(std::move(out));
     }
     if (!program_error.empty()) {
-        const std::string w = "cross-check: Chromium's WebGL 2 rejects the shaders that llvmpipe accepted (a browser, "
-                              "ShaderLabWeb too, may not run them): " + program_error;
-        if (!report.shaders.empty()) report.shaders.front().warnings.push_back(w);
-        s.notes.push_back(w);
+        s.shader_warning = "cross-check: Chromium's WebGL 2 rejects the shaders that llvmpipe accepted (a browser, "
+                           "ShaderLabWeb too, may not run them): " + program_error;
+        s.notes.push_back(s.shader_warning);
     }
     return s;
 }
@@ -190,16 +170,21 @@ void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s) {
     out << fmt::format("cross-check against Chromium's WebGL 2 ({}), one launch, {:.1f} s:\n", s.renderer, s.browser_s);
     out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10}\n", "case", "full px", "max LSB", "off-edge", "edge px",
                        "edge LSB", "edge diff");
-    for (const auto& [name, a] : s.rows)
-        out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10}{}\n", name, a.full, a.max_full_lsb,
+    const BrowserAgreement* first = nullptr;
+    for (const auto& c : s.cases) {
+        if (!c.agreement) continue;
+        const BrowserAgreement& a = *c.agreement;
+        if (!first) first = &a;
+        out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10}{}\n", c.name, a.full, a.max_full_lsb,
                            a.off_edge_differ(), a.edge, a.max_edge_lsb, a.edge_differ,
                            a.implementation_dependent() ? "  implementation-dependent" : "");
-    if (!s.rows.empty())
+    }
+    if (first)
         out << fmt::format("  (off-edge / edge diff: pixels differing by more than {:g} LSB, twice the tolerance)\n",
-                           s.rows.front().second.threshold_lsb);
+                           first->threshold_lsb);
     for (const auto& n : s.notes) out << "  " << n << "\n";
     out << fmt::format("cross-check: {} of {} cases implementation-dependent (a warning; the verdicts are llvmpipe's)\n",
-                       s.flagged(), s.rows.size());
+                       s.flagged(), s.compared());
 }
 
 }  // namespace glint

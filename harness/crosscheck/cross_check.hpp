@@ -5,26 +5,43 @@
 // adds to the report: a per-case agreement, an "implementation-dependent"
 // warning where the two differ away from edges, and (with --report) the
 // browser's image and the difference map beside glint's. The verdicts stay.
+// It compares images the caller holds in memory and returns what it found;
+// the caller puts that into the check's report.
 #include <filesystem>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "case/case_file.hpp"
 #include "crosscheck/agreement.hpp"
-#include "report/run_report.hpp"
+#include "util/image.hpp"
 #include "scene/binding.hpp"
 #include "shader/shader_source.hpp"
 
 namespace glint {
 
+// One compared case: its file (the scene, the tolerance) and llvmpipe's image of
+// it as the canvas shows it, held in memory by the caller.
+struct CrossCheckCase {
+    const CaseFile* file = nullptr;
+    Rgba8Image llvmpipe;
+};
+
 struct CrossCheckInput {
     ShaderPair shaders;
     BindOverrides binds;
-    std::vector<const CaseFile*> cases;   // what the check ran (found by name in the report)
+    std::vector<CrossCheckCase> cases;
     std::filesystem::path mesh_dir;
-    std::filesystem::path images_dir;     // where the check wrote each case's result.png
-    std::filesystem::path report_dir;     // --report: browser.png, browser-diff.png and the page go here ("" none)
+    bool keep_images = false;             // --report: keep the browser's image and the difference map of a flagged case
+};
+
+// What the browser showed for one case, against llvmpipe's image.
+struct CaseAgreement {
+    std::string name;
+    std::optional<BrowserAgreement> agreement;  // nullopt: the browser could not draw the case
+    std::string warning;                        // for the case's warnings ("" none)
+    Rgba8Image browser, difference;             // keep_images and flagged: browser.png, browser-diff.png
 };
 
 struct CrossCheckSummary {
@@ -32,13 +49,15 @@ struct CrossCheckSummary {
     std::string not_run;                  // why the browser did not run (no Chromium, rejected shaders, ...)
     std::string renderer;
     double browser_s = 0.0;
-    std::vector<std::pair<std::string, BrowserAgreement>> rows;  // per compared case
+    std::string page;                     // the self-contained page the browser ran (cross-check.html)
+    std::vector<CaseAgreement> cases;     // per compared case, in the input's order
+    std::string shader_warning;           // the browser rejects the shaders llvmpipe accepted ("" none)
     std::vector<std::string> notes;       // cases the browser could not draw, and why
+    size_t compared() const;
     size_t flagged() const;
 };
 
-// Fills CaseOutcome::cross_check and the warnings of `report`'s cases.
-CrossCheckSummary cross_check_browser(RunReport& report, const CrossCheckInput& input);
+CrossCheckSummary cross_check_browser(const CrossCheckInput& input);
 
 void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s);
 

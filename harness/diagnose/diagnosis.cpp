@@ -11,21 +11,20 @@
 namespace glint {
 namespace {
 
-bool failed(const CaseOutcome& c) { return c.verdict == Verdict::failed && c.reference_drift.value_or(0) == 0; }
+bool failed(const CaseEvidence& c) { return c.failed; }
 
 // A case that fails by a handful of pixels beyond even the closest accepted
 // formulation (a narrow highlight, a stiff case's edge) can be explained by no
 // mistake (explains() wants more pixels than that), so it is no evidence for
 // or against one. The diagnosis counts the decisive cases, when there are any.
-bool decisive(const CaseOutcome& c) {
-    return failed(c) &&
-           c.closest_variant_failing_fraction * double(c.metrics.pixels) >= double(kExplainMinFailingPixels);
+bool decisive(const CaseEvidence& c) {
+    return failed(c) && c.closest_variant_failing_pixels >= double(kExplainMinFailingPixels);
 }
 
 // Which cases a diagnosis rests on: the decisive ones, or every failing one when none is.
 struct Evidence {
     bool decisive_only = false;
-    bool operator()(const CaseOutcome& c) const { return decisive_only ? decisive(c) : failed(c); }
+    bool operator()(const CaseEvidence& c) const { return decisive_only ? decisive(c) : failed(c); }
 };
 
 // A mistake must explain at least three quarters of the failing cases: a
@@ -39,7 +38,7 @@ double median(std::vector<double> v) {
     return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
-std::optional<Diagnosis> structural(const std::vector<CaseOutcome>& cases, const Evidence& counts, size_t failing) {
+std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, const Evidence& counts, size_t failing) {
     struct Tally {
         size_t cases = 0;
         double worst_rmse = 0.0, closest = 0.0;
@@ -92,7 +91,7 @@ struct FitSummary {
     bool consistent = true;
 };
 
-FitSummary summarise_fits(const std::vector<CaseOutcome>& cases, const Evidence& counts) {
+FitSummary summarise_fits(const std::vector<CaseEvidence>& cases, const Evidence& counts) {
     FitSummary s;
     std::map<std::string, std::vector<double>> ratios;
     std::map<std::string, size_t> deviation_cases;
@@ -144,7 +143,7 @@ std::string fit_description(const FitSummary& s) {
 
 }  // namespace
 
-std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& cases) {
+std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cases) {
     const Evidence counts{std::any_of(cases.begin(), cases.end(), decisive)};
     const size_t failing = size_t(std::count_if(cases.begin(), cases.end(), counts));
     if (failing == 0) return std::nullopt;

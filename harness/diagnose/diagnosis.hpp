@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "run/case_outcome.hpp"
+#include "diagnose/judge.hpp"
+#include "diagnose/parameter_fit.hpp"
 
 namespace glint {
 
@@ -24,6 +25,17 @@ struct Diagnosis {
     std::string fit_text;
 };
 
-std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseOutcome>& cases);
+// What the diagnosis reads of one case's judgement.
+struct CaseEvidence {
+    // Failed its comparison, with the CPU reference reproducing its stored
+    // image (a drifting reference is evidence of nothing).
+    bool failed = false;
+    double closest_variant_failing_pixels = 0.0;  // pixels the closest accepted formulation fails
+    double closest_variant_rmse = 0.0;            // LSB
+    std::vector<MistakeMatch> explaining;         // mistakes that explain the image (judge.hpp)
+    std::optional<ParameterFit> fit;
+};
+
+std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cases);
 
 }  // namespace glint

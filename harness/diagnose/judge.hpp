@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "compare/image_compare.hpp"
-#include "compare/tolerance.hpp"
+#include "case/tolerance.hpp"
 #include "diagnose/parameter_fit.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/scene.hpp"

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "compare/tolerance.hpp"
+#include "case/tolerance.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"

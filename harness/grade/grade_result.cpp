@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "outcome/exit_code.hpp"
 #include "report/outcome_text.hpp"
 
 namespace glint {
@@ -146,11 +147,11 @@ GradeResult classify_check(const Submission& s, const CheckExit& exit, const std
             break;
         }
         case CheckExit::Kind::exited:
-            switch (exit.code) {
-                case 0:
+            switch (static_cast<ExitCode>(exit.code)) {
+                case ExitCode::pass:
                     r.verdict = GradeVerdict::pass;
                     break;
-                case 1:
+                case ExitCode::fail:
                     r.verdict = timed_out ? GradeVerdict::timed_out : crashed ? GradeVerdict::crashed : GradeVerdict::fail;
                     if (timed_out || crashed) {
                         r.diagnosis = interruption;
@@ -162,16 +163,16 @@ GradeResult classify_check(const Submission& s, const CheckExit& exit, const std
                                               : first_failure_reason;
                     }
                     break;
-                case 2:
+                case ExitCode::rejected:
                     r.verdict = GradeVerdict::rejected;
                     r.diagnosis = have ? first_shader_error(*report) : "";
                     if (r.diagnosis.empty()) r.diagnosis = error_line(output);
                     break;
-                case 3:
+                case ExitCode::usage:
                     r.verdict = GradeVerdict::input_error;
                     r.diagnosis = export_prefix + error_line(output);
                     break;
-                case 5:  // e.g. a texture the task does not provide: not the student's fault, nor a pass
+                case ExitCode::cannot_check:  // e.g. a texture the task does not provide: not the student's fault, nor a pass
                     r.verdict = GradeVerdict::cannot_check;
                     r.diagnosis = have ? report->value("cannot_check", "") : "";
                     if (r.diagnosis.empty()) r.diagnosis = "cannot check: " + error_line(output);

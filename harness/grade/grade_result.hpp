@@ -8,7 +8,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "grade/submission.hpp"
+#include "check/submission.hpp"
 
 namespace glint {
 

@@ -1,5 +1,7 @@
 #include "grade/grade_runner.hpp"
 
+#include "outcome/exit_code.hpp"
+
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -159,7 +161,7 @@ std::vector<GradeResult> grade_submissions(const std::vector<Submission>& subs, 
                 running.push_back({i, spawn_check(s, o, out), Clock::now()});
             } catch (const std::exception& e) {
                 CheckExit failed;
-                failed.code = 4;
+                failed.code = exit_status(ExitCode::internal);
                 results[i] = classify_check(s, failed, std::nullopt, std::string("glint: ") + e.what());
                 ++done;
             }
@@ -195,7 +197,7 @@ std::vector<GradeResult> grade_submissions(const std::vector<Submission>& subs, 
                 exit.kind = CheckExit::Kind::signalled;
                 exit.signal = WTERMSIG(status);
             } else {
-                exit.code = got > 0 ? WEXITSTATUS(status) : 4;
+                exit.code = got > 0 ? WEXITSTATUS(status) : exit_status(ExitCode::internal);
             }
             const fs::path out = o.out_dir / s.name;
             GradeResult g = classify_check(s, exit, read_check_report(out / "check.json"),

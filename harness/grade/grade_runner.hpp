@@ -12,7 +12,7 @@
 #include <vector>
 
 #include "grade/grade_result.hpp"
-#include "grade/submission.hpp"
+#include "check/submission.hpp"
 
 namespace glint {
 

@@ -18,8 +18,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "report/json_report.hpp"
 #include "util/error.hpp"
+#include "util/json_dump.hpp"
 
 // ASan reserves terabytes of address space for its shadow memory at start-up,
 // so an RLIMIT_AS of a few GiB makes every later mmap fail ("Failed to mmap").

@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "compare/shown_image.hpp"
 #include "reference/shading_samples.hpp"
+#include "util/unorm8.hpp"
 
 namespace glint {
 namespace {

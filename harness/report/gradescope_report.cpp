@@ -1,6 +1,6 @@
 #include "report/gradescope_report.hpp"
 
-#include "report/json_report.hpp"
+#include "outcome/outcome_json.hpp"
 
 #include <cmath>
 

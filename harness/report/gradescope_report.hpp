@@ -6,7 +6,7 @@
 // "shaders" worth nothing, whose output holds the diagnostics.
 #include <nlohmann/json.hpp>
 
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 namespace glint {
 

@@ -253,7 +253,7 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
 std::string html_report(const RunReport& r, const fs::path& dir) {
     const std::string title = "glint " + r.command + (r.task.empty() ? "" : " --task " + r.task);
     const std::string_view word = run_verdict_word(r);
-    const Verdict word_class = r.exit_code() == 0 ? Verdict::passed : r.any_rejected() ? Verdict::crashed : Verdict::failed;
+    const Verdict word_class = r.exit_code() == ExitCode::pass ? Verdict::passed : r.any_rejected() ? Verdict::crashed : Verdict::failed;
 
     std::string h;
     h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";

@@ -9,7 +9,7 @@
 #include <filesystem>
 #include <string>
 
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 namespace glint {
 

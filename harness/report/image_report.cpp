@@ -6,8 +6,8 @@
 
 #include "compare/shown_image.hpp"
 #include "report/html_report.hpp"
-#include "report/json_report.hpp"
-#include "report/png_io.hpp"
+#include "outcome/outcome_json.hpp"
+#include "util/png_io.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
 

@@ -7,7 +7,7 @@
 // carrying the diagnostics.
 #include <string>
 
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 namespace glint {
 

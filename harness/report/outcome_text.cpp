@@ -5,32 +5,6 @@
 
 namespace glint {
 
-std::string_view run_verdict_word(const RunReport& r) {
-    const int code = r.exit_code();
-    return code == 0 ? "PASS" : code == 2 ? "SHADER REJECTED" : code == kExitCannotCheck ? "CANNOT CHECK" : "FAIL";
-}
-
-std::string cannot_check_text(const RunReport& r) {
-    for (const auto& s : r.shaders)
-        if (!s.cannot_check.empty()) return "cannot check: " + s.cannot_check;
-    return "";
-}
-
-std::string sixteen_bit_text(const RunReport& r) {
-    const auto s = r.sixteen_bit();
-    if (!s) return "";
-    const std::string head = "at 16 bits (mediump as phones run it): ";
-    if (!s->rejected.empty()) return head + "the driver rejects the shaders as written: " + s->rejected;
-    const std::string missing =
-        s->missing ? fmt::format(" ({} more not run at 16 bits: that run's time ran out)", s->missing) : "";
-    if (s->cases == 0) return head + "no case ran" + missing;
-    if (s->would_fail == 0)
-        return head + fmt::format("all {} cases would still pass (worst {:.2f} LSB in {})", s->cases, s->worst_lsb,
-                                  s->worst_case) + missing;
-    return head + fmt::format("{} of {} cases would fail, worst {:.0f} LSB in {}", s->would_fail, s->cases,
-                              s->worst_lsb, s->worst_case) + missing;
-}
-
 std::string run_diagnosis_text(const RunReport& r) {
     if (r.diagnosis) {
         const Diagnosis& d = *r.diagnosis;

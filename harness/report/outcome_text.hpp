@@ -5,24 +5,13 @@
 #include <string>
 #include <string_view>
 
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 namespace glint {
-
-// "PASS", "FAIL", "SHADER REJECTED" or "CANNOT CHECK", as the text report's closing line says.
-std::string_view run_verdict_word(const RunReport& r);
 
 // The check's diagnosis as the text report words it; "" when no case failed
 // a comparison (nothing to diagnose).
 std::string run_diagnosis_text(const RunReport& r);
-
-// "cannot check: <why>" for a pair no case could judge (an unbound sampler); "" otherwise.
-std::string cannot_check_text(const RunReport& r);
-
-// The 16-bit note of a shader that asks for mediump or lowp, one line: "at 16
-// bits (mediump as phones run it): 17 of 25 cases would fail, worst 37 LSB in
-// phong/stiff/light-far-away"; "" when the shader asks for neither.
-std::string sixteen_bit_text(const RunReport& r);
 
 // "3 passed, 2 failed, 1 not applicable".
 std::string run_counts_text(const RunReport& r);

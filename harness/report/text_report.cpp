@@ -108,11 +108,11 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
     size_t failing = 0;
     for (const auto& c : r.cases) failing += is_failure(c.verdict);
     const size_t passed = r.count(Verdict::passed), na = r.count(Verdict::not_applicable);
-    const int code = r.exit_code();
+    const ExitCode code = r.exit_code();
     const std::string_view word = run_verdict_word(r);
     out << fmt::format("{} passed, {} failed", passed, failing);
     if (na) out << fmt::format(", {} not applicable", na);
-    out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == 0 ? "32;1" : code == kExitCannotCheck ? "35;1" : "31;1", word));
+    out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == ExitCode::pass ? "32;1" : code == ExitCode::cannot_check ? "35;1" : "31;1", word));
 }
 
 }  // namespace glint

@@ -1,7 +1,7 @@
 #pragma once
 #include <ostream>
 
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 namespace glint {
 

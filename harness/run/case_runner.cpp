@@ -5,8 +5,8 @@
 #include <fmt/format.h>
 
 #include "diagnose/judge.hpp"
+#include "case/case_scene.hpp"
 #include "reference/reference_renderer.hpp"
-#include "report/png_io.hpp"
 #include "run/reference_images.hpp"
 #include "scene/param_overrides.hpp"
 #include "util/error.hpp"
@@ -15,33 +15,6 @@
 
 namespace glint {
 
-std::string_view verdict_name(Verdict v) {
-    switch (v) {
-        case Verdict::passed: return "pass";
-        case Verdict::failed: return "FAIL";
-        case Verdict::not_applicable: return "n/a";
-        case Verdict::error: return "error";
-        case Verdict::timed_out: return "TIMEOUT";
-        case Verdict::crashed: return "CRASH";
-        case Verdict::not_run: return "not run";
-    }
-    return "?";
-}
-
-bool is_failure(Verdict v) { return v != Verdict::passed && v != Verdict::not_applicable; }
-
-std::optional<Verdict> parse_verdict(std::string_view name) {
-    for (Verdict v : {Verdict::passed, Verdict::failed, Verdict::not_applicable, Verdict::error, Verdict::timed_out,
-                      Verdict::crashed, Verdict::not_run})
-        if (verdict_name(v) == name) return v;
-    return std::nullopt;
-}
-
-Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir) {
-    Scene scene = c.scene;
-    scene.mesh = build_mesh(c.mesh, mesh_dir);
-    return scene;
-}
 
 Scene build_scene_for(const ShaderUnderTest& shader, const CaseFile& c, const std::filesystem::path& mesh_dir) {
     Scene scene = build_scene(c, mesh_dir);
@@ -207,7 +180,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
                                          "(run glint bless if the change is intended)", c.name, *out.reference_drift);
             }
         }
-        if (!options.image_dir.empty()) {
+        if (options.keep_images) {
             out.shown = shown;
             out.reference = exact_image(ref);
             out.error_map = std::move(cmp.error_map);

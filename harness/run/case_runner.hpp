@@ -2,10 +2,12 @@
 // The executor: one case through both paths (GL render and CPU reference),
 // then the comparison.
 #include <filesystem>
+#include <functional>
 
 #include "case/case_file.hpp"
+#include "case/case_scene.hpp"
 #include "gl/gl_renderer.hpp"
-#include "run/case_outcome.hpp"
+#include "outcome/case_outcome.hpp"
 #include "run/shader_under_test.hpp"
 
 namespace glint {
@@ -13,8 +15,14 @@ namespace glint {
 struct RunOptions {
     std::filesystem::path mesh_dir;         // where OBJ meshes are found
     std::filesystem::path references_dir;   // when set, also check the reference against its stored image
-    std::filesystem::path image_dir;        // when set, each case's PNGs are written there as it finishes
-    bool images_of_failures_only = false;   // PNGs only for the cases that fail (where a person will look)
+    // Each case's images (shown, reference, error map, coverage) stay in its
+    // outcome, for on_case_judged and, with send_shown_images, the parent.
+    bool keep_images = false;
+    // Called in the process that judged the case, as it finishes: in an isolated
+    // run the only place its images exist (the check writes its PNGs here). May
+    // be called from several judging threads at once.
+    std::function<void(const CaseOutcome&)> on_case_judged;
+    bool send_shown_images = false;         // isolated: the shown image crosses the pipe (the cross-check reads it)
     bool diagnose = true;                   // evaluate the mistake catalogue on failing cases
     bool estimate_spread = false;           // the fp32 spread at every pixel, even where the plain tolerance suffices
     int repeat = 1;                         // renders per case; the reported GL time is their median
@@ -44,8 +52,6 @@ CaseOutcome judge_case(RenderedCase&& rendered, const CaseFile& c, const RunOpti
 std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
                                                  const RunOptions& options);
 
-// The scene with its mesh built: the single place a CaseFile becomes a Scene.
-Scene build_scene(const CaseFile& c, const std::filesystem::path& mesh_dir);
 // The scene the case runs for this shader: a headlight shader's light moved to
 // the case's camera (for the GL upload and the reference alike).
 Scene build_scene_for(const ShaderUnderTest& shader, const CaseFile& c, const std::filesystem::path& mesh_dir);

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <string>
 
-#include "report/png_io.hpp"
+#include "util/png_io.hpp"
 #include "util/image.hpp"
 
 namespace glint {

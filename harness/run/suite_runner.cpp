@@ -7,8 +7,7 @@
 
 #include <fmt/format.h>
 
-#include "report/image_report.hpp"
-#include "report/json_report.hpp"
+#include "outcome/outcome_json.hpp"
 #include "run/shader_under_test.hpp"
 #include "util/error.hpp"
 #include "util/stopwatch.hpp"
@@ -53,10 +52,9 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     std::mutex emitting;
     const auto finish = [&](const CaseFile* c, RenderedCase rendered) {
         CaseOutcome outcome = judge_case(std::move(rendered), *c, options);
-        if (!options.image_dir.empty() && (!options.images_of_failures_only || is_failure(outcome.verdict)))
-            write_case_images(options.image_dir, outcome);
+        if (options.on_case_judged) options.on_case_judged(outcome);
         const std::lock_guard lock(emitting);
-        emit(options, {{"event", "case"}, {"case", case_to_json(outcome)}});
+        emit(options, {{"event", "case"}, {"case", case_to_json(outcome, options.send_shown_images)}});
         return outcome;
     };
     std::deque<std::future<CaseOutcome>> judging;
@@ -195,7 +193,9 @@ void add_sixteen_bit_note(const SuiteGroup& g, const RunOptions& options, const 
         [&](int fd) {
             RunOptions child_options = options;
             child_options.progress_fd = fd;
-            child_options.image_dir.clear();
+            child_options.keep_images = false;
+            child_options.on_case_judged = nullptr;
+            child_options.send_shown_images = false;
             SixteenBitResults ignored;
             try {
                 run_sixteen_bit_pass(g, child_options, ignored);
@@ -226,7 +226,7 @@ RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& opt
         run_sixteen_bit_pass(g, options, results);
         merge_sixteen_bit(results, report);
     }
-    report.diagnosis = combined_diagnosis(report.cases);
+    report.diagnosis = combined_diagnosis(evidence_of(report.cases));
     report.wall_ms = wall.ms();
     return report;
 }
@@ -269,7 +269,7 @@ void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOp
             }
             if (wants_sixteen_bit_pass(report))
                 for (const SuiteGroup& g : jobs[j].groups) add_sixteen_bit_note(g, jobs[j].options, jobs[j].limits, report);
-            report.diagnosis = combined_diagnosis(report.cases);
+            report.diagnosis = combined_diagnosis(evidence_of(report.cases));
             report.wall_ms = 1000.0 * wall_s[j];
         }
         parts[j].clear();

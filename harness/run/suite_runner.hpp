@@ -9,7 +9,7 @@
 #include "case/case_file.hpp"
 #include "isolate/supervisor.hpp"
 #include "isolate/worker_pool.hpp"
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 #include "run/case_runner.hpp"
 
 namespace glint {

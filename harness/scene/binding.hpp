@@ -12,7 +12,7 @@
 #include "scene/bind_expression.hpp"
 #include "scene/scene.hpp"
 #include "scene/semantics.hpp"
-#include "scene/value.hpp"
+#include "shader/glsl_value.hpp"
 #include "shader/glslang_validator.hpp"
 
 namespace glint {

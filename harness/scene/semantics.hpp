@@ -9,7 +9,7 @@
 #include <string_view>
 
 #include "scene/scene.hpp"
-#include "scene/value.hpp"
+#include "shader/glsl_value.hpp"
 #include "shader/convention.hpp"
 
 namespace glint {

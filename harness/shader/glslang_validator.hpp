@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/value.hpp"
+#include "shader/glsl_value.hpp"
 #include "shader/shader_source.hpp"
 
 namespace glint {

@@ -220,11 +220,11 @@ std::string_view point_status_name(PointStatus s) {
     return "?";
 }
 
-int SweepResult::exit_code() const {
-    if (!rejections.empty()) return 2;
+ExitCode SweepResult::exit_code() const {
+    if (!rejections.empty()) return ExitCode::rejected;
     for (const auto& r : rows)
-        if (r.status != PointStatus::ok) return 1;
-    return 0;
+        if (r.status != PointStatus::ok) return ExitCode::fail;
+    return ExitCode::pass;
 }
 
 SweepResult run_sweep(const SweepPlan& plan, bool isolate, const IsolationLimits& limits, const SweepProgress& progress) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "case/case_file.hpp"
+#include "outcome/exit_code.hpp"
 #include "isolate/supervisor.hpp"
 #include "reference/formulation.hpp"
 #include "scene/binding.hpp"
@@ -89,7 +90,7 @@ struct SweepResult {
     std::vector<SweepRow> rows;                // case-major, then series, then value
     std::vector<std::string> rejections;       // one block of diagnostics per rejected series
     std::string gl_renderer;                   // "llvmpipe (LLVM 15.0.6, 256 bits)"
-    int exit_code() const;                     // 0 all ok, 2 a series rejected, 1 another point not ok
+    ExitCode exit_code() const;                // pass all ok, rejected a series rejected, fail another point not ok
 };
 
 // Called before each point with (points done, points in all, what runs now).

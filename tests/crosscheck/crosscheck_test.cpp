@@ -5,6 +5,7 @@
 
 #include "crosscheck/agreement.hpp"
 #include "crosscheck/browser_page.hpp"
+#include "util/base64.hpp"
 
 namespace glint {
 namespace {
@@ -17,6 +18,17 @@ TEST(Base64, DecodesWithAndWithoutPadding) {
     EXPECT_EQ(text(decode_base64("TQ==")), "M");
     EXPECT_EQ(decode_base64("AP8Afw==").size(), 4u);
     EXPECT_EQ(decode_base64("AP8Afw==")[1], 255);
+}
+
+TEST(Base64, EncodesWithPaddingAndRoundTrips) {
+    const auto enc = [](std::string_view s) { return encode_base64(reinterpret_cast<const uint8_t*>(s.data()), s.size()); };
+    EXPECT_EQ(enc("Man"), "TWFu");
+    EXPECT_EQ(enc("Ma"), "TWE=");
+    EXPECT_EQ(enc("M"), "TQ==");
+    EXPECT_EQ(enc(""), "");
+    std::vector<uint8_t> all(256);
+    for (size_t i = 0; i < all.size(); ++i) all[i] = uint8_t(i);
+    EXPECT_EQ(decode_base64(encode_base64(all.data(), all.size())), all);
 }
 
 TEST(Base64, RejectsOtherCharacters) {

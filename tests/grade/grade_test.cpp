@@ -5,7 +5,7 @@
 
 #include "grade/grade_result.hpp"
 #include "grade/grade_runner.hpp"
-#include "grade/submission.hpp"
+#include "check/submission.hpp"
 
 namespace glint {
 namespace {

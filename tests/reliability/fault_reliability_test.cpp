@@ -19,7 +19,7 @@
 #include "../unit/test_support.hpp"
 #include "isolate/supervisor.hpp"
 #include "reference/rasteriser.hpp"
-#include "report/png_io.hpp"
+#include "util/png_io.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 

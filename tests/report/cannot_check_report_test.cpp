@@ -7,7 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "report/gradescope_report.hpp"
-#include "report/json_report.hpp"
+#include "outcome/outcome_json.hpp"
 #include "report/junit_report.hpp"
 #include "report/outcome_text.hpp"
 #include "report/text_report.hpp"
@@ -21,7 +21,7 @@ using test::named;
 
 TEST(CannotCheck, EveryReportSaysSoWithExitFive) {
     const RunReport r = test::cannot_check_report();
-    EXPECT_EQ(r.exit_code(), 5);
+    EXPECT_EQ(r.exit_code(), ExitCode::cannot_check);
     EXPECT_EQ(run_verdict_word(r), "CANNOT CHECK");
     EXPECT_FALSE(r.ran_cases());
 
@@ -53,7 +53,7 @@ TEST(CannotCheck, EveryReportSaysSoWithExitFive) {
 
 TEST(SixteenBitNote, SumsTheCasesAndNeverChangesTheVerdict) {
     RunReport r = test::checked_report();
-    const int code = r.exit_code();
+    const ExitCode code = r.exit_code();
     EXPECT_EQ(sixteen_bit_text(r), "");
     r.shaders[0].asks_reduced_precision = true;
     for (auto& c : r.cases) c.at_16_bits = SixteenBitRun{true, 0.5, 0};

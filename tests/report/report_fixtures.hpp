@@ -1,7 +1,7 @@
 #pragma once
 // Hand-made RunReports for the reporters' tests: every verdict, untrusted text
 // with markup and quotes, and a rejected shader pair.
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 namespace glint::test {
 

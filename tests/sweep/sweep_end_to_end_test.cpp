@@ -60,7 +60,7 @@ TEST(SweepEndToEnd, GouraudErrorAgainstPhongFallsWithTessellation) {
     });
     EXPECT_EQ(calls, 5u);  // before each of the 4 points, and once at the end
     EXPECT_EQ(last_total, 4u);
-    EXPECT_EQ(r.exit_code(), 0);
+    EXPECT_EQ(r.exit_code(), ExitCode::pass);
     ASSERT_EQ(r.rows.size(), 4u);
     EXPECT_NE(r.gl_renderer.find("llvmpipe"), std::string::npos) << r.gl_renderer;
     for (const auto& row : r.rows) {
@@ -143,7 +143,7 @@ TEST(SweepEndToEnd, HostileShaderEndsItsCurve) {
     EXPECT_EQ(r.rows[1].vertices, 49u * 25u);
     EXPECT_EQ(r.rows[2].status, PointStatus::ok) << r.rows[2].message;  // the other series goes on
     EXPECT_EQ(r.rows[3].status, PointStatus::ok) << r.rows[3].message;
-    EXPECT_EQ(r.exit_code(), 1);
+    EXPECT_EQ(r.exit_code(), ExitCode::fail);
 }
 
 TEST(SweepEndToEnd, PlanErrorsAreInputErrors) {

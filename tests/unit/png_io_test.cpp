@@ -1,5 +1,5 @@
 // report/png_io.hpp: 16- and 8-bit PNGs, round trips and row order.
-#include "report/png_io.hpp"
+#include "util/png_io.hpp"
 
 #include <vector>
 

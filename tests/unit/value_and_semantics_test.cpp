@@ -7,7 +7,7 @@
 
 #include "scene/binding.hpp"
 #include "scene/semantics.hpp"
-#include "scene/value.hpp"
+#include "shader/glsl_value.hpp"
 #include "util/error.hpp"
 
 namespace glint {

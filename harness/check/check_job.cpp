@@ -1,4 +1,4 @@
-#include "cli/check_job.hpp"
+#include "check/check_job.hpp"
 
 #include <cctype>
 #include <cstdlib>
@@ -7,12 +7,15 @@
 
 #include <fmt/format.h>
 
+#include "check/check_run.hpp"
 #include "crosscheck/cross_check.hpp"
-#include "grade/submission.hpp"
+#include "check/submission.hpp"
 #include "project/project_case.hpp"
 #include "project/project_file.hpp"
 #include "scene/param_overrides.hpp"
+#include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/png_io.hpp"
 
 namespace glint {
 
@@ -21,8 +24,7 @@ namespace {
 namespace fs = std::filesystem;
 
 
-// A temporary directory (an uploaded mesh; the images the cross-check needs
-// without --report), removed when the check ends.
+// A temporary directory (an uploaded mesh), removed when the check ends.
 struct ScratchDir {
     fs::path path;
     void create() {
@@ -82,21 +84,15 @@ struct CheckJob::State {
     ProjectBinding project_binding;
     ProjectCase project_scene;
     ScratchDir scratch;
-    ScratchDir images;        // the cross-check reads llvmpipe's result.png of each case, even without --report
-    CommonOptions run_common; // a.common, with the image directory the GL work writes to
     std::vector<std::optional<CaseOutcome>> preset;
 
     void prepare();
-    int finish(RunReport report, std::ostream& out, std::ostream& err, bool colour);
+    ExitCode finish(RunReport report, std::ostream& out, std::ostream& err, bool colour);
+    std::optional<CrossCheckSummary> cross_check(RunReport& report) const;
 };
 
 void CheckJob::State::prepare() {
     a = with_submission(a);
-    run_common = a.common;
-    if (!a.cross_check.empty() && run_common.report.empty()) {
-        images.create();
-        run_common.report = images.path.string();
-    }
     task = parse_task(a.task);
     if (!task) throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
     const bool shader_files = !a.vert.empty() || !a.frag.empty();
@@ -157,7 +153,7 @@ void CheckJob::State::prepare() {
     check_outputs(a.common);
 }
 
-int CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
+ExitCode CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
     report.command = "check";
     report.task = a.task;
 
@@ -199,11 +195,8 @@ int CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& e
         warnings.insert(warnings.begin(), ours.begin(), ours.end());
     }
 
-    std::optional<CrossCheckSummary> cross;
-    if (a.cross_check == "browser")
-        cross = cross_check_browser(report, {group.shaders, group.binds, group.cases, paths.meshes, run_common.report,
-                                             a.common.report});
-    const int code = glint::finish(report, a.common, out, colour);
+    const std::optional<CrossCheckSummary> cross = cross_check(report);
+    const ExitCode code = glint::finish(report, a.common, out, colour);
     if (cross) {
         write_cross_check_text(out, *cross);
         if (!cross->ran) err << "glint: --cross-check browser: not run: " << cross->not_run << "\n";
@@ -214,63 +207,43 @@ int CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& e
                                  "nothing was checked\n",
                                  params.light_position ? "light.position" : "light.direction",
                                  params.light_position ? "a point light" : "a directional light");
-        return kExitUsage;
+        return ExitCode::usage;
     }
     return code;
 }
 
-
-void add_check_options(CLI::App* cmd, CheckArgs& args) {
-    cmd->add_option("--task", args.task, "lambert | gouraud | phong | blinn-phong | flat")->required();
-    cmd->add_option("VERT", args.vert, "vertex shader file (or give --project)");
-    cmd->add_option("FRAG", args.frag, "fragment shader file (or give --project)");
-    cmd->add_option("--project", args.project,
-                    "a ShaderLabWeb project (shaderlab.json, or shaderlab.zip holding state.json; current or legacy "
-                    "format): its Model pass's shaders and uniforms (attachments bind, plain values are constants "
-                    "unless the contract names the uniform), and its own scene as one more case, project/<name>");
-    cmd->add_option("--assets", args.assets,
-                    "ShaderLabWeb's public/assets directory: the teapot.obj and sphere.obj a project's scene uses "
-                    "(without it that scene is skipped); also the OBJ cases' meshes when --meshes is not given");
-    cmd->add_option("--bind", args.binds,
-                    "NAME=SEMANTIC binds a shader variable to a scene quantity (ShaderLabWeb's attachment names, "
-                    "e.g. \"Model Matrix\", \"Light Position\", case-insensitive); NAME=VALUE binds a constant "
-                    "(true, 0.5, 1,0.5,0); NAME=EXPRESSION a product of semantics and numbers with an optional "
-                    "leading '-' and components (\"Light Position.x\", \"255*Object Color\", \"-Light Direction\", "
-                    "\"Ambient*Object Color*Light Color\"); a sampler takes a 1x1 texture's colour R,G,B[,A]. "
-                    "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
-        ->expected(1)  // one value per --bind, so that shader files after it stay positional
-        ->allow_extra_args(false)
-        ->take_all();
-    cmd->add_option("--param", args.params,
-                    "KEY=VALUE sets a scene parameter in every case (and the project's scene), for shaders that bake "
-                    "constants in: ka, kd, ks, shininess, object_color (or material.ka, ...), light.color (X,Y,Z), "
-                    "light.position, light.direction. light.position / light.direction make every case's light that "
-                    "point / directional light (direction: towards the light), so point-light cases become "
-                    "directional ones and the reverse. A key the task's model does not read is an error")
-        ->expected(1)
-        ->allow_extra_args(false)
-        ->take_all();
-    add_common_options(cmd, args.common, true);
-    cmd->add_option("--precision", args.precision,
-                    "browser (default): mediump and lowp run at highp, as desktop browsers run them, and a shader "
-                    "that asks for them is also run as written and told whether it would pass at 16 bits (as phones "
-                    "run it); as-written: the driver gets the shader unmodified (this llvmpipe evaluates mediump "
-                    "and lowp at 16 bits)");
-    cmd->add_option("--convention", args.convention,
-                    "shaderlab (default): the sources as written; three: three.js ShaderMaterial, whose prelude "
-                    "(modelMatrix, modelViewMatrix, projectionMatrix, viewMatrix, normalMatrix, cameraPosition, "
-                    "isOrthographic; position, normal, uv; the GLSL ES 3.00 defines for attribute, varying, "
-                    "gl_FragColor, texture2D) goes before each stage; three-raw: RawShaderMaterial, nothing added. "
-                    "Under both, three.js's names bind to their scene quantities by default");
-    cmd->add_option("--cross-check", args.cross_check,
-                    "browser: also draw every case in headless Chromium's WebGL 2 (ANGLE on SwiftShader) and compare "
-                    "its pixels with llvmpipe's; where they differ away from edges the case gets an "
-                    "\"implementation-dependent\" warning (the verdict stays llvmpipe's). No Chromium: a message, not a failure")
-        ->check(CLI::IsMember({"browser"}));
-    cmd->add_option("--submission", args.submission,
-                    "a submission folder instead of VERT FRAG / --project: exactly one *.vert and one *.frag, or a "
-                    "shaderlab.json, or one ShaderLabWeb *.zip (as glint grade classifies them)");
+// --cross-check browser: the compared cases' llvmpipe images (held in the report,
+// sent by the child) against the browser's; what it finds goes into the report.
+std::optional<CrossCheckSummary> CheckJob::State::cross_check(RunReport& report) const {
+    if (a.cross_check != "browser") return std::nullopt;
+    if (report.any_rejected()) {
+        CrossCheckSummary s;
+        s.not_run = "the shaders were rejected, so there is nothing to compare";
+        return s;
+    }
+    CrossCheckInput in{group.shaders, group.binds, {}, paths.meshes, !a.common.report.empty()};
+    for (const auto& outcome : report.cases) {
+        if (outcome.verdict != Verdict::passed && outcome.verdict != Verdict::failed) continue;
+        for (const CaseFile* c : group.cases)
+            if (c->name == outcome.name) in.cases.push_back({c, outcome.shown});
+    }
+    CrossCheckSummary s = cross_check_browser(in);
+    const fs::path dir = a.common.report;
+    if (!dir.empty() && !s.page.empty()) write_file_atomically(dir / "cross-check.html", s.page);
+    for (const CaseAgreement& c : s.cases)
+        for (auto& outcome : report.cases) {
+            if (outcome.name != c.name) continue;
+            if (!c.warning.empty()) outcome.warnings.push_back(c.warning);
+            if (c.agreement) outcome.cross_check = c.agreement;
+            if (!dir.empty() && !c.browser.pixels.empty()) {
+                write_png(dir / c.name / "browser.png", c.browser);
+                write_png(dir / c.name / "browser-diff.png", c.difference);
+            }
+        }
+    if (!s.shader_warning.empty() && !report.shaders.empty()) report.shaders.front().warnings.push_back(s.shader_warning);
+    return s;
 }
+
 
 CheckJob::CheckJob(const CheckArgs& args) : s_(std::make_unique<State>()) {
     s_->a = args;
@@ -284,10 +257,16 @@ const CommonOptions& CheckJob::common() const { return s_->a.common; }
 std::string CheckJob::project_file() const { return s_->project ? s_->project->file : std::string(); }
 
 SuiteJob CheckJob::suite() const {
-    return {{s_->group}, run_options(s_->run_common, s_->paths, false), s_->a.common.limits()};
+    RunOptions options = run_options(s_->a.common, s_->paths, false);
+    if (!s_->a.cross_check.empty()) {
+        // The cross-check compares llvmpipe's images in memory: the child sends them.
+        options.keep_images = true;
+        options.send_shown_images = true;
+    }
+    return {{s_->group}, std::move(options), s_->a.common.limits()};
 }
 
-int CheckJob::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
+ExitCode CheckJob::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {
     return s_->finish(std::move(report), out, err, colour);
 }
 

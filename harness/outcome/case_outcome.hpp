@@ -9,18 +9,13 @@
 #include "compare/image_compare.hpp"
 #include "compare/shown_image.hpp"
 #include "crosscheck/agreement.hpp"
+#include "diagnose/diagnosis.hpp"
 #include "diagnose/judge.hpp"
+#include "outcome/verdict.hpp"
 #include "reference/rasteriser.hpp"
 #include "util/image.hpp"
 
 namespace glint {
-
-// timed_out and crashed come from the supervisor when the isolated child
-// running a student's shader hangs or dies; they fail the case like `failed`.
-enum class Verdict { passed, failed, not_applicable, error, timed_out, crashed, not_run };
-bool is_failure(Verdict v);
-std::string_view verdict_name(Verdict v);
-std::optional<Verdict> parse_verdict(std::string_view name);
 
 struct StageTimes {
     double glslang_ms = 0.0;    // per shader pair, shown on every case it ran
@@ -67,5 +62,9 @@ struct CaseOutcome {
     Image<double> error_map;
     Image<Coverage> coverage;
 };
+
+// What the check's diagnosis reads of a case.
+CaseEvidence evidence_of(const CaseOutcome& c);
+std::vector<CaseEvidence> evidence_of(const std::vector<CaseOutcome>& cases);
 
 }  // namespace glint

@@ -1,6 +1,8 @@
-#include "report/run_report.hpp"
+#include "outcome/run_report.hpp"
 
 #include <algorithm>
+
+#include <fmt/format.h>
 
 namespace glint {
 
@@ -46,12 +48,42 @@ std::optional<SixteenBitSummary> RunReport::sixteen_bit() const {
     return out;
 }
 
-int RunReport::exit_code() const {
-    if (any_rejected()) return 2;
-    if (any_cannot_check()) return kExitCannotCheck;
+ExitCode RunReport::exit_code() const {
+    if (any_rejected()) return ExitCode::rejected;
+    if (any_cannot_check()) return ExitCode::cannot_check;
     for (const auto& c : cases)
-        if (is_failure(c.verdict)) return 1;
-    return 0;
+        if (is_failure(c.verdict)) return ExitCode::fail;
+    return ExitCode::pass;
+}
+
+std::string_view run_verdict_word(const RunReport& r) {
+    switch (r.exit_code()) {
+        case ExitCode::pass: return "PASS";
+        case ExitCode::rejected: return "SHADER REJECTED";
+        case ExitCode::cannot_check: return "CANNOT CHECK";
+        default: return "FAIL";
+    }
+}
+
+std::string cannot_check_text(const RunReport& r) {
+    for (const auto& s : r.shaders)
+        if (!s.cannot_check.empty()) return "cannot check: " + s.cannot_check;
+    return "";
+}
+
+std::string sixteen_bit_text(const RunReport& r) {
+    const auto s = r.sixteen_bit();
+    if (!s) return "";
+    const std::string head = "at 16 bits (mediump as phones run it): ";
+    if (!s->rejected.empty()) return head + "the driver rejects the shaders as written: " + s->rejected;
+    const std::string missing =
+        s->missing ? fmt::format(" ({} more not run at 16 bits: that run's time ran out)", s->missing) : "";
+    if (s->cases == 0) return head + "no case ran" + missing;
+    if (s->would_fail == 0)
+        return head + fmt::format("all {} cases would still pass (worst {:.2f} LSB in {})", s->cases, s->worst_lsb,
+                                  s->worst_case) + missing;
+    return head + fmt::format("{} of {} cases would fail, worst {:.0f} LSB in {}", s->would_fail, s->cases,
+                              s->worst_lsb, s->worst_case) + missing;
 }
 
 }  // namespace glint

@@ -11,19 +11,12 @@
 #include <string>
 #include <vector>
 
-#include "cli/common_options.hpp"
+#include "check/check_args.hpp"
+#include "outcome/exit_code.hpp"
+#include "outcome/run_report.hpp"
+#include "run/suite_runner.hpp"
 
 namespace glint {
-
-struct CheckArgs {
-    CommonOptions common;
-    std::string task, vert, frag, project, assets, submission, cross_check;
-    std::string precision = "browser", convention = "shaderlab";
-    std::vector<std::string> binds, params;
-};
-
-// check's options and positional arguments.
-void add_check_options(CLI::App* cmd, CheckArgs& args);
 
 class CheckJob {
 public:
@@ -43,7 +36,7 @@ public:
     // The whole check's report from what the GL work produced: text to `out`
     // (warnings to `err`), --json, --report, --junit, --gradescope written;
     // returns the exit code.
-    int finish(RunReport report, std::ostream& out, std::ostream& err, bool colour);
+    ExitCode finish(RunReport report, std::ostream& out, std::ostream& err, bool colour);
 
 private:
     struct State;

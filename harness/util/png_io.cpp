@@ -1,4 +1,4 @@
-#include "report/png_io.hpp"
+#include "util/png_io.hpp"
 
 #include <cerrno>
 #include <cstdio>

@@ -1,12 +1,15 @@
-#include "report/json_report.hpp"
+#include "outcome/outcome_json.hpp"
 
-#include "report/outcome_text.hpp"
+#include "util/base64.hpp"
 
 #include <algorithm>
+#include <cstring>
 #include <vector>
 
 namespace glint {
 namespace {
+
+static_assert(sizeof(Rgba8) == 4, "the shown image crosses the pipe as packed RGBA8");
 
 nlohmann::json fit_json(const ParameterFit& f) {
     nlohmann::json params = nlohmann::json::array();
@@ -37,7 +40,7 @@ nlohmann::json diagnostic_json(const Diagnostic& d) {
 
 }  // namespace
 
-nlohmann::json case_to_json(const CaseOutcome& c) {
+nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
     nlohmann::json j{{"name", c.name},
                      {"description", c.description},
                      {"task", std::string(task_info(c.task).name)},
@@ -107,6 +110,9 @@ nlohmann::json case_to_json(const CaseOutcome& c) {
             j["at_16_bits"] = {{"passed", c.at_16_bits->passed}, {"max_error_lsb", c.at_16_bits->max_error},
                                {"failing_pixels", c.at_16_bits->failing}};
     }
+    if (with_shown && !c.shown.pixels.empty())
+        j["shown_rgba8"] = {{"width", c.shown.width}, {"height", c.shown.height},
+                            {"base64", encode_base64(reinterpret_cast<const uint8_t*>(c.shown.pixels.data()), c.shown.size() * sizeof(Rgba8))}};
     return j;
 }
 
@@ -191,6 +197,14 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
     for (const auto& e : j.value("explained_by", nlohmann::json::array()))
         c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
                                 e.value("failing_fraction", 0.0)});
+    if (const auto it = j.find("shown_rgba8"); it != j.end() && it->is_object()) {
+        const int w = it->value("width", 0), h = it->value("height", 0);
+        const std::vector<uint8_t> bytes = decode_base64(it->value("base64", ""));
+        if (w > 0 && h > 0 && bytes.size() == size_t(w) * size_t(h) * 4) {
+            c.shown = Rgba8Image(w, h);
+            std::memcpy(c.shown.pixels.data(), bytes.data(), bytes.size());
+        }
+    }
     return c;
 }
 
@@ -212,10 +226,6 @@ ShaderReport shader_from_json(const nlohmann::json& j) {
         s.driver_ms = j["timings_ms"].value("driver_compile_link", 0.0);
     }
     return s;
-}
-
-std::string dump_json(const nlohmann::json& j, int indent) {
-    return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
 }
 
 namespace {
@@ -269,7 +279,7 @@ nlohmann::json to_json(const RunReport& r) {
               {"crashed", r.count(Verdict::crashed)},
               {"not_applicable", r.count(Verdict::not_applicable)},
               {"errors", r.count(Verdict::error)},
-              {"exit_code", r.exit_code()},
+              {"exit_code", exit_status(r.exit_code())},
               {"verdict", std::string(run_verdict_word(r))},
               {"wall_ms", r.wall_ms}}}};
 }

@@ -1,9 +1,9 @@
-#include "cli/grade_in_workers.hpp"
+#include "grade/grade_in_workers.hpp"
 
 #include <chrono>
 #include <fstream>
 
-#include "cli/check_batch.hpp"
+#include "check/check_batch.hpp"
 
 namespace glint {
 
@@ -41,7 +41,7 @@ std::vector<GradeResult> grade_in_workers(const std::vector<Submission>& subs, c
             const fs::path out = o.out_dir / s.name;
             std::ofstream(out / "output.txt", std::ios::binary) << r.output;
             CheckExit exit;
-            exit.code = r.exit_code;
+            exit.code = exit_status(r.exit_code);
             GradeResult g = classify_check(s, exit, read_check_report(out / "check.json"), r.output);
             g.wall_s = r.wall_s;
             results[sub_of[k]] = std::move(g);

@@ -1,4 +1,4 @@
-#include "cli/check_batch.hpp"
+#include "check/check_batch.hpp"
 
 #include <algorithm>
 #include <memory>
@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
-#include "cli/check_job.hpp"
+#include "check/check_job.hpp"
 #include "util/error.hpp"
 
 namespace glint {
@@ -38,14 +38,11 @@ private:
 
 // Parses and prepares one entry; nullptr with `result` filled when it ends here.
 std::unique_ptr<CheckJob> prepare(const BatchEntry& e, BatchEntryResult& result) {
-    CLI::App app{"glint check"};
     CheckArgs args;
-    add_check_options(&app, args);
-    std::vector<std::string> reversed(e.args.rbegin(), e.args.rend());  // CLI11 consumes from the back
     try {
-        app.parse(reversed);
+        args = parse_check_arguments(e.args);
     } catch (const CLI::ParseError& err) {
-        result.exit_code = 3;
+        result.exit_code = ExitCode::usage;
         result.output = fmt::format("glint check: {}\n", err.what());
         return nullptr;
     }
@@ -53,10 +50,10 @@ std::unique_ptr<CheckJob> prepare(const BatchEntry& e, BatchEntryResult& result)
         WorkingDirectory here(e.cwd);
         return std::make_unique<CheckJob>(args);
     } catch (const InputError& err) {
-        result.exit_code = 3;
+        result.exit_code = ExitCode::usage;
         result.output = fmt::format("glint: {}\n", err.what());
     } catch (const std::exception& err) {
-        result.exit_code = 4;
+        result.exit_code = ExitCode::internal;
         result.output = fmt::format("glint: internal error: {}\n", err.what());
     }
     return nullptr;
@@ -86,7 +83,7 @@ void run_check_batch(const std::vector<BatchEntry>& entries, const WorkerPoolOpt
             BatchEntryResult result;
             result.wall_s = r.report.wall_ms / 1000.0;
             if (!r.input_error.empty()) {
-                result.exit_code = 3;
+                result.exit_code = ExitCode::usage;
                 result.output = fmt::format("glint: {}\n", r.input_error);
             } else {
                 std::ostringstream out;
@@ -95,10 +92,10 @@ void run_check_batch(const std::vector<BatchEntry>& entries, const WorkerPoolOpt
                     result.exit_code = checks[i]->finish(std::move(r.report), out, out, false);
                 } catch (const InputError& err) {
                     out << "glint: " << err.what() << "\n";
-                    result.exit_code = 3;
+                    result.exit_code = ExitCode::usage;
                 } catch (const std::exception& err) {
                     out << "glint: internal error: " << err.what() << "\n";
-                    result.exit_code = 4;
+                    result.exit_code = ExitCode::internal;
                 }
                 result.output = out.str();
             }

@@ -1,4 +1,4 @@
-#include "grade/submission.hpp"
+#include "check/submission.hpp"
 
 #include <algorithm>
 #include <cctype>

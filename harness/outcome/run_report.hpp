@@ -4,9 +4,10 @@
 #include <string>
 #include <vector>
 
-#include "gl/egl_context.hpp"
 #include "diagnose/diagnosis.hpp"
-#include "run/case_outcome.hpp"
+#include "gl/egl_context.hpp"
+#include "outcome/case_outcome.hpp"
+#include "outcome/exit_code.hpp"
 #include "shader/shader_source.hpp"
 
 namespace glint {
@@ -23,8 +24,6 @@ struct ShaderReport {
     bool asks_reduced_precision = false;  // mediump or lowp anywhere: the check runs it at 16 bits too
     std::string rejected_as_written;      // the driver's error for the as-written pair, when it rejects only that
 };
-
-inline constexpr int kExitCannotCheck = 5;
 
 // The 16-bit run of every case, summed up (shaders that ask for mediump or lowp).
 struct SixteenBitSummary {
@@ -50,11 +49,22 @@ struct RunReport {
     bool any_cannot_check() const;
     // No shader pair was rejected or beyond checking: its cases ran.
     bool ran_cases() const { return !any_rejected() && !any_cannot_check(); }
-    // 0 all pass, 1 a case fails, 2 a shader is rejected, 5 a shader cannot be checked (an unbound sampler)
-    int exit_code() const;
+    // pass, fail, rejected, or cannot_check (an unbound sampler)
+    ExitCode exit_code() const;
     // The rendered-and-compared cases, slowest (total time) first: what accuracy cost what time.
     std::vector<const CaseOutcome*> by_total_time() const;
     std::optional<SixteenBitSummary> sixteen_bit() const;  // nullopt: no shader asks for mediump or lowp
 };
+
+// "PASS", "FAIL", "SHADER REJECTED" or "CANNOT CHECK", as the text report's closing line says.
+std::string_view run_verdict_word(const RunReport& r);
+
+// "cannot check: <why>" for a pair no case could judge (an unbound sampler); "" otherwise.
+std::string cannot_check_text(const RunReport& r);
+
+// The 16-bit note of a shader that asks for mediump or lowp, one line: "at 16
+// bits (mediump as phones run it): 17 of 25 cases would fail, worst 37 LSB in
+// phong/stiff/light-far-away"; "" when the shader asks for neither.
+std::string sixteen_bit_text(const RunReport& r);
 
 }  // namespace glint

@@ -1,4 +1,4 @@
-#include "cli/common_options.hpp"
+#include "check/check_run.hpp"
 
 #include <algorithm>
 #include <thread>
@@ -10,7 +10,7 @@
 
 #include "report/gradescope_report.hpp"
 #include "report/image_report.hpp"
-#include "report/json_report.hpp"
+#include "outcome/outcome_json.hpp"
 #include "report/junit_report.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
@@ -19,27 +19,6 @@
 namespace glint {
 
 namespace fs = std::filesystem;
-
-void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
-    app->add_option("--root", o.root, "glint data root holding cases/, shaders/, references/ (default: $GLINT_ROOT, else the installed share/glint beside bin/glint, else the source tree)");
-    app->add_option("--meshes", o.meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES); OBJ cases are n/a without it");
-    if (!outputs) return;
-    app->add_option("--json", o.json, "write the full report as JSON to FILE");
-    app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json, summary.txt and index.html (a page of it all) to DIR");
-    app->add_option("--junit", o.junit, "write a JUnit XML report (one testcase per case) to FILE");
-    app->add_option("--gradescope", o.gradescope, "write Gradescope's results.json (one point per applicable case) to FILE");
-    app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
-        ->check(CLI::PositiveNumber);
-    app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
-        ->check(CLI::NonNegativeNumber);
-    app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
-    app->add_option("--images", o.images,
-                    "which cases get result/reference/error PNGs in --report: all (default) or failing (the ones a "
-                    "person will look at; much less to write for a class)")
-        ->check(CLI::IsMember({"all", "failing"}));
-    app->add_option("--repeat", o.repeat, "render each case N times and report the median GL time (default 1); N > 1 also judges the cases one at a time, so that no render is timed beside a judging thread")
-        ->check(CLI::Range(1, 1000));
-}
 
 namespace {
 
@@ -65,8 +44,13 @@ RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool chec
     RunOptions ro;
     ro.mesh_dir = paths.meshes;
     if (check_references) ro.references_dir = paths.references();
-    ro.image_dir = o.report;
-    ro.images_of_failures_only = o.images == "failing";
+    if (!o.report.empty()) {
+        // The PNGs are written where the images are: in the child that judged the case.
+        ro.keep_images = true;
+        ro.on_case_judged = [dir = fs::path(o.report), failing_only = o.images == "failing"](const CaseOutcome& c) {
+            if (!failing_only || is_failure(c.verdict)) write_case_images(dir, c);
+        };
+    }
     ro.repeat = o.repeat;
     ro.estimate_spread = o.estimate_spread;
     // Judging on every core, except when timing renders (--repeat): a render
@@ -99,9 +83,9 @@ void write_outputs(const RunReport& report, const CommonOptions& o, std::ostream
     }
 }
 
-int finish(const RunReport& report, const CommonOptions& o) { return finish(report, o, std::cout, colour_wanted(1)); }
+ExitCode finish(const RunReport& report, const CommonOptions& o) { return finish(report, o, std::cout, colour_wanted(1)); }
 
-int finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour) {
+ExitCode finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour) {
     write_text_report(out, report, colour);
     write_outputs(report, o, out);
     return report.exit_code();

@@ -1,4 +1,4 @@
-#include "scene/value.hpp"
+#include "shader/glsl_value.hpp"
 
 #include <charconv>
 

@@ -1,4 +1,4 @@
-#include "cli/paths.hpp"
+#include "check/data_paths.hpp"
 
 #include <cstdlib>
 

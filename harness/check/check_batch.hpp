@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "isolate/worker_pool.hpp"
+#include "outcome/exit_code.hpp"
 
 namespace glint {
 
@@ -20,7 +21,7 @@ struct BatchEntry {
 };
 
 struct BatchEntryResult {
-    int exit_code = 0;    // check's exit code: 0 pass, 1 fail, 2 rejected, 3 input error, 4 internal error
+    ExitCode exit_code = ExitCode::pass;  // check's exit code
     std::string output;   // what the check would have printed (stdout and stderr)
     double wall_s = 0.0;  // the GL work's wall time in the workers
 };

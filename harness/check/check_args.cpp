@@ -1,0 +1,87 @@
+#include "check/check_args.hpp"
+
+namespace glint {
+
+void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
+    app->add_option("--root", o.root, "glint data root holding cases/, shaders/, references/ (default: $GLINT_ROOT, else the installed share/glint beside bin/glint, else the source tree)");
+    app->add_option("--meshes", o.meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES); OBJ cases are n/a without it");
+    if (!outputs) return;
+    app->add_option("--json", o.json, "write the full report as JSON to FILE");
+    app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json, summary.txt and index.html (a page of it all) to DIR");
+    app->add_option("--junit", o.junit, "write a JUnit XML report (one testcase per case) to FILE");
+    app->add_option("--gradescope", o.gradescope, "write Gradescope's results.json (one point per applicable case) to FILE");
+    app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
+        ->check(CLI::PositiveNumber);
+    app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
+        ->check(CLI::NonNegativeNumber);
+    app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
+    app->add_option("--images", o.images,
+                    "which cases get result/reference/error PNGs in --report: all (default) or failing (the ones a "
+                    "person will look at; much less to write for a class)")
+        ->check(CLI::IsMember({"all", "failing"}));
+    app->add_option("--repeat", o.repeat, "render each case N times and report the median GL time (default 1); N > 1 also judges the cases one at a time, so that no render is timed beside a judging thread")
+        ->check(CLI::Range(1, 1000));
+}
+
+void add_check_options(CLI::App* cmd, CheckArgs& args) {
+    cmd->add_option("--task", args.task, "lambert | gouraud | phong | blinn-phong | flat")->required();
+    cmd->add_option("VERT", args.vert, "vertex shader file (or give --project)");
+    cmd->add_option("FRAG", args.frag, "fragment shader file (or give --project)");
+    cmd->add_option("--project", args.project,
+                    "a ShaderLabWeb project (shaderlab.json, or shaderlab.zip holding state.json; current or legacy "
+                    "format): its Model pass's shaders and uniforms (attachments bind, plain values are constants "
+                    "unless the contract names the uniform), and its own scene as one more case, project/<name>");
+    cmd->add_option("--assets", args.assets,
+                    "ShaderLabWeb's public/assets directory: the teapot.obj and sphere.obj a project's scene uses "
+                    "(without it that scene is skipped); also the OBJ cases' meshes when --meshes is not given");
+    cmd->add_option("--bind", args.binds,
+                    "NAME=SEMANTIC binds a shader variable to a scene quantity (ShaderLabWeb's attachment names, "
+                    "e.g. \"Model Matrix\", \"Light Position\", case-insensitive); NAME=VALUE binds a constant "
+                    "(true, 0.5, 1,0.5,0); NAME=EXPRESSION a product of semantics and numbers with an optional "
+                    "leading '-' and components (\"Light Position.x\", \"255*Object Color\", \"-Light Direction\", "
+                    "\"Ambient*Object Color*Light Color\"); a sampler takes a 1x1 texture's colour R,G,B[,A]. "
+                    "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
+        ->expected(1)  // one value per --bind, so that shader files after it stay positional
+        ->allow_extra_args(false)
+        ->take_all();
+    cmd->add_option("--param", args.params,
+                    "KEY=VALUE sets a scene parameter in every case (and the project's scene), for shaders that bake "
+                    "constants in: ka, kd, ks, shininess, object_color (or material.ka, ...), light.color (X,Y,Z), "
+                    "light.position, light.direction. light.position / light.direction make every case's light that "
+                    "point / directional light (direction: towards the light), so point-light cases become "
+                    "directional ones and the reverse. A key the task's model does not read is an error")
+        ->expected(1)
+        ->allow_extra_args(false)
+        ->take_all();
+    add_common_options(cmd, args.common, true);
+    cmd->add_option("--precision", args.precision,
+                    "browser (default): mediump and lowp run at highp, as desktop browsers run them, and a shader "
+                    "that asks for them is also run as written and told whether it would pass at 16 bits (as phones "
+                    "run it); as-written: the driver gets the shader unmodified (this llvmpipe evaluates mediump "
+                    "and lowp at 16 bits)");
+    cmd->add_option("--convention", args.convention,
+                    "shaderlab (default): the sources as written; three: three.js ShaderMaterial, whose prelude "
+                    "(modelMatrix, modelViewMatrix, projectionMatrix, viewMatrix, normalMatrix, cameraPosition, "
+                    "isOrthographic; position, normal, uv; the GLSL ES 3.00 defines for attribute, varying, "
+                    "gl_FragColor, texture2D) goes before each stage; three-raw: RawShaderMaterial, nothing added. "
+                    "Under both, three.js's names bind to their scene quantities by default");
+    cmd->add_option("--cross-check", args.cross_check,
+                    "browser: also draw every case in headless Chromium's WebGL 2 (ANGLE on SwiftShader) and compare "
+                    "its pixels with llvmpipe's; where they differ away from edges the case gets an "
+                    "\"implementation-dependent\" warning (the verdict stays llvmpipe's). No Chromium: a message, not a failure")
+        ->check(CLI::IsMember({"browser"}));
+    cmd->add_option("--submission", args.submission,
+                    "a submission folder instead of VERT FRAG / --project: exactly one *.vert and one *.frag, or a "
+                    "shaderlab.json, or one ShaderLabWeb *.zip (as glint grade classifies them)");
+}
+
+CheckArgs parse_check_arguments(const std::vector<std::string>& args) {
+    CLI::App app{"glint check"};
+    CheckArgs out;
+    add_check_options(&app, out);
+    std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 consumes from the back
+    app.parse(reversed);
+    return out;
+}
+
+}  // namespace glint

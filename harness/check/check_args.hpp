@@ -1,0 +1,44 @@
+#pragma once
+// The arguments of a check, in one grammar shared by `glint check`, an entry
+// of `glint batch` and a graded submission (glint grade turns a submission
+// into them, for a worker or for a `glint check` process alike), and the
+// output and isolation options every verb that runs cases shares.
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "isolate/supervisor.hpp"
+
+namespace glint {
+
+struct CommonOptions {
+    std::string root, meshes, json, report;
+    std::string junit, gradescope;
+    double timeout_s = 10.0;
+    double memory_limit_mib = 8192;
+    bool no_isolation = false;
+    int repeat = 1;
+    bool estimate_spread = false;  // glint stability: the fp32 spread everywhere, not only where the plain tolerance fails
+    std::string images = "all";  // --images: which cases get PNGs in --report
+
+    IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
+};
+
+// --root and --meshes; with `outputs` also --json, --report, --junit, --gradescope, --timeout, --memory-limit, --no-isolation.
+void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
+
+struct CheckArgs {
+    CommonOptions common;
+    std::string task, vert, frag, project, assets, submission, cross_check;
+    std::string precision = "browser", convention = "shaderlab";
+    std::vector<std::string> binds, params;
+};
+
+// check's options and positional arguments.
+void add_check_options(CLI::App* cmd, CheckArgs& args);
+
+// Parses check's arguments as they come after `glint check`; throws CLI::ParseError.
+CheckArgs parse_check_arguments(const std::vector<std::string>& args);
+
+}  // namespace glint

@@ -1,0 +1,17 @@
+#include "outcome/case_outcome.hpp"
+
+namespace glint {
+
+CaseEvidence evidence_of(const CaseOutcome& c) {
+    return {c.verdict == Verdict::failed && c.reference_drift.value_or(0) == 0,
+            c.closest_variant_failing_fraction * double(c.metrics.pixels), c.closest_variant_rmse, c.explaining, c.fit};
+}
+
+std::vector<CaseEvidence> evidence_of(const std::vector<CaseOutcome>& cases) {
+    std::vector<CaseEvidence> out;
+    out.reserve(cases.size());
+    for (const auto& c : cases) out.push_back(evidence_of(c));
+    return out;
+}
+
+}  // namespace glint
