@@ -1,8 +1,9 @@
-# The harness library, one folder per stage of the data flow:
-#   case/ -> scene/ (+ mesh/) -> gl/ (render) | reference/ (CPU) -> compare/ -> report/
-# shader/ is glslang's validation; run/ is the executor that drives a case
-# through both paths; cli/ is the glint executable.
-# project/ reads ShaderLabWeb's saved projects (.json, or .zip through libzip).
+# The harness library. Its folders, what each holds and what each may include,
+# are the table in docs/architecture.md (tests/layering keeps it):
+#   case/ -> scene/ (+ shader/, mesh/) -> gl/ (render) | reference/ (CPU) -> compare/
+#   -> diagnose/ -> outcome/ (the results) -> report/ (for people and tools)
+# run/ drives a shader pair through it, check/ one student's check or a batch,
+# grade/ a class, cli/ (the glint executable) the verbs.
 add_library(glint_core STATIC
   util/allocator_tuning.cpp
   util/parallel.cpp

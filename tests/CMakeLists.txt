@@ -7,6 +7,8 @@ option(GLINT_DATA_TESTS_ONLY "Register only the case, corpus and CLI tests" OFF)
 if(NOT GLINT_DATA_TESTS_ONLY)
   # Unit tests of the library's pieces.
   add_subdirectory(unit)
+  # The folder table of docs/architecture.md, kept: no include against it, no cycle.
+  add_subdirectory(layering)
   # The CPU rasteriser's coverage against llvmpipe's on awkward triangles.
   add_subdirectory(raster)
   # glint sweep: knob parser, a small sweep end to end, the verb's command line.
