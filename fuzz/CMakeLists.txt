@@ -7,6 +7,8 @@
 #   fuzz/fuzz_obj_loader  OBJ meshes              seeds: cases/meshes/, fuzz/seeds/obj/
 #   fuzz/fuzz_project     projects, .json and .zip seeds: tests/project/data/, fuzz/seeds/project/, generated projects
 #   fuzz/fuzz_info_log    info logs, #version     seeds: fuzz/seeds/info_log/, shaders/
+#   fuzz/fuzz_bind        --bind specs, every uniform type  seeds: fuzz/seeds/bind/
+#   fuzz/fuzz_grade_walk  submission discovery over a built tree with links  seeds: fuzz/seeds/grade_walk/
 set(GLINT_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in ctest")
 
 set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/seeds")
@@ -16,8 +18,10 @@ set(fuzz_obj_loader_seeds "${PROJECT_SOURCE_DIR}/cases/meshes" "${seeds}/obj")
 set(fuzz_project_seeds "${PROJECT_SOURCE_DIR}/tests/project/data" "${seeds}/project"
     "${PROJECT_BINARY_DIR}/tests/project/projects")  # project/generate writes these
 set(fuzz_info_log_seeds "${seeds}/info_log" "${PROJECT_SOURCE_DIR}/shaders")
+set(fuzz_bind_seeds "${seeds}/bind")
+set(fuzz_grade_walk_seeds "${seeds}/grade_walk")
 
-foreach(target IN ITEMS fuzz_case_file fuzz_obj_loader fuzz_project fuzz_info_log)
+foreach(target IN ITEMS fuzz_case_file fuzz_obj_loader fuzz_project fuzz_info_log fuzz_bind fuzz_grade_walk)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE glint_core)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

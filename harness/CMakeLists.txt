@@ -8,6 +8,7 @@ add_library(glint_core STATIC
   util/parallel.cpp
   util/atomic_file.cpp
   util/input_limits.cpp
+  util/printable.cpp
   case/case_file.cpp
   scene/task.cpp
   scene/scene.cpp
@@ -59,6 +60,7 @@ add_library(glint_core STATIC
   run/reference_images.cpp
   run/suite_runner.cpp
   grade/submission.cpp
+  grade/submission_files.cpp
   grade/grade_result.cpp
   grade/grade_runner.cpp
   grade/autograder_script.cpp
@@ -96,6 +98,7 @@ add_executable(glint
   cli/check_verb.cpp
   cli/check_batch.cpp
   cli/batch_verb.cpp
+  cli/batch_entries.cpp
   cli/export_verb.cpp
   cli/run_verb.cpp
   cli/bless_verb.cpp

@@ -14,6 +14,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "cli/batch_entries.hpp"
 #include "cli/check_batch.hpp"
 #include "cli/verbs.hpp"
 #include "util/atomic_file.hpp"
@@ -61,16 +62,31 @@ std::vector<Named> read_list(const std::string& file) {
     return out;
 }
 
+// Whatever the file system says about OUT/NAME (a part that is a file, no
+// room): the list's input or the output location, never an internal error.
+template <class F>
+void for_entry(const std::string& list, const std::string& name, F&& f) {
+    try {
+        f();
+    } catch (const fs::filesystem_error& e) {
+        throw OutputError(fmt::format("{}: entry '{}': {}", list, name, e.code().message()));
+    }
+}
+
 int run_batch(const BatchArgs& a) {
     auto entries = read_list(a.list);
     const fs::path out = fs::absolute(a.out);
+    std::vector<std::string> names;
+    for (const auto& n : entries) names.push_back(n.name);
+    check_batch_names(names, a.list, out);
     for (auto& n : entries) {
-        const fs::path base = out / n.name;
-        fs::create_directories(base.parent_path());
-        // Nothing stale: a test reading these files must see this run's results or none.
-        for (const char* ext : {".json", ".out", ".exit"}) fs::remove(base.string() + ext);
-        const bool has_json = std::find(n.entry.args.begin(), n.entry.args.end(), "--json") != n.entry.args.end();
-        if (!has_json) n.entry.args.insert(n.entry.args.end(), {"--json", base.string() + ".json"});
+        const fs::path base = out / fs::path(n.name).lexically_normal();
+        for_entry(a.list, n.name, [&] {
+            fs::create_directories(base.parent_path());
+            // Nothing stale: a test reading these files must see this run's results or none.
+            for (const char* ext : {".json", ".out", ".exit"}) fs::remove(base.string() + ext);
+        });
+        if (!names_json_file(n.entry.args)) n.entry.args.insert(n.entry.args.end(), {"--json", base.string() + ".json"});
     }
     std::vector<BatchEntry> plain;
     for (const auto& n : entries) plain.push_back(n.entry);
@@ -78,7 +94,7 @@ int run_batch(const BatchArgs& a) {
     WorkerPoolOptions pool;
     pool.workers = a.jobs;
     run_check_batch(plain, pool, [&](size_t i, BatchEntryResult r) {
-        const std::string base = (out / entries[i].name).string();
+        const std::string base = (out / fs::path(entries[i].name).lexically_normal()).string();
         write_file_atomically(base + ".out", r.output);
         write_file_atomically(base + ".exit", fmt::format("{}\n", r.exit_code));
         ++tally[r.exit_code];

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include "cli/batch_entries.hpp"
 #include "cli/check_job.hpp"
 #include "util/error.hpp"
 
@@ -42,6 +43,11 @@ std::unique_ptr<CheckJob> prepare(const BatchEntry& e, BatchEntryResult& result)
     CheckArgs args;
     add_check_options(&app, args);
     std::vector<std::string> reversed(e.args.rbegin(), e.args.rend());  // CLI11 consumes from the back
+    if (const auto why = unknown_check_option(app, e.args)) {
+        result.exit_code = 3;
+        result.output = fmt::format("glint check: {}\n", *why);
+        return nullptr;
+    }
     try {
         app.parse(reversed);
     } catch (const CLI::ParseError& err) {

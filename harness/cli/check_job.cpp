@@ -9,6 +9,7 @@
 
 #include "crosscheck/cross_check.hpp"
 #include "grade/submission.hpp"
+#include "grade/submission_files.hpp"
 #include "project/project_case.hpp"
 #include "project/project_file.hpp"
 #include "scene/param_overrides.hpp"
@@ -122,6 +123,7 @@ void CheckJob::State::prepare() {
     if (cases.empty()) throw InputError(fmt::format("no cases for task {} in {}", a.task, paths.cases().string()));
 
     if (!a.project.empty()) {
+        refuse_project_links(a.submission, a.project);
         project = load_project(a.project);
         project_binding = bind_project(*project, user_binds);
         group.shaders = project->shaders;
@@ -130,7 +132,7 @@ void CheckJob::State::prepare() {
         project_scene = project_case(*project, *task, user_binds, params, {a.assets, scratch.path});
         if (project_scene.c) cases.push_back(std::move(*project_scene.c));
     } else {
-        group.shaders = {read_shader_file(a.vert), read_shader_file(a.frag)};
+        group.shaders = read_check_shaders(a.submission, a.vert, a.frag);
         group.binds = user_binds;
     }
 

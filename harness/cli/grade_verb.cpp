@@ -19,6 +19,7 @@
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
+#include "util/printable.hpp"
 #include "util/stopwatch.hpp"
 
 namespace glint {
@@ -59,7 +60,7 @@ public:
         const int filled = p.total ? int(bar * p.done / p.total) : bar;
         const int secs = int(p.elapsed_s);
         std::string running;
-        for (const auto& n : p.running) running += (running.empty() ? "" : ", ") + n;
+        for (const auto& n : p.running) running += (running.empty() ? "" : ", ") + printable(n);  // not obeyed
         std::string hashes(size_t(filled), '#'), dots(size_t(bar - filled), '.');
         std::string text = fmt::format(" {}/{}  {}:{:02}  {}", p.done, p.total, secs / 60, secs % 60, running);
         const size_t room = size_t(std::max(0, width - bar - 3));

@@ -9,6 +9,7 @@
 #include "cli/version.hpp"
 #include "util/allocator_tuning.hpp"
 #include "util/error.hpp"
+#include "util/printable.hpp"
 
 int main(int argc, char** argv) {
     using namespace glint;
@@ -17,6 +18,11 @@ int main(int argc, char** argv) {
                  "Exit codes: 0 every case passes, 1 some case fails, 2 a shader was rejected, 3 usage, input or output error,\n"
                  "4 internal error (a bug in glint), 5 cannot check (a texture sampler no --bind gives a texture)."};
     app.require_subcommand(1);
+    // A usage error quotes the argument it could not take, which may come from
+    // a file name a student chose: its control bytes are shown, not obeyed.
+    app.failure_message([](const CLI::App* a, const CLI::Error& e) {
+        return printable(CLI::FailureMessage::simple(a, e), true);
+    });
     // The driver is asked only when --version is given.
     app.set_version_flag("--version", [] { return version_text(); });
     const std::vector<Verb> verbs{add_check_verb(app), add_run_verb(app), add_bless_verb(app), add_grade_verb(app), add_sweep_verb(app),
@@ -51,7 +57,7 @@ int main(int argc, char** argv) {
         std::cerr << "glint: out of memory reading the input (is a file far larger than it should be?)\n";
         return kExitUsage;
     } catch (const std::exception& e) {
-        std::cerr << "glint: internal error: " << e.what() << "\n";
+        std::cerr << "glint: internal error: " << printable(e.what(), true) << "\n";
         return 4;
     }
     return kExitUsage;

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "report/outcome_text.hpp"
+#include "util/printable.hpp"
 
 namespace glint {
 
@@ -94,7 +95,7 @@ std::string first_shader_error(const nlohmann::json& report) {
 
 GradeResult invalid_submission(const Submission& s) {
     GradeResult r;
-    r.submission = s.name;
+    r.submission = printable(s.name);  // a folder name is the student's bytes: ESC shown, not obeyed
     r.verdict = GradeVerdict::input_error;
     r.diagnosis = one_line(s.problem);
     return r;
@@ -103,7 +104,7 @@ GradeResult invalid_submission(const Submission& s) {
 GradeResult classify_check(const Submission& s, const CheckExit& exit, const std::optional<nlohmann::json>& report,
                            std::string_view output) {
     GradeResult r;
-    r.submission = s.name;
+    r.submission = printable(s.name);  // a folder name is the student's bytes: ESC shown, not obeyed
     const bool have = report && report->is_object();
     std::string first_failure_reason;
     bool timed_out = false, crashed = false, any_compared_failure = false;

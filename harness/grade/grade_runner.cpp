@@ -24,11 +24,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-std::string file_argument(const fs::path& name) {
-    const std::string s = name.string();
-    return !s.empty() && s[0] == '-' ? "./" + s : s;  // never read as an option
-}
-
 std::string read_prefix(const fs::path& file, size_t limit) {
     std::ifstream in(file, std::ios::binary);
     std::string out(limit, '\0');
@@ -102,13 +97,10 @@ pid_t spawn_check(const Submission& s, const GradeOptions& o, const fs::path& ou
 
 std::vector<std::string> check_arguments(const Submission& s, const GradeOptions& o) {
     const fs::path out = fs::absolute(o.out_dir / s.name);
-    std::vector<std::string> a{"check", "--task", o.task};
-    if (s.kind == Submission::Kind::project) {
-        a.insert(a.end(), {"--project", file_argument(s.project)});
-    } else {
-        a.push_back(file_argument(s.vertex));
-        a.push_back(file_argument(s.fragment));
-    }
+    // The check finds the files itself, as the autograder's does: one reading
+    // of the folder that follows no link, however the files are nested, and
+    // no file name that could be taken for an option.
+    std::vector<std::string> a{"check", "--task", o.task, "--submission", "."};
     a.insert(a.end(), {"--json", (out / "check.json").string(), "--report", (out / "report").string(), "--images",
                        o.images, "--timeout", fmt::format("{}", o.timeout_s)});
     a.insert(a.end(), o.extra.begin(), o.extra.end());

@@ -2,10 +2,13 @@
 
 #include <cctype>
 #include <charconv>
+#include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
 #include "util/error.hpp"
+#include "util/printable.hpp"
 
 namespace glint {
 namespace {
@@ -37,9 +40,13 @@ class Parser {
 public:
     Parser(std::string_view text, std::string_view label) : text_(text), label_(label) {}
 
+    // The expression is shown escaped (a NUL would end the message before the
+    // caret, an ESC would reach the terminal), with the caret and the column
+    // counted in what is shown.
     [[noreturn]] void fail(size_t at, const std::string& what) const {
-        throw InputError(fmt::format("{}: {} (at column {})\n    {}\n    {}^", label_, what, at + 1, text_,
-                                     std::string(at, ' ')));
+        const size_t column = printable_columns(text_, at);
+        throw InputError(fmt::format("{}: {} (at column {})\n    {}\n    {}^", printable(label_), what, column + 1,
+                                     printable(text_), std::string(column, ' ')));
     }
     void skip_spaces() {
         while (pos_ < text_.size() && text_[pos_] == ' ') ++pos_;
@@ -69,7 +76,11 @@ public:
         double d = 0.0;
         const char* begin = text_.data() + pos_;
         auto [ptr, ec] = std::from_chars(begin, text_.data() + text_.size(), d);
+        if (ec == std::errc::result_out_of_range) fail(pos_, "a number beyond a 32-bit float (at most 3.4e38)");
         if (ec != std::errc() || ptr == begin) return std::nullopt;
+        // GL hands the shader fp32: a number past FLT_MAX would arrive as infinity.
+        if (!std::isfinite(d) || std::fabs(d) > double(std::numeric_limits<float>::max()))
+            fail(pos_, fmt::format("{:g} is beyond a 32-bit float (at most 3.4e38)", d));
         pos_ += size_t(ptr - begin);
         return d;
     }
@@ -93,6 +104,7 @@ BindExpression BindExpression::parse(std::string_view text, std::string_view lab
         p.skip_spaces();
     }
     int vector = 1;
+    double constant = 1.0;
     while (true) {
         Factor f;
         const size_t start = p.pos();
@@ -100,6 +112,12 @@ BindExpression BindExpression::parse(std::string_view text, std::string_view lab
             const auto n = p.number();
             if (!n) p.fail(start, "expected a number");
             f.number = *n;
+            // The numbers' product is known now; the scene's values multiply it
+            // later and are checked when the uniform is evaluated.
+            constant *= *n;
+            if (std::fabs(constant) > double(std::numeric_limits<float>::max()))
+                p.fail(start, fmt::format("the product of the numbers so far is {:g}, beyond a 32-bit float "
+                                          "(at most 3.4e38)", constant));
         } else if (name_start(p.peek()) || p.peek() == '"' || p.peek() == '\'') {
             const auto [at, name] = p.name();
             f.semantic = find_semantic(name);

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "util/error.hpp"
+#include "util/printable.hpp"
 
 namespace glint {
 
@@ -105,6 +106,22 @@ std::vector<std::string> element_names(const ReflectedVariable& u) {
     return names;
 }
 
+// The constant's text with a caret under its `index`th comma-separated item
+// (one item fills a whole vector, so a larger index is the first item).
+std::string caret_under_item(std::string_view spec, size_t index) {
+    size_t start = 0;
+    for (size_t k = 0; k < index; ++k) {
+        const size_t comma = spec.find(',', start);
+        if (comma == std::string_view::npos) {
+            start = 0;
+            break;
+        }
+        start = comma + 1;
+    }
+    while (start < spec.size() && spec[start] == ' ') ++start;
+    return fmt::format("\n    {}\n    {}^", printable(spec), std::string(printable_columns(spec, start), ' '));
+}
+
 const std::string* find_override(const BindOverrides& overrides, const std::string& name) {
     if (auto it = overrides.find(name); it != overrides.end()) return &it->second;
     if (auto it = overrides.find(base_name(name)); it != overrides.end()) return &it->second;
@@ -146,6 +163,12 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
                 if (const Semantic* s = find_semantic(*spec); s && s->kind == SemanticKind::uniform) {
                     b.semantic = s;
                 } else if (auto v = parse_value(*spec, u.type)) {
+                    if (const auto bad = unrepresentable_component(*v)) {
+                        problems.push_back(fmt::format("--bind {}={}: uniform {} is {}, and {}{}", key, *spec, name,
+                                                       glsl_type_name(u.type), bad->why,
+                                                       caret_under_item(*spec, bad->index)));
+                        continue;
+                    }
                     b.constant = *v;
                 } else {
                     // Not a name nor a constant: an expression of semantics, or a mistake it points at.
@@ -279,6 +302,17 @@ std::vector<UniformValue> evaluate_uniforms(const Binding& binding, const Scene&
     std::string zeroed;
     for (const auto& u : binding.uniforms) {
         if (auto v = evaluate_one(u, scene)) {
+            // An expression's product can overflow what its factors do not
+            // (1e38*Light Position); GL would hand the shader infinity and the
+            // FAIL would be blamed on the shader.
+            if (const auto bad = unrepresentable_component(*v)) {
+                const std::string text =
+                    u.expression ? u.expression->text() : std::string(u.semantic ? u.semantic->name : "");
+                throw InputError(fmt::format(
+                    "uniform {} ({}) is {} in this case's scene: component {} {}; nothing was judged\n    {}\n    {}",
+                    u.name, glsl_type_name(u.type), format_value(*v), bad->index, bad->why, printable(text),
+                    std::string(std::max<size_t>(1, printable_columns(text, text.size())), '^')));
+            }
             out.push_back({u.name, std::move(*v)});
             continue;
         }

@@ -3,12 +3,14 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <limits>
 #include <set>
 #include <string_view>
 
 #include <fmt/format.h>
 
 #include "util/error.hpp"
+#include "util/printable.hpp"
 
 namespace glint {
 namespace {
@@ -47,7 +49,12 @@ std::string_view trim(std::string_view s) {
     return s;
 }
 
-std::optional<std::vector<double>> parse_numbers(std::string_view text) {
+// Comma-separated numbers, each finite as the fp32 GL gives the shader (the
+// reference works in fp64, so 1e308 would be a different scene on each side
+// and the FAIL blamed on the shader). `bad` gets the offset of a number that
+// is out of range (npos when the text is simply not numbers).
+std::optional<std::vector<double>> parse_numbers(std::string_view text, size_t& bad) {
+    bad = std::string_view::npos;
     std::vector<double> out;
     size_t start = 0;
     while (start <= text.size()) {
@@ -56,8 +63,13 @@ std::optional<std::vector<double>> parse_numbers(std::string_view text) {
         const std::string_view item = trim(text.substr(start, end - start));
         double d = 0.0;
         auto [ptr, ec] = std::from_chars(item.data(), item.data() + item.size(), d);
-        if (item.empty() || ec != std::errc() || ptr != item.data() + item.size() || !std::isfinite(d))
+        const bool whole = !item.empty() && ptr == item.data() + item.size();
+        if (whole && (ec == std::errc::result_out_of_range ||
+                      (ec == std::errc() && !(std::fabs(d) <= double(std::numeric_limits<float>::max()))))) {
+            bad = size_t(item.data() - text.data());
             return std::nullopt;
+        }
+        if (!whole || ec != std::errc()) return std::nullopt;
         out.push_back(d);
         start = end + 1;
     }
@@ -111,7 +123,13 @@ ParamOverrides parse_param_flags(const std::vector<std::string>& flags, Task tas
             out.light_at_camera = true;
             continue;
         }
-        const auto numbers = parse_numbers(text);
+        size_t bad = std::string_view::npos;
+        const auto numbers = parse_numbers(text, bad);
+        if (bad != std::string_view::npos)
+            throw InputError(fmt::format("--param {}: {} takes finite numbers within a 32-bit float's range (at most "
+                                         "3.4e38), as GL gives them to the shader\n    {}\n    {}^",
+                                         flag, info->name, printable(flag),
+                                         std::string(printable_columns(flag, eq + 1 + bad), ' ')));
         if (!numbers || int(numbers->size()) != info->arity)
             throw InputError(fmt::format("--param {}: {} takes {}", flag, info->name,
                                          info->arity == 1                     ? "one finite number"

@@ -1,6 +1,8 @@
 #include "scene/value.hpp"
 
 #include <charconv>
+#include <cmath>
+#include <limits>
 
 #include <fmt/format.h>
 
@@ -98,6 +100,30 @@ std::optional<Value> parse_value(std::string_view text, GlslType type) {
     if (value.data.size() == 1 && n > 1 && !is_matrix(type)) value.data.assign(n, value.data[0]);
     if (static_cast<int>(value.data.size()) != n) return std::nullopt;
     return value;
+}
+
+std::optional<Unrepresentable> unrepresentable_component(const Value& value) {
+    const GlslType t = value.type;
+    const bool integer = t == GlslType::int_ || t == GlslType::ivec2 || t == GlslType::ivec3 || t == GlslType::ivec4;
+    const bool boolean = t == GlslType::bool_ || t == GlslType::bvec2 || t == GlslType::bvec3 || t == GlslType::bvec4;
+    for (size_t i = 0; i < value.data.size(); ++i) {
+        const double d = value.data[i];
+        if (!std::isfinite(d)) return Unrepresentable{i, fmt::format("{} is not a finite number", d)};
+        if (t == GlslType::uint_) {
+            if (d < 0 || d > double(std::numeric_limits<unsigned>::max()) || d != std::floor(d))
+                return Unrepresentable{i, fmt::format("{:g} is not a uint (a whole number from 0 to 4294967295)", d)};
+        } else if (integer || boolean) {
+            // A bool is uploaded as an int too (any non-zero int is true).
+            if (d < double(std::numeric_limits<int>::min()) || d > double(std::numeric_limits<int>::max()) ||
+                (integer && d != std::floor(d)))
+                return Unrepresentable{i, fmt::format("{:g} is not an int (a whole number from -2147483648 to "
+                                                      "2147483647)", d)};
+        } else if (std::fabs(d) > double(std::numeric_limits<float>::max())) {
+            return Unrepresentable{i, fmt::format("{:g} is beyond a 32-bit float (at most 3.4e38), which is what GL "
+                                                  "gives the shader", d)};
+        }
+    }
+    return std::nullopt;
 }
 
 std::string format_value(const Value& value) {

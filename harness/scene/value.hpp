@@ -34,4 +34,15 @@ struct Value {
 std::optional<Value> parse_value(std::string_view text, GlslType type);
 std::string format_value(const Value& value);
 
+// GL receives a uniform as fp32, int or uint: a component it cannot hold
+// (NaN, infinity, beyond FLT_MAX; an int that is fractional or past INT_MAX; a
+// negative uint) would reach the shader as something else, and the converting
+// cast itself is undefined behaviour. The index of the first such component and
+// why, or nullopt when GL takes every component as it is.
+struct Unrepresentable {
+    size_t index = 0;
+    std::string why;
+};
+std::optional<Unrepresentable> unrepresentable_component(const Value& value);
+
 }  // namespace glint

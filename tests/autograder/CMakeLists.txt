@@ -19,3 +19,10 @@ glint_autograder_usage_test(no-out 3 "--out is required" --task phong)
 glint_autograder_usage_test(bad-bind 3 "--bind" --task phong --out "${out}" --bind nonsense)
 glint_autograder_usage_test(bad-param 3 "--param" --task lambert --out "${out}" --param shininess=8)
 glint_autograder_usage_test(missing-deb 3 "no such file" --task phong --out "${out}" --deb /nonexistent/glint.deb)
+
+# Links out of the submission refused without their contents; a nested pair graded (issue 22; issue 21, item 4).
+add_test(NAME autograder/hostile-submission
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_submission.cmake)
+set_tests_properties(autograder/hostile-submission PROPERTIES TIMEOUT 600 LABELS autograder)

@@ -209,25 +209,23 @@ TEST(SummaryCsv, HeaderRowsAndQuoting) {
     EXPECT_EQ(csv_field("plain"), "plain");
 }
 
-TEST(CheckArguments, PairProjectAndPassThrough) {
+TEST(CheckArguments, TheCheckFindsTheFilesItselfAndFlagsPassThrough) {
     GradeOptions o;
     o.task = "lambert";
     o.out_dir = "/tmp/out";
     o.timeout_s = 5;
     o.extra = {"--root", "/r"};
     Submission s = pair_submission("amy");
-    s.vertex = "-x.vert";
+    s.vertex = "-x.vert";  // never an argument, so never taken for an option
     const auto a = check_arguments(s, o);
-    const std::vector<std::string> want{"check", "--task", "lambert", "./-x.vert", "shader.frag",
+    const std::vector<std::string> want{"check", "--task", "lambert", "--submission", ".",
                                         "--json", "/tmp/out/amy/check.json", "--report", "/tmp/out/amy/report",
                                         "--images", "failing", "--timeout", "5", "--root", "/r"};
     EXPECT_EQ(a, want);
+    // An export is found the same way (the same discovery, which follows no link).
     s.kind = Submission::Kind::project;
     s.project = "shaderlab.json";
-    const auto p = check_arguments(s, o);
-    ASSERT_GE(p.size(), 5u);
-    EXPECT_EQ(p[3], "--project");
-    EXPECT_EQ(p[4], "shaderlab.json");
+    EXPECT_EQ(check_arguments(s, o), want);
 }
 
 }  // namespace

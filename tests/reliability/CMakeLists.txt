@@ -1,7 +1,7 @@
 # Reliability under hostile input and faults (issue 11): every input here has
 # its expected exit code and message. Unit-level checks are in the gtest
 # programs (labels unit;reliability); the CLI's in the reliability/ tests.
-add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp)
+add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp hostile_round3_test.cpp)
 target_link_libraries(glint_reliability_tests PRIVATE glint_core GTest::gtest_main PkgConfig::LIBZIP)
 gtest_discover_tests(glint_reliability_tests
   TEST_PREFIX "reliability/"
@@ -88,3 +88,26 @@ add_test(NAME reliability/report-dir-whole-or-marked
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DOUT=${out}/marked" "-DROOT=${PROJECT_SOURCE_DIR}"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/report_marker.cmake")
 set_tests_properties(reliability/report-dir-whole-or-marked PROPERTIES LABELS reliability)
+
+# 5. Hostile submissions, round 3 (issue 22) and nested submissions (issue 21, item 4).
+add_test(NAME reliability/grade-links-and-names
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DSOURCE=${PROJECT_SOURCE_DIR}"
+                 "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/grade-links" -P "${CMAKE_CURRENT_SOURCE_DIR}/grade_links.cmake")
+add_test(NAME reliability/batch-hostile-lists
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DSOURCE=${PROJECT_SOURCE_DIR}"
+                 "-DWORK=${CMAKE_CURRENT_BINARY_DIR}/batch-lists" -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_lists.cmake")
+set_tests_properties(reliability/grade-links-and-names reliability/batch-hostile-lists PROPERTIES LABELS reliability
+                     TIMEOUT 300)
+set(phong_pair "${shaders}/phong.vert" "${shaders}/phong.frag")
+glint_hostile(bind-nan 3 "--bind ka=nan: uniform ka is float, and nan is not a finite number\n    nan\n    \\^"
+              check --task phong ${phong_pair} --bind ka=nan ${glint_root_args})
+glint_hostile(bind-inf-vector 3 "inf is not a finite number\n    1,inf,1\n      \\^"
+              check --task phong ${phong_pair} --bind "objectColor=1,inf,1" ${glint_root_args})
+glint_hostile(bind-overflowing-product 3 "1e\\+308 is beyond a 32-bit float.*\n    1e308\\*1e308\n    \\^"
+              check --task phong ${phong_pair} "--bind" "ka=1e308*1e308" ${glint_root_args})
+glint_hostile(param-beyond-float 3 "object_color takes finite numbers within a 32-bit float's range.*\n +\\^"
+              check --task phong ${phong_pair} --param object_color=1e308,1,1 ${glint_root_args})
+string(ASCII 27 esc_byte)
+file(WRITE "${out}/control-bytes.frag" "void main() {}\n// ${esc_byte}[2J\n")
+glint_hostile(shader-with-control-bytes 3 "control-bytes.frag:2: not a text file \\(byte 0x1b\\)"
+              check --task lambert "${shaders}/lambert.vert" "${out}/control-bytes.frag" ${glint_root_args})
