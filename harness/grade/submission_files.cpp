@@ -27,6 +27,7 @@ public:
     }
     Fd(const Fd&) = delete;
     Fd& operator=(const Fd&) = delete;
+    Fd(Fd&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
     Fd& operator=(Fd&& o) noexcept {
         std::swap(fd_, o.fd_);
         return *this;
@@ -125,8 +126,13 @@ void require_text(const ShaderFile& file) {
 
 namespace {
 
+// with_submission made `file` as DIR/relative (or relative for "."): take DIR
+// off again, a trailing separator or "./" in DIR being no different.
 fs::path relative_to(const std::string& submission, const std::string& file) {
-    return submission == "." ? fs::path(file) : fs::path(file).lexically_relative(submission);
+    fs::path base = fs::path(submission).lexically_normal();
+    if (!base.has_filename()) base = base.parent_path();
+    if (base.empty() || base == ".") return fs::path(file).lexically_normal();
+    return fs::path(file).lexically_normal().lexically_relative(base);
 }
 
 }  // namespace

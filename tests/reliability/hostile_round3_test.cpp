@@ -113,12 +113,14 @@ TEST_F(Tree, ReadingBelowTheFolderNeverFollowsALink) {
     EXPECT_NE(folder_link.find("out is a symbolic link"), std::string::npos) << folder_link;
     EXPECT_NE(input_error_of([&] { read_submission_shader(alice, "../outside/shadow", "x"); }).find("leaves"),
               std::string::npos);
-    ASSERT_EQ(::mkfifo((alice / "pipe.frag").c_str(), 0600), 0);
-    EXPECT_NE(input_error_of([&] { read_submission_shader(alice, "pipe.frag", "pipe.frag"); }).find("not a regular file"),
+    const fs::path bob = root_ / "bob";
+    file("bob/a.vert");
+    ASSERT_EQ(::mkfifo((bob / "pipe.frag").c_str(), 0600), 0);
+    EXPECT_NE(input_error_of([&] { read_submission_shader(bob, "pipe.frag", "pipe.frag"); }).find("not a regular file"),
               std::string::npos);
     // Discovery says the FIFO is no shader, without opening it (which would wait for a writer).
-    EXPECT_NE(inspect_submission(alice).problem.find("pipe.frag: not a regular file"), std::string::npos)
-        << inspect_submission(alice).problem;
+    EXPECT_NE(inspect_submission(bob).problem.find("pipe.frag: not a regular file"), std::string::npos)
+        << inspect_submission(bob).problem;
 }
 
 TEST_F(Tree, CheckSubmissionReadsThroughTheSameGuard) {
