@@ -17,7 +17,7 @@ file(CREATE_LINK "${secret}" "${class}/alice/lambert.frag" SYMBOLIC)
 file(COPY "${broken}/shader.vert" "${broken}/shader.frag" DESTINATION "${class}/carol/hw3/src")
 file(CREATE_LINK "carol" "${class}/bob" SYMBOLIC)
 file(CREATE_LINK "loop" "${class}/loop" SYMBOLIC)
-file(WRITE "${class}/esc${esc}[31mname/README.txt" "nothing here\n")
+file(WRITE "${class}/esc${esc}name/README.txt" "nothing here\n")  # (no "[": it would join CMake list items)
 file(COPY "${SOURCE}/shaders/lambert.vert" DESTINATION "${class}/dave")
 file(WRITE "${class}/dave/lambert.frag" "void main() {}\n${esc}[2J binary\n")
 
@@ -37,12 +37,12 @@ endif()
 file(READ "${WORK}/graded/summary.csv" csv)
 message("${csv}")
 foreach(row
-    "alice,input-error,0,0,0.000,lambert.frag is a symbolic link"
-    "bob,input-error,0,0,0.000,a symbolic link, not a folder"
+    "alice,input-error,0,0,0.000,\"?lambert.frag is a symbolic link"
+    "bob,input-error,0,0,0.000,\"?a symbolic link, not a folder"
     "carol,rejected,"
-    "dave,input-error,0,0,0.000,lambert.frag:2: not a text file \\(byte 0x1b\\)"
-    "esc\\\\x1b\\[31mname,input-error,0,0,0.000,no shaders"
-    "loop,input-error,0,0,0.000,a symbolic link, not a folder")
+    "dave,input-error,0,0,0.000,\"?lambert.frag:2: not a text file \\(byte 0x1b\\)"
+    "esc\\\\x1bname,input-error,0,0,0.000,\"?no shaders"
+    "loop,input-error,0,0,0.000,\"?a symbolic link, not a folder")
   if(NOT csv MATCHES "\n\"?${row}")
     message(FATAL_ERROR "summary.csv has no row matching: ${row}")
   endif()
