@@ -109,19 +109,17 @@ ShaderFile read_submission_shader(const fs::path& folder, const fs::path& relati
 }
 
 void require_text(const ShaderFile& file) {
-    // A NUL is glslang's to report, with its line, as a rejected shader (it
-    // quotes nothing there); any other control byte is refused here.
+    // A NUL too: glslang rejects it, but the driver still compiled the file
+    // and its error quoted "line 1", which for /proc/self/environ was the
+    // whole environment.
     const std::string_view text(file.text);
-    size_t at = 0;
-    for (;; ++at) {
-        at += std::min(first_non_text_byte(text.substr(at)), text.size() - at);
-        if (at >= text.size()) return;
-        if (text[at] != '\0') break;
-    }
+    const size_t at = first_non_text_byte(text);
+    if (at == std::string_view::npos) return;
     const size_t line = 1 + size_t(std::count(text.begin(), text.begin() + std::ptrdiff_t(at), '\n'));
-    throw InputError(fmt::format("{}:{}: not a text file (byte 0x{:02x}); a shader is GLSL text, so glint neither "
-                                 "compiles nor quotes it",
-                                 file.name, line, static_cast<unsigned char>(text[at])));
+    const auto byte = static_cast<unsigned char>(text[at]);
+    throw InputError(fmt::format("{}:{}: not a text file ({}); a shader is GLSL text, so glint neither compiles nor "
+                                 "quotes it",
+                                 file.name, line, byte == 0 ? std::string("a NUL byte") : fmt::format("byte 0x{:02x}", byte)));
 }
 
 namespace {

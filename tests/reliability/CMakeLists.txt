@@ -52,7 +52,7 @@ glint_hostile(project-binding-error-names-project 3 "unbound-uniform.json: canno
 # 3. Shaders: verdicts and rejections, never CRASH.
 glint_hostile(version-number-huge 2 "version-huge.vert:1: error"
               check --task lambert "${data}/shaders/version-huge.vert" "${data}/shaders/version-huge.frag" ${glint_root_args})
-glint_hostile(nul-byte 2 "nul-byte.frag:21: error: a NUL byte in the source"
+glint_hostile(nul-byte 3 "nul-byte.frag:21: not a text file \\(a NUL byte\\)"
               check --task lambert "${shaders}/lambert.vert" "${data}/shaders/nul-byte.frag" ${glint_root_args})
 glint_hostile(identifier-100k-characters 2 "long-identifier.frag:[0-9]+: error: .*too long"
               check --task lambert "${shaders}/lambert.vert" "${made}/long-identifier.frag" ${glint_root_args})

@@ -141,8 +141,10 @@ TEST(NotText, ControlBytesAreNamedNotQuoted) {
     const std::string m = input_error_of([&] { require_text(esc); });
     EXPECT_NE(m.find("phong.frag:2: not a text file (byte 0x1b)"), std::string::npos) << m;
     EXPECT_EQ(m.find("binary"), std::string::npos) << "nothing of the file is quoted: " << m;
-    // A NUL alone stays glslang's to reject with its line (exit 2), quoting nothing.
-    EXPECT_NO_THROW(require_text({"a.frag", std::string("a=1\0b=2\0", 8)}));
+    // A NUL too: the driver compiled past glslang's rejection and quoted "line 1" (/proc/self/environ).
+    const std::string nul = input_error_of([&] { require_text({"a.frag", std::string("x\ny=1\0HOME=/root", 16)}); });
+    EXPECT_NE(nul.find("a.frag:2: not a text file (a NUL byte)"), std::string::npos) << nul;
+    EXPECT_EQ(nul.find("HOME"), std::string::npos) << nul;
     EXPECT_NO_THROW(require_text({"a.frag", "// caf\xe9 in Latin-1, tabs\t and CRLF\r\n"}));
     EXPECT_THROW(require_text({"a.frag", std::string("A=1\0\x7f", 5)}), InputError);
 }
