@@ -11,6 +11,7 @@ add_library(glint_core STATIC
   util/json_dump.cpp
   util/base64.cpp
   util/input_limits.cpp
+  util/printable.cpp
   case/case_file.cpp
   case/case_scene.cpp
   scene/task.cpp
@@ -70,6 +71,8 @@ add_library(glint_core STATIC
   check/check_job.cpp
   check/check_batch.cpp
   check/submission.cpp
+  check/submission_files.cpp
+  check/batch_entries.cpp
   grade/grade_result.cpp
   grade/grade_runner.cpp
   grade/autograder_script.cpp

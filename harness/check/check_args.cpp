@@ -1,5 +1,7 @@
 #include "check/check_args.hpp"
 
+#include "check/batch_entries.hpp"
+
 namespace glint {
 
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
@@ -79,8 +81,13 @@ CheckArgs parse_check_arguments(const std::vector<std::string>& args) {
     CLI::App app{"glint check"};
     CheckArgs out;
     add_check_options(&app, out);
+    if (const auto why = unknown_check_option(app, args)) throw CheckUsageError(*why);
     std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 consumes from the back
-    app.parse(reversed);
+    try {
+        app.parse(reversed);
+    } catch (const CLI::ParseError& e) {
+        throw CheckUsageError(e.what());
+    }
     return out;
 }
 

@@ -3,6 +3,7 @@
 // of `glint batch` and a graded submission (glint grade turns a submission
 // into them, for a worker or for a `glint check` process alike), and the
 // output and isolation options every verb that runs cases shares.
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -38,7 +39,14 @@ struct CheckArgs {
 // check's options and positional arguments.
 void add_check_options(CLI::App* cmd, CheckArgs& args);
 
-// Parses check's arguments as they come after `glint check`; throws CLI::ParseError.
+// What is wrong with a list of check's arguments (a batch entry's), in CLI11's words or ours.
+struct CheckUsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+// Parses check's arguments as they come after `glint check`. Throws
+// CheckUsageError, naming an option check does not have before CLI11 would
+// complain that --task is missing.
 CheckArgs parse_check_arguments(const std::vector<std::string>& args);
 
 }  // namespace glint

@@ -41,7 +41,7 @@ std::unique_ptr<CheckJob> prepare(const BatchEntry& e, BatchEntryResult& result)
     CheckArgs args;
     try {
         args = parse_check_arguments(e.args);
-    } catch (const CLI::ParseError& err) {
+    } catch (const CheckUsageError& err) {
         result.exit_code = ExitCode::usage;
         result.output = fmt::format("glint check: {}\n", err.what());
         return nullptr;

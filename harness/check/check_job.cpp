@@ -10,6 +10,7 @@
 #include "check/check_run.hpp"
 #include "crosscheck/cross_check.hpp"
 #include "check/submission.hpp"
+#include "check/submission_files.hpp"
 #include "project/project_case.hpp"
 #include "project/project_file.hpp"
 #include "scene/param_overrides.hpp"
@@ -118,6 +119,7 @@ void CheckJob::State::prepare() {
     if (cases.empty()) throw InputError(fmt::format("no cases for task {} in {}", a.task, paths.cases().string()));
 
     if (!a.project.empty()) {
+        refuse_project_links(a.submission, a.project);
         project = load_project(a.project);
         project_binding = bind_project(*project, user_binds);
         group.shaders = project->shaders;
@@ -126,7 +128,7 @@ void CheckJob::State::prepare() {
         project_scene = project_case(*project, *task, user_binds, params, {a.assets, scratch.path});
         if (project_scene.c) cases.push_back(std::move(*project_scene.c));
     } else {
-        group.shaders = {read_shader_file(a.vert), read_shader_file(a.frag)};
+        group.shaders = read_check_shaders(a.submission, a.vert, a.frag);
         group.binds = user_binds;
     }
 
