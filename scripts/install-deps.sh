@@ -15,6 +15,9 @@ packages=(
   gnuplot-nox
   chromium  # --cross-check browser (WebGL 2 on SwiftShader); tests/report and tests/crosscheck
   piglit    # glint export --piglit: its shader_runner checks the exported files (tests/piglit, bench/)
+  help2man  # the man page, generated from glint --help at build time (packaging/)
+  file      # cpack's DEB generator finds the ELF files for dpkg-shlibdeps with it
+  lintian man-db  # tests/install: lintian on the .deb, man -l on its page
 )
 
 missing=()
