@@ -72,33 +72,65 @@ if(DPKG_QUERY)
                   OUTPUT_VARIABLE GLINT_BUILD_MESA_VERSION ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
 endif()
 
-# The Debian 12 packages an installed glint needs at run time: the shared
-# libraries it links, and Mesa's EGL driver and llvmpipe, which libEGL loads
-# at run time (no linker sees them). One list for the .deb's Depends and for
-# the setup.sh that `glint autograder` writes.
+# Debian 12 packages an installed glint needs that no linker sees: libepoxy
+# dlopens libEGL (libglvnd), which loads Mesa's EGL driver, which loads
+# llvmpipe. The .deb depends on these plus what dpkg-shlibdeps reads from the
+# binary's NEEDED entries.
+set(GLINT_LOADED_PACKAGES libegl1 libegl-mesa0 libgl1-mesa-dri)
+# What the setup.sh that `glint autograder` writes installs before glint's
+# .deb: the packages of the shared libraries glint links, and the loaded ones.
+# Kept by hand because the binary carries it; install/autograder-packages
+# fails when a NEEDED library of the built binary is in none of them.
 set(GLINT_RUNTIME_PACKAGES
-    libc6 libstdc++6 libgcc-s1 libegl1 libegl-mesa0 libgl1-mesa-dri libepoxy0 libfmt9 libpng16-16 libzip4
-    libtinyobjloader2rc10 zlib1g)
+    libc6 libstdc++6 libgcc-s1 libepoxy0 libfmt9 libpng16-16 libzip4 libtinyobjloader2rc10 libtomlplusplus3
+    ${GLINT_LOADED_PACKAGES})
 set(GLINT_RECOMMENDED_PACKAGES gnuplot-nox chromium)  # glint sweep's plots; --cross-check browser
-
-add_subdirectory(harness)
 
 # cmake --install: glint on PATH, its data under share/glint.
 include(GNUInstallDirs)
+add_subdirectory(harness)
+# The copyright file, the Debian changelog, the man page, the bash completion.
+add_subdirectory(packaging)
+
 install(TARGETS glint RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY cases shaders references DESTINATION ${CMAKE_INSTALL_DATADIR}/glint)
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
 
 # cpack: a Debian package (build/release: cpack -G DEB).
+# The Debian revision is the top entry of packaging/debian/changelog, so the
+# package's Version and its changelog agree; a new upstream version needs a
+# new entry there (install/deb checks the two).
+file(STRINGS packaging/debian/changelog glint_changelog_top LIMIT_COUNT 1)
+if(NOT glint_changelog_top MATCHES "^glint \\(([^)-]+)-([^)]+)\\)")
+  message(FATAL_ERROR "packaging/debian/changelog: the top line is not 'glint (VERSION-REVISION) ...'")
+endif()
+if(NOT CMAKE_MATCH_1 STREQUAL PROJECT_VERSION)
+  message(WARNING "packaging/debian/changelog's top entry is ${CMAKE_MATCH_1}, the project is ${PROJECT_VERSION}: "
+                  "add a changelog entry for ${PROJECT_VERSION}")
+endif()
+set(CPACK_DEBIAN_PACKAGE_RELEASE ${CMAKE_MATCH_2})
 set(CPACK_GENERATOR DEB)
 set(CPACK_PACKAGE_NAME glint)
 set(CPACK_PACKAGE_VERSION ${PROJECT_VERSION})
-set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "headless conformance harness for GLSL lighting shaders (ShaderLabWeb)")
-set(CPACK_PACKAGE_CONTACT "glint maintainers <glint@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "headless conformance harness for GLSL lighting shaders")
+set(CPACK_PACKAGE_DESCRIPTION "glint checks a student's GLSL lighting shaders, written for ShaderLabWeb
+(WebGL 2, #version 300 es), against CPU reference implementations of five
+lighting models: Lambert, Gouraud, Phong, Blinn-Phong and flat shading. Each
+shader pair is validated with glslang, rendered headless on Mesa's llvmpipe
+through EGL and compared, with a tolerance derived from 8-bit quantisation,
+against a double-precision reference renderer; a failing check names the
+known mistake or the wrong parameters that explain the image.
+glint grade grades a class of submissions in isolated workers, and glint
+autograder writes a Gradescope autograder around this package.")
+set(CPACK_PACKAGE_CONTACT "glint maintainers <glint-maintainers@users.noreply.github.com>")
 set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
 set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION devel)
-string(REPLACE ";" ", " CPACK_DEBIAN_PACKAGE_DEPENDS "${GLINT_RUNTIME_PACKAGES}")
+set(CPACK_STRIP_FILES ON)
+# Depends: dpkg-shlibdeps on the packaged binary (each NEEDED library's package
+# with the version its symbols need), plus what libEGL loads.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+string(REPLACE ";" ", " CPACK_DEBIAN_PACKAGE_DEPENDS "${GLINT_LOADED_PACKAGES}")
 string(REPLACE ";" ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS "${GLINT_RECOMMENDED_PACKAGES}")
 include(CPack)
 

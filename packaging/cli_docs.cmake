@@ -5,7 +5,8 @@
 # binary does not take (nor miss one it does):
 #   OUT/glint.bash-completion   completes the verbs, each verb's options, and
 #                               the values of options whose help lists them as
-#                               "a | b | c" (--task)
+#                               "a | b | c" (--task) or CLI11 checks them
+#                               against a set (--images TEXT:{all,failing})
 #   OUT/glint.h2m               help2man's include: each verb's --help as a
 #                               COMMANDS section, and SEE ALSO
 #   OUT/glint.1, OUT/glint.1.gz help2man's page (only with HELP2MAN)
@@ -21,6 +22,8 @@ function(run_help out_var)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "glint ${ARGN} --help exited ${rc}:\n${text}${err}")
   endif()
+  # CLI11 names the program as it was run: the build tree's path here.
+  string(REPLACE "${GLINT}" "glint" text "${text}")
   set(${out_var} "${text}" PARENT_SCOPE)
 endfunction()
 
@@ -77,8 +80,13 @@ foreach(verb IN LISTS verbs)
     if(line MATCHES "^  (-[^ ]+)")
       string(REPLACE "," ";" names "${CMAKE_MATCH_1}")
       list(APPEND options ${names})
-      if(line MATCHES "^  [^ ]+ [^ ].*  +(([a-z0-9-]+ \\| )+[a-z0-9-]+)( |$)")
+      set(values "")
+      if(line MATCHES "^  [^ ]+ [A-Z]+:{([a-z0-9,-]+)}")  # CLI11's check: --images TEXT:{all,failing}
+        string(REPLACE "," " " values "${CMAKE_MATCH_1}")
+      elseif(line MATCHES "^  [^ ]+ [^ ].*  +(([a-z0-9-]+ \\| )+[a-z0-9-]+)( |$)")  # help: "a | b | c"
         string(REPLACE " | " " " values "${CMAKE_MATCH_1}")
+      endif()
+      if(NOT values STREQUAL "")
         foreach(name IN LISTS names)
           string(APPEND value_cases "        ${verb}:${name}) values='${values}' ;;\n")
         endforeach()

@@ -2,6 +2,10 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
+#include <fstream>
+#include <iterator>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -16,17 +20,35 @@ namespace {
 
 std::string esc(std::string_view s) { return escape_markup(s); }
 
-// A relative URL for a path under the report directory: every byte but the
-// unreserved ones and '/' percent-encoded.
-std::string url_path(std::string_view path) {
+// RFC 4648 base64 (with padding), for the data: URIs the images travel in.
+std::string base64(std::string_view bytes) {
+    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     std::string out;
-    for (unsigned char ch : path) {
-        if (std::isalnum(ch) || ch == '-' || ch == '.' || ch == '_' || ch == '~' || ch == '/')
-            out += char(ch);
-        else
-            out += fmt::format("%{:02X}", ch);
+    out.reserve((bytes.size() + 2) / 3 * 4);
+    size_t i = 0;
+    for (; i + 3 <= bytes.size(); i += 3) {
+        const uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
+        for (int shift : {18, 12, 6, 0}) out += kAlphabet[(v >> shift) & 63];
+    }
+    if (const size_t rest = bytes.size() - i; rest > 0) {
+        uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
+        if (rest == 2) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
+        out += kAlphabet[(v >> 18) & 63];
+        out += kAlphabet[(v >> 12) & 63];
+        out += rest == 2 ? kAlphabet[(v >> 6) & 63] : '=';
+        out += '=';
     }
     return out;
+}
+
+// The file's bytes, or nothing when it cannot be read (the figure is then left
+// out, as for an image the child never wrote).
+std::optional<std::string> read_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) return std::nullopt;
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) return std::nullopt;
+    return bytes;
 }
 
 const char* badge_class(Verdict v) {
@@ -182,6 +204,8 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
     h += "</div>\n<div class=\"case-body\">\n";
 
     // The images exist only where the isolated child rendered and wrote them.
+    // Each is embedded as a data: URI, so the page alone (moved, mailed,
+    // attached to a Gradescope result) still shows them.
     static const std::pair<const char*, const char*> kImages[] = {
         {"result.png", "student's shader"}, {"reference.png", "CPU reference"}, {"error.png", "error map"},
         // --cross-check browser, where Chromium and llvmpipe disagree away from edges.
@@ -191,8 +215,11 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         for (const auto& [file, caption] : kImages) {
             std::error_code ec;
             if (!fs::is_regular_file(dir / c.name / file, ec)) continue;
-            figures += fmt::format("<figure><img src=\"{}\" alt=\"{}: {}\"><figcaption>{}</figcaption></figure>\n",
-                                   esc(url_path(c.name + "/" + file)), esc(c.name), caption, caption);
+            const auto png = read_bytes(dir / c.name / file);
+            if (!png) continue;
+            figures += fmt::format("<figure><img src=\"data:image/png;base64,{}\" alt=\"{}: {}\"><figcaption>{}"
+                                   "</figcaption></figure>\n",
+                                   base64(*png), esc(c.name), caption, caption);
         }
     }
     if (!figures.empty()) h += "<div class=\"images\">\n" + figures + "</div>\n";
@@ -257,8 +284,9 @@ std::string html_report(const RunReport& r, const fs::path& dir) {
 
     std::string h;
     h += "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-    // Nothing but the images beside the page may load; no script runs.
-    h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src 'self' file:; "
+    // Nothing loads, not even a file beside the page: the images are data:
+    // URIs in it. No script runs.
+    h += "<meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; img-src data:; "
          "style-src 'unsafe-inline'; script-src 'none'\">\n";
     h += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
     h += fmt::format("<title>{}: {}</title>\n<style>{}</style>\n</head>\n<body>\n", esc(title), esc(word), kStyle);

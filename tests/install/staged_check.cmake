@@ -22,29 +22,8 @@ file(MAKE_DIRECTORY "${elsewhere}")
 file(COPY "${prefix}/share/glint/shaders/lambert.vert" "${prefix}/share/glint/shaders/lambert.frag"
      DESTINATION "${elsewhere}")
 
-function(installed_check glint_prefix)
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=GLINT_ROOT --unset=GLINT_MESHES
-                          "${glint_prefix}/bin/glint" --version
-                  WORKING_DIRECTORY "${elsewhere}" RESULT_VARIABLE rc OUTPUT_VARIABLE version ERROR_VARIABLE err)
-  message("${version}")
-  if(NOT rc EQUAL 0 OR NOT version MATCHES "glint [0-9]+\\.[0-9]+\\.[0-9]+")
-    message(FATAL_ERROR "glint --version exited ${rc}:\n${version}${err}")
-  endif()
-  if(NOT version MATCHES "glslang [0-9]+\\.[0-9]+" OR NOT version MATCHES "driver: [^\n]*Mesa")
-    message(FATAL_ERROR "glint --version does not name glslang and the Mesa driver:\n${version}")
-  endif()
-  if(NOT version MATCHES "data: ${glint_prefix}/share/glint")
-    message(FATAL_ERROR "the installed glint does not use its own share/glint (${glint_prefix}):\n${version}")
-  endif()
-  execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=GLINT_ROOT --unset=GLINT_MESHES
-                          "${glint_prefix}/bin/glint" check --task lambert lambert.vert lambert.frag --timeout 120
-                  WORKING_DIRECTORY "${elsewhere}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0 OR NOT out MATCHES "PASS")
-    message(FATAL_ERROR "installed glint check exited ${rc}, expected 0 and PASS:\n${out}${err}")
-  endif()
-  message("installed glint under ${glint_prefix}: check PASS")
-endfunction()
+include("${CMAKE_CURRENT_LIST_DIR}/installed_check.cmake")
 
-installed_check("${prefix}")
+installed_check("${prefix}" "${elsewhere}")
 file(RENAME "${prefix}" "${WORK}/moved")
-installed_check("${WORK}/moved")
+installed_check("${WORK}/moved" "${elsewhere}")

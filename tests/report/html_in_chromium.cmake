@@ -4,6 +4,8 @@
 # whose Content-Security-Policy allows one inline script (and nothing else
 # more) marks how many <img> decoded; Chromium's --dump-dom must show all of
 # them decoded and the expected text; a screenshot goes to WORK/<name>.png.
+# Chromium reads both copies from WORK/<name>-alone, a folder holding that one
+# file: the images are in the page (data: URIs), not beside it.
 find_program(CHROMIUM NAMES chromium chromium-browser)
 if(NOT CHROMIUM)
   message("GLINT_SKIP: no chromium on PATH (scripts/install-deps.sh installs it)")
@@ -51,6 +53,8 @@ function(check_page name task expect_exit vert frag width height)
   list(LENGTH pngs png_count)
 
   file(READ "${dir}/index.html" html)
+  file(SIZE "${dir}/index.html" page_bytes)
+  message("${name}: index.html is ${page_bytes} bytes with ${png_count} images")
   string(FIND "${html}" "script-src 'none'" csp)
   if(csp EQUAL -1)
     message(FATAL_ERROR "${name}: index.html has no script-src 'none' in its Content-Security-Policy")
@@ -67,8 +71,12 @@ window.addEventListener('load', function () {
 });
 </script></body>]=])
   string(REPLACE "</body>" "${script}" probe "${probe}")
-  file(WRITE "${dir}/probe.html" "${probe}")
-  string(REPLACE " " "%20" url "file://${dir}")
+  set(alone "${WORK}/${name}-alone")
+  file(REMOVE_RECURSE "${alone}")
+  file(MAKE_DIRECTORY "${alone}")
+  file(WRITE "${alone}/probe.html" "${probe}")
+  file(COPY_FILE "${dir}/index.html" "${alone}/index.html")
+  string(REPLACE " " "%20" url "file://${alone}")
 
   run_chromium(dom --virtual-time-budget=10000 --dump-dom "${url}/probe.html")
   file(WRITE "${WORK}/${name}.dom.html" "${dom}")
@@ -82,7 +90,7 @@ window.addEventListener('load', function () {
       message(FATAL_ERROR "${name}: the page does not show ${regex} (DOM in ${WORK}/${name}.dom.html)")
     endif()
   endforeach()
-  file(REMOVE "${dir}/probe.html")
+  file(REMOVE "${alone}/probe.html")
 
   file(REMOVE "${WORK}/${name}.png")
   run_chromium(ignored "--window-size=${width},${height}" "--screenshot=${WORK}/${name}.png" "${url}/index.html")

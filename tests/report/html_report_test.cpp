@@ -1,6 +1,7 @@
 #include "report/html_report.hpp"
 
 #include <fstream>
+#include <iterator>
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -21,9 +22,9 @@ protected:
         fs::create_directories(dir_);
     }
     void TearDown() override { fs::remove_all(dir_); }
-    void touch(const fs::path& rel) {
+    void touch(const fs::path& rel, std::string_view bytes = "png") {
         fs::create_directories((dir_ / rel).parent_path());
-        std::ofstream(dir_ / rel) << "png";
+        std::ofstream(dir_ / rel, std::ios::binary) << bytes;
     }
     size_t count(const std::string& page, const std::string& what) {
         size_t n = 0;
@@ -59,17 +60,61 @@ TEST_F(HtmlReport, VerdictAndDiagnosisAtTheTopFailingCasesFirst) {
     EXPECT_NE(page.find("matched</dt><dd>specular x objectColor"), std::string::npos);
 }
 
-TEST_F(HtmlReport, LinksOnlyImagesThatExistForCasesThatRendered) {
-    for (const char* f : {"result.png", "reference.png", "error.png"}) touch(fs::path("phong/light-behind") / f);
-    touch("phong/sphere-fine/result.png");       // the other two are missing
-    touch("phong/teapot/result.png");            // a timed-out case: whatever is there is not this run's
+// Each file holds a different RFC 4648 test vector, so the page shows which
+// file each embedded image came from and that every padding length encodes.
+TEST_F(HtmlReport, EmbedsOnlyImagesThatExistForCasesThatRendered) {
+    touch("phong/light-behind/result.png", "f");
+    touch("phong/light-behind/reference.png", "fo");
+    touch("phong/light-behind/error.png", "foo");
+    touch("phong/sphere-fine/result.png", "foobar");  // the other two are missing
+    touch("phong/teapot/result.png", "fooba");        // a timed-out case: whatever is there is not this run's
     const std::string page = html_report(test::checked_report(), dir_);
     EXPECT_EQ(count(page, "<img "), 4u);
-    EXPECT_NE(page.find("<img src=\"phong/light-behind/result.png\""), std::string::npos);
-    EXPECT_NE(page.find("<img src=\"phong/light-behind/reference.png\""), std::string::npos);
-    EXPECT_NE(page.find("<img src=\"phong/light-behind/error.png\""), std::string::npos);
-    EXPECT_NE(page.find("<img src=\"phong/sphere-fine/result.png\""), std::string::npos);
-    EXPECT_EQ(page.find("phong/teapot/result.png"), std::string::npos);
+    EXPECT_EQ(count(page, "<img src=\"data:image/png;base64,"), 4u);
+    EXPECT_NE(page.find("<img src=\"data:image/png;base64,Zg==\" alt=\"phong/light-behind: student's shader\">"),
+              std::string::npos);
+    EXPECT_NE(page.find("<img src=\"data:image/png;base64,Zm8=\" alt=\"phong/light-behind: CPU reference\">"),
+              std::string::npos);
+    EXPECT_NE(page.find("<img src=\"data:image/png;base64,Zm9v\" alt=\"phong/light-behind: error map\">"),
+              std::string::npos);
+    EXPECT_NE(page.find("<img src=\"data:image/png;base64,Zm9vYmFy\" alt=\"phong/sphere-fine: student's shader\">"),
+              std::string::npos);
+    EXPECT_EQ(page.find("Zm9vYmE="), std::string::npos);
+    EXPECT_EQ(page.find("result.png"), std::string::npos);  // no file is named, let alone linked
+}
+
+TEST_F(HtmlReport, EmbedsEveryByteValue) {
+    // High bytes (as char, negative) and a NUL must encode as unsigned octets.
+    touch("phong/light-behind/result.png", std::string("\x89PNG\r\n\x1a\n\x00\xfb\xff", 11));
+    const std::string page = html_report(test::checked_report(), dir_);
+    EXPECT_NE(page.find("src=\"data:image/png;base64,iVBORw0KGgoA+/8=\""), std::string::npos);
+}
+
+// The page copied alone to another folder, as when it is mailed or uploaded:
+// nothing in it may refer to a file (an image, a style sheet, a link) and the
+// CSP allows none to load.
+TEST_F(HtmlReport, PageAloneElsewhereReferencesNoFile) {
+    for (const char* f : {"result.png", "reference.png", "error.png"}) touch(fs::path("phong/light-behind") / f);
+    write_html_report(dir_, test::checked_report());
+    const fs::path elsewhere = dir_.string() + "-elsewhere";
+    fs::remove_all(elsewhere);
+    fs::create_directories(elsewhere);
+    fs::copy_file(dir_ / "index.html", elsewhere / "index.html");
+    fs::remove_all(dir_);
+    std::ifstream in(elsewhere / "index.html", std::ios::binary);
+    const std::string page((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    fs::remove_all(elsewhere);
+    ASSERT_EQ(count(page, "<img "), 3u);
+    size_t sources = 0;
+    for (size_t at = page.find("src="); at != std::string::npos; at = page.find("src=", at + 1), ++sources)
+        EXPECT_EQ(page.compare(at, 27, "src=\"data:image/png;base64,"), 0) << page.substr(at, 80);
+    EXPECT_EQ(sources, 3u);
+    for (size_t at = page.find("href="); at != std::string::npos; at = page.find("href=", at + 1))
+        EXPECT_EQ(page.compare(at, 7, "href=\"#"), 0) << page.substr(at, 80);  // anchors within the page only
+    EXPECT_EQ(page.find("url("), std::string::npos);
+    EXPECT_EQ(page.find("@import"), std::string::npos);
+    EXPECT_NE(page.find("content=\"default-src 'none'; img-src data:; style-src 'unsafe-inline'; script-src 'none'\""),
+              std::string::npos);
 }
 
 TEST_F(HtmlReport, SelfContainedAndEscaped) {
@@ -95,12 +140,13 @@ TEST_F(HtmlReport, RejectedShaderShowsTheDiagnosticsWithTheQuotedLine) {
     EXPECT_EQ(page.find("<h2>Cases</h2>"), std::string::npos);
 }
 
-TEST_F(HtmlReport, OddCaseNamesArePercentEncodedInLinks) {
+TEST_F(HtmlReport, OddCaseNamesAreEscapedInAltText) {
     RunReport r = test::checked_report();
     r.cases[0].name = "odd name/\xC3\xA9\"x";
     touch(fs::path(r.cases[0].name) / "result.png");
     const std::string page = html_report(r, dir_);
-    EXPECT_NE(page.find("<img src=\"odd%20name/%C3%A9%22x/result.png\""), std::string::npos);
+    EXPECT_NE(page.find("<img src=\"data:image/png;base64,cG5n\" alt=\"odd name/\xC3\xA9&quot;x: student's shader\">"),
+              std::string::npos);
 }
 
 TEST_F(HtmlReport, WritesIndexHtmlAtomically) {
