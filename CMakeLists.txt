@@ -73,10 +73,11 @@ if(DPKG_QUERY)
 endif()
 
 # Debian 12 packages an installed glint needs that no linker sees: libepoxy
-# dlopens libEGL (libglvnd), which loads Mesa's EGL driver, which loads
-# llvmpipe. The .deb depends on these plus what dpkg-shlibdeps reads from the
-# binary's NEEDED entries.
-set(GLINT_LOADED_PACKAGES libegl1 libegl-mesa0 libgl1-mesa-dri)
+# dlopens libEGL (libglvnd) and, for a GLES context, libGLESv2 (without it
+# every case aborts); libEGL loads Mesa's EGL driver, which loads llvmpipe.
+# The .deb depends on these plus what dpkg-shlibdeps reads from the binary's
+# NEEDED entries; install/deb-loaded-in-depends checks what a check loads.
+set(GLINT_LOADED_PACKAGES libegl1 libgles2 libegl-mesa0 libgl1-mesa-dri)
 # What the setup.sh that `glint autograder` writes installs before glint's
 # .deb: the packages of the shared libraries glint links, and the loaded ones.
 # Kept by hand because the binary carries it; install/autograder-packages

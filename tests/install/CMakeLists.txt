@@ -32,6 +32,8 @@ glint_deb_test(deb-depends-cover-needed deb_needed.cmake -DROOT=${deb_work}/root
 # ... and in the packages the Gradescope setup.sh installs (GLINT_RUNTIME_PACKAGES).
 glint_deb_test(autograder-packages-cover-needed deb_needed.cmake -DROOT=${deb_work}/root -DMODE=autograder
                -DOUT=${deb_work}/autograder -DLOADED=${loaded})
+# ... and every library a real check loads (dlopen included) comes with Depends.
+glint_deb_test(deb-loaded-in-depends deb_loaded.cmake)
 glint_deb_test(deb-lintian deb_lintian.cmake)
 glint_deb_test(deb-unpacked-check deb_unpacked.cmake)
 glint_deb_test(deb-man-page man_page.cmake -DHELP2MAN=${GLINT_HELP2MAN})

@@ -6,7 +6,7 @@
 #   depends     the .deb's Depends field (what apt installs with the package)
 #   autograder  the packages=(...) of the setup.sh that this glint's
 #               `glint autograder` writes (what Gradescope installs first)
-# LOADED (libEGL, which libepoxy dlopens; Mesa's EGL driver and llvmpipe; seen by no
+# LOADED (libEGL and libGLESv2, which libepoxy dlopens; Mesa's EGL driver and llvmpipe; seen by no
 # linker) must be in the list too.
 cmake_policy(SET CMP0057 NEW)  # IN_LIST
 foreach(tool dpkg readelf ldd)

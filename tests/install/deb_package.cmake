@@ -2,9 +2,10 @@
 # cpack -G DEB into WORK, then dpkg-deb -x into WORK/root, where the other
 # install/deb-* tests read it (this test is their fixture). The package must
 # hold the binary (stripped), the data, the copyright file, the changelog and
-# the completion (install/deb-man-page looks for the man page); its Version must be the changelog's top entry
-# and its Depends must name what is loaded at run time (LOADED: libEGL,
-# which libepoxy dlopens, Mesa's EGL driver, llvmpipe), which no linker sees.
+# the completion (install/deb-man-page looks for the man page); its Version
+# must be the changelog's top entry, and its Depends must name what is loaded
+# at run time, which no linker sees (LOADED: libEGL and libGLESv2, which
+# libepoxy dlopens, Mesa's EGL driver, llvmpipe).
 cmake_policy(SET CMP0057 NEW)  # IN_LIST
 find_program(DPKG_DEB dpkg-deb)
 if(NOT DPKG_DEB)
