@@ -98,7 +98,10 @@ foreach(i RANGE ${last})
   endif()
 endforeach()
 file(READ "${WORK}/uninitialised/index.html" html)
-if(NOT html MATCHES "browser\\.png" OR NOT html MATCHES "implementation-dependent")
+# The images are embedded (data: URIs), so the page names no browser.png: the
+# side-by-side shows as the embedded figure with its caption.
+if(NOT html MATCHES "<img src=\"data:image/png;base64,[A-Za-z0-9+/=]+\" alt=\"[^\"]*: same shader, Chromium WebGL 2\""
+   OR NOT html MATCHES "implementation-dependent")
   message(FATAL_ERROR "uninitialised: the HTML report shows no side-by-side or warning")
 endif()
 if(NOT EXISTS "${WORK}/uninitialised/cross-check.html")
