@@ -11,6 +11,7 @@
 
 #include "report/outcome_text.hpp"
 #include "util/atomic_file.hpp"
+#include "util/base64.hpp"
 
 namespace glint {
 
@@ -19,27 +20,6 @@ namespace fs = std::filesystem;
 namespace {
 
 std::string esc(std::string_view s) { return escape_markup(s); }
-
-// RFC 4648 base64 (with padding), for the data: URIs the images travel in.
-std::string base64(std::string_view bytes) {
-    static constexpr char kAlphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string out;
-    out.reserve((bytes.size() + 2) / 3 * 4);
-    size_t i = 0;
-    for (; i + 3 <= bytes.size(); i += 3) {
-        const uint32_t v = uint32_t(uint8_t(bytes[i])) << 16 | uint32_t(uint8_t(bytes[i + 1])) << 8 | uint8_t(bytes[i + 2]);
-        for (int shift : {18, 12, 6, 0}) out += kAlphabet[(v >> shift) & 63];
-    }
-    if (const size_t rest = bytes.size() - i; rest > 0) {
-        uint32_t v = uint32_t(uint8_t(bytes[i])) << 16;
-        if (rest == 2) v |= uint32_t(uint8_t(bytes[i + 1])) << 8;
-        out += kAlphabet[(v >> 18) & 63];
-        out += kAlphabet[(v >> 12) & 63];
-        out += rest == 2 ? kAlphabet[(v >> 6) & 63] : '=';
-        out += '=';
-    }
-    return out;
-}
 
 // The file's bytes, or nothing when it cannot be read (the figure is then left
 // out, as for an image the child never wrote).
@@ -219,7 +199,7 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
             if (!png) continue;
             figures += fmt::format("<figure><img src=\"data:image/png;base64,{}\" alt=\"{}: {}\"><figcaption>{}"
                                    "</figcaption></figure>\n",
-                                   base64(*png), esc(c.name), caption, caption);
+                                   encode_base64(*png), esc(c.name), caption, caption);
         }
     }
     if (!figures.empty()) h += "<div class=\"images\">\n" + figures + "</div>\n";

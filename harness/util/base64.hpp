@@ -9,6 +9,9 @@
 namespace glint {
 
 std::string encode_base64(const uint8_t* data, size_t size);
+inline std::string encode_base64(std::string_view bytes) {
+    return encode_base64(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
+}
 // Skips line breaks and spaces; throws std::runtime_error on any other bad input.
 std::vector<uint8_t> decode_base64(std::string_view text);
 
