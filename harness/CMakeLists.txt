@@ -10,6 +10,7 @@ add_library(glint_core STATIC
   util/atomic_file.cpp
   util/json_dump.cpp
   util/base64.cpp
+  util/utf8.cpp
   util/input_limits.cpp
   util/printable.cpp
   case/case_file.cpp

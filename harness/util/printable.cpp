@@ -2,33 +2,12 @@
 
 #include <fmt/format.h>
 
+#include "util/utf8.hpp"
+
 namespace glint {
 
 namespace {
 
-// Length of the valid UTF-8 sequence at s[i] and its code point; 0 when invalid
-// (overlong forms and surrogates included, so nothing is smuggled past).
-size_t utf8_length(std::string_view s, size_t i, char32_t& cp) {
-    const auto b = [&](size_t k) { return static_cast<unsigned char>(s[i + k]); };
-    const unsigned char c = b(0);
-    size_t n;
-    char32_t min;
-    if (c < 0x80) {
-        cp = c;
-        return 1;
-    }
-    if ((c & 0xE0) == 0xC0) { n = 2; cp = c & 0x1F; min = 0x80; }
-    else if ((c & 0xF0) == 0xE0) { n = 3; cp = c & 0x0F; min = 0x800; }
-    else if ((c & 0xF8) == 0xF0) { n = 4; cp = c & 0x07; min = 0x10000; }
-    else return 0;
-    if (i + n > s.size()) return 0;
-    for (size_t k = 1; k < n; ++k) {
-        if ((b(k) & 0xC0) != 0x80) return 0;
-        cp = (cp << 6) | (b(k) & 0x3F);
-    }
-    if (cp < min || cp > 0x10FFFF || (cp >= 0xD800 && cp <= 0xDFFF)) return 0;
-    return n;
-}
 
 bool control(char32_t cp) { return cp < 0x20 || (cp >= 0x7F && cp <= 0x9F); }
 
@@ -37,7 +16,7 @@ template <class Out>
 void scan(std::string_view s, bool keep_newlines, Out&& out) {
     for (size_t i = 0; i < s.size();) {
         char32_t cp = 0;
-        const size_t n = utf8_length(s, i, cp);
+        const size_t n = utf8_sequence(s, i, cp);
         if (n == 0) {
             out(true, i, 1);
             ++i;

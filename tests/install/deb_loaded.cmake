@@ -7,13 +7,11 @@
 # one in Depends or in their Depends/Pre-Depends closure (apt-cache depends
 # --recurse --important). A clean machine has nothing else.
 cmake_policy(SET CMP0057 NEW)  # IN_LIST
-foreach(tool dpkg apt-cache)
-  find_program(have_${tool} ${tool})
-  if(NOT have_${tool})
-    message("GLINT_SKIP: no ${tool} (not a Debian machine)")
-    return()
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/require_tools.cmake")
+require_tools(dpkg apt-cache WHY "not a Debian machine")
+if(require_tools_missing)
+  return()
+endif()
 set(root "${WORK}/root")
 file(GLOB deb "${WORK}/glint_*.deb")
 if(NOT EXISTS "${root}/usr/bin/glint" OR NOT deb)

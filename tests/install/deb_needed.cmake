@@ -9,13 +9,11 @@
 # LOADED (libEGL and libGLESv2, which libepoxy dlopens; Mesa's EGL driver and llvmpipe; seen by no
 # linker) must be in the list too.
 cmake_policy(SET CMP0057 NEW)  # IN_LIST
-foreach(tool dpkg readelf ldd)
-  find_program(have_${tool} ${tool})
-  if(NOT have_${tool})
-    message("GLINT_SKIP: no ${tool} (not a Debian machine)")
-    return()
-  endif()
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/require_tools.cmake")
+require_tools(dpkg readelf ldd WHY "not a Debian machine")
+if(require_tools_missing)
+  return()
+endif()
 string(REPLACE "," ";" LOADED "${LOADED}")
 set(glint "${ROOT}/usr/bin/glint")
 if(NOT EXISTS "${glint}")

@@ -16,22 +16,14 @@
 #include "scene/param_overrides.hpp"
 #include "util/error.hpp"
 #include "util/printable.hpp"
+#include "input_error_of.hpp"
 
 namespace glint {
 namespace {
 
 namespace fs = std::filesystem;
 
-template <typename F>
-std::string input_error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no InputError";
-    return {};
-}
+using test::input_error_of;
 
 constexpr const char* kSecret = "root:SECRET-FIRST-LINE:0:0";
 

@@ -13,21 +13,12 @@
 #include "shader/shader_source.hpp"
 #include "util/error.hpp"
 #include "util/input_limits.hpp"
+#include "input_error_of.hpp"
 
 namespace glint {
 namespace {
 
-// The InputError's message, or a failure when none is thrown.
-template <typename F>
-std::string input_error_of(F&& f) {
-    try {
-        f();
-    } catch (const InputError& e) {
-        return e.what();
-    }
-    ADD_FAILURE() << "no InputError";
-    return {};
-}
+using test::input_error_of;
 
 constexpr const char* kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1\n";
 
