@@ -1,5 +1,7 @@
 #include "check/batch_entries.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include <climits>
 #include <map>
 

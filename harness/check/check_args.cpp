@@ -1,5 +1,7 @@
 #include "check/check_args.hpp"
 
+#include <CLI/CLI.hpp>
+
 #include "check/batch_entries.hpp"
 
 namespace glint {

@@ -7,9 +7,12 @@
 #include <string>
 #include <vector>
 
-#include <CLI/CLI.hpp>
 
 #include "isolate/supervisor.hpp"
+
+namespace CLI {
+class App;  // CLI11's: only the .cpp files that define options include it (it is heavy to compile)
+}
 
 namespace glint {
 
