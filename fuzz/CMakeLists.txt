@@ -7,6 +7,8 @@
 #   fuzz/fuzz_obj_loader  OBJ meshes              seeds: cases/meshes/, fuzz/seeds/obj/
 #   fuzz/fuzz_project     projects, .json and .zip seeds: tests/project/data/, fuzz/seeds/project/, generated projects
 #   fuzz/fuzz_info_log    info logs, #version     seeds: fuzz/seeds/info_log/, shaders/
+#   fuzz/fuzz_shader_rewrite  precision promotion and the three.js prelude (line invariants)
+#                                                 seeds: fuzz/seeds/shader_rewrite/, shaders/, tests/conventions/
 set(GLINT_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in ctest")
 
 set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/seeds")
@@ -16,8 +18,10 @@ set(fuzz_obj_loader_seeds "${PROJECT_SOURCE_DIR}/cases/meshes" "${seeds}/obj")
 set(fuzz_project_seeds "${PROJECT_SOURCE_DIR}/tests/project/data" "${seeds}/project"
     "${PROJECT_BINARY_DIR}/tests/project/projects")  # project/generate writes these
 set(fuzz_info_log_seeds "${seeds}/info_log" "${PROJECT_SOURCE_DIR}/shaders")
+set(fuzz_shader_rewrite_seeds "${seeds}/shader_rewrite" "${PROJECT_SOURCE_DIR}/shaders"
+    "${PROJECT_SOURCE_DIR}/tests/conventions/precision" "${PROJECT_SOURCE_DIR}/tests/conventions/threejs")
 
-foreach(target IN ITEMS fuzz_case_file fuzz_obj_loader fuzz_project fuzz_info_log)
+foreach(target IN ITEMS fuzz_case_file fuzz_obj_loader fuzz_project fuzz_info_log fuzz_shader_rewrite)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE glint_core)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

@@ -27,6 +27,8 @@ add_library(glint_core STATIC
   shader/glslang_validator.cpp
   shader/convention.cpp
   shader/precision.cpp
+  shader/glsl_tokens.cpp
+  shader/source_rewriter.cpp
   gl/egl_context.cpp
   gl/gl_program.cpp
   gl/gl_renderer.cpp

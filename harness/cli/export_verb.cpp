@@ -10,6 +10,7 @@
 
 #include "cli/verbs.hpp"
 #include "export/piglit_export.hpp"
+#include "gl/gl_program.hpp"
 #include "run/case_runner.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -42,6 +43,16 @@ int run_export(const ExportArgs& a) {
         std::cerr << "glint: glslang rejects the shaders: nothing to export\n";
         return 2;
     }
+    // shader_runner compiles on the driver: its verdict counts, and only the
+    // attributes it keeps may be [vertex data] columns.
+    GlContext::acquire(api_for(v.version));
+    const GlProgram program(shaders);
+    if (!program.ok()) {
+        for (const auto& d : program.diagnostics()) std::cerr << d.format() << "\n";
+        std::cerr << "glint: the driver rejects the shaders: nothing to export\n";
+        return 2;
+    }
+    const std::vector<std::string> active_attributes = program.active_attributes();
     const Binding binding = resolve_binding(v.reflection, parse_bind_flags(a.binds));
     const LightSupport light = light_support(binding);
     size_t written = 0, skipped = 0;
@@ -56,6 +67,7 @@ int run_export(const ExportArgs& a) {
         const Scene scene = build_scene(c, paths.meshes);
         PiglitExportOptions options;
         options.max_probes = a.probes;
+        options.active_attributes = active_attributes;
         const PiglitTest test = piglit_shader_test(shaders, v.version, binding, c, scene, options);
         const fs::path file = fs::path(a.out) / (c.name + ".shader_test");
         fs::create_directories(file.parent_path());

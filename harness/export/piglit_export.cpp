@@ -56,7 +56,8 @@ std::string require_section(const GlslVersion& v, const Scene& scene) {
 
 // The mesh as a triangle list (shader_runner draws arrays): only the active
 // attributes the mesh has; a missing one stays disabled, as in ShaderLabWeb.
-std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vector<uint32_t>& order, size_t& vertices) {
+std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vector<uint32_t>& order,
+                        const std::optional<std::vector<std::string>>& active, size_t& vertices) {
     struct Column {
         std::string header;
         AttributeSemantic semantic;
@@ -68,6 +69,7 @@ std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vec
                          : a.semantic == AttributeSemantic::texture_coordinates ? mesh.has_uvs()
                                                                                   : false;
         if (!has) continue;
+        if (active && std::find(active->begin(), active->end(), a.name) == active->end()) continue;
         const bool uv = a.semantic == AttributeSemantic::texture_coordinates;
         columns.push_back({fmt::format("{}/float/{}", a.name, uv ? "vec2" : "vec3"), a.semantic});
     }
@@ -143,6 +145,18 @@ Image<int32_t> painted_triangles(const Scene& scene, const std::vector<glm::dvec
 
 }  // namespace
 
+std::string shader_runner_section_text(const std::string& shader) {
+    std::string out;
+    out.reserve(shader.size() + 16);
+    for (size_t i = 0; i < shader.size(); ++i) {
+        // shader_runner splits its file at LF only.
+        if (shader[i] == '[' && (i == 0 || shader[i - 1] == '\n')) out += ' ';
+        out += shader[i];
+    }
+    if (!out.ends_with('\n')) out += '\n';
+    return out;
+}
+
 PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& version, const Binding& binding,
                               const CaseFile& c, const Scene& scene, const PiglitExportOptions& options) {
     PiglitTest out;
@@ -151,12 +165,12 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
     t += "# Probes: the CPU reference (fp64) at fully covered pixels, tolerance = glint's per-case tolerance\n"
          "# plus the pixel's fp32 spread, in 1/255. Uniforms: the values glint uploads.\n";
     t += require_section(version, scene) + "\n";
-    t += "[vertex shader]\n" + shaders.vertex.text + (shaders.vertex.text.ends_with('\n') ? "" : "\n") + "\n";
-    t += "[fragment shader]\n" + shaders.fragment.text + (shaders.fragment.text.ends_with('\n') ? "" : "\n") + "\n";
+    t += "[vertex shader]\n" + shader_runner_section_text(shaders.vertex.text) + "\n";
+    t += "[fragment shader]\n" + shader_runner_section_text(shaders.fragment.text) + "\n";
     std::vector<glm::dvec4> clip;
     const std::vector<uint32_t> order = painter_order(scene, clip);
     size_t vertices = 0;
-    t += vertex_data(binding, *scene.mesh, order, vertices) + "\n";
+    t += vertex_data(binding, *scene.mesh, order, options.active_attributes, vertices) + "\n";
 
     t += "[test]\n";
     // ShaderLabWeb's Model pass (gl/gl_renderer.cpp): no culling, an opaque

@@ -1,5 +1,6 @@
 #include "gl/gl_program.hpp"
 
+#include <algorithm>
 #include <string>
 
 #include <epoxy/gl.h>
@@ -64,6 +65,23 @@ GlProgram::GlProgram(const ShaderPair& shaders) {
     }
     for (GLuint s : stages)
         if (s) glDeleteShader(s);
+}
+
+std::vector<std::string> GlProgram::active_attributes() const {
+    std::vector<std::string> out;
+    if (!ok()) return out;
+    GLint count = 0, longest = 0;
+    glGetProgramiv(program_, GL_ACTIVE_ATTRIBUTES, &count);
+    glGetProgramiv(program_, GL_ACTIVE_ATTRIBUTE_MAX_LENGTH, &longest);
+    std::string name(size_t(std::max(longest, 1)), '\0');
+    for (GLint i = 0; i < count; ++i) {
+        GLsizei length = 0;
+        GLint size = 0;
+        GLenum type = 0;
+        glGetActiveAttrib(program_, GLuint(i), GLsizei(name.size()), &length, &size, &type, name.data());
+        out.emplace_back(name.data(), size_t(length));
+    }
+    return out;
 }
 
 GlProgram::~GlProgram() {

@@ -22,15 +22,6 @@ ShaderPair promoted(const ShaderPair& p) {
     return out;
 }
 
-// The driver saw the promoted text: quote the student's own line.
-void quote_student_lines(std::vector<Diagnostic>& diagnostics, const ShaderPair& compiled) {
-    for (auto& d : diagnostics) {
-        if (d.line <= 0) continue;
-        for (const ShaderFile* f : {&compiled.vertex, &compiled.fragment})
-            if (d.file == f->name) d.quoted = student_line(*f, d.line);
-    }
-}
-
 }  // namespace
 
 std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides,
@@ -53,6 +44,7 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
     s->program = std::make_unique<GlProgram>(promote ? promoted(s->compiled) : s->compiled);
     s->driver_ms = driver_time.ms();
     s->driver_diagnostics = s->program->diagnostics();
+    // The driver saw the promoted text: quote the student's own lines.
     if (promote) quote_student_lines(s->driver_diagnostics, s->compiled);
     if (s->rejected()) return s;
     if (promote) {

@@ -1,7 +1,10 @@
 #include "shader/convention.hpp"
 
 #include <algorithm>
-#include <regex>
+#include <string>
+
+#include "shader/glsl_tokens.hpp"
+#include "shader/source_rewriter.hpp"
 
 namespace glint {
 namespace {
@@ -43,26 +46,44 @@ constexpr std::string_view kThreeFragmentTail =
     "uniform vec3 cameraPosition;\n"
     "uniform bool isOrthographic;\n";
 
-int count_lines(std::string_view text) { return int(std::count(text.begin(), text.end(), '\n')); }
-
-// three.js writes the #version line itself; a student's own would come after
-// the prelude, where it is an error. It becomes an empty line, so every line keeps its number.
-std::string without_version_line(std::string text) {
-    static const std::regex version_re(R"((^|\n)([ \t]*#[ \t]*version[^\n]*))");
-    std::smatch m;
-    if (std::regex_search(text, m, version_re)) text.replace(size_t(m.position(2)), size_t(m.length(2)), "");
-    return text;
+// A decimal #line number glslang and Mesa both read as written (no octal
+// leading zero, no macro), short enough that adding the prelude cannot overflow.
+bool plain_line_number(const Token& t) {
+    if (t.kind != TokenKind::number || t.spelling.empty() || t.spelling.size() > 9) return false;
+    if (t.spelling.size() > 1 && t.spelling[0] == '0') return false;
+    return std::all_of(t.spelling.begin(), t.spelling.end(), [](char c) { return c >= '0' && c <= '9'; });
 }
 
-bool uses_gl_frag_color(const std::string& text) {
-    static const std::regex re(R"(\bgl_FragColor\b)");
-    return std::regex_search(text, re);
+// The student's text as it goes after a prelude of `prelude_lines` lines.
+// three.js writes #version itself: the student's own, where a compiler takes
+// one (before any other token), becomes blank lines; a #version anywhere else
+// stays, for the compiler to reject as it rejects it in the browser. A
+// `#line N` becomes `#line N+prelude_lines`, so that what the compiler then
+// reports minus the prelude is still the student's N, never a prelude line.
+std::string after_prelude(const std::string& student, const TokenizedSource& src, int prelude_lines) {
+    SourceRewriter edit(student);
+    if (!src.tokens.empty())
+        if (const Directive* d = src.directive_of(src.tokens.front()); d && d->name == "version") edit.erase(d->offset, d->end);
+    for (const Directive& d : src.directives) {
+        if (d.name != "line" || d.end_token < d.first_token + 3) continue;
+        const Token& number = src.tokens[d.first_token + 2];
+        if (plain_line_number(number)) edit.replace(number, std::to_string(std::stol(std::string(number.spelling)) + prelude_lines));
+    }
+    return edit.empty() ? student : edit.result();
 }
 
-ShaderFile with_prelude(const ShaderFile& student, std::string prelude) {
+// Only the identifier the compiler sees asks for three.js's output: a comment
+// that mentions it does not (a second output would break a shader that
+// declares its own).
+bool uses_gl_frag_color(const TokenizedSource& src) {
+    return std::any_of(src.tokens.begin(), src.tokens.end(),
+                       [](const Token& t) { return t.kind == TokenKind::identifier && t.is("gl_FragColor"); });
+}
+
+ShaderFile with_prelude(const ShaderFile& student, const std::string& prelude) {
     ShaderFile f = student;
-    f.prelude_lines = count_lines(prelude);
-    f.text = prelude + without_version_line(student.text);
+    f.prelude_lines = count_line_ends(prelude);
+    f.text = prelude + after_prelude(student.text, tokenize_glsl(student.text), f.prelude_lines);
     return f;
 }
 
@@ -85,10 +106,14 @@ std::string_view convention_name(Convention convention) {
 
 ShaderPair apply_convention(Convention convention, const ShaderPair& student) {
     if (convention != Convention::three) return student;
+    const TokenizedSource fragment = tokenize_glsl(student.fragment.text);
     std::string fragment_prelude(kThreeFragmentHead);
-    if (uses_gl_frag_color(student.fragment.text)) fragment_prelude += kThreeFragColor;
+    if (uses_gl_frag_color(fragment)) fragment_prelude += kThreeFragColor;
     fragment_prelude += kThreeFragmentTail;
-    return {with_prelude(student.vertex, std::string(kThreeVertex)), with_prelude(student.fragment, fragment_prelude)};
+    ShaderFile f = student.fragment;
+    f.prelude_lines = count_line_ends(fragment_prelude);
+    f.text = fragment_prelude + after_prelude(student.fragment.text, fragment, f.prelude_lines);
+    return {with_prelude(student.vertex, std::string(kThreeVertex)), f};
 }
 
 }  // namespace glint

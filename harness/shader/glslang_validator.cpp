@@ -8,6 +8,8 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include "shader/glsl_tokens.hpp"
+
 namespace glint {
 
 bool Reflection::uses(const std::string& uniform) const {
@@ -42,7 +44,7 @@ ValidationResult validate_with_glslang(const ShaderPair& shaders) {
         // glslang reads past a NUL byte but the driver stops there, and then
         // blames line 1: reject it here, where its line is known.
         if (const size_t nul = file.text.find('\0'); nul != std::string::npos) {
-            const int line = 1 + int(std::count(file.text.begin(), file.text.begin() + std::ptrdiff_t(nul), '\n'));
+            const int line = LineIndex(file.text).line_of(nul);
             result.diagnostics.push_back({"glslang", file.name, line, "error",
                                           "a NUL byte in the source: GLSL is text, and a driver stops reading there", ""});
             compiled_ok = false;

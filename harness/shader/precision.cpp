@@ -1,40 +1,17 @@
 #include "shader/precision.hpp"
 
-#include <cctype>
-#include <functional>
+#include <algorithm>
+
+#include "shader/glsl_tokens.hpp"
+#include "shader/source_rewriter.hpp"
 
 namespace glint {
 namespace {
 
-bool identifier_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
-
-// Calls `on_word(begin, end)` for each identifier outside comments.
-void for_each_word(const std::string& text, const std::function<void(size_t, size_t)>& on_word) {
-    size_t i = 0;
-    while (i < text.size()) {
-        if (text.compare(i, 2, "//") == 0) {
-            i = text.find('\n', i);
-            if (i == std::string::npos) return;
-            continue;
-        }
-        if (text.compare(i, 2, "/*") == 0) {
-            i = text.find("*/", i + 2);
-            if (i == std::string::npos) return;
-            i += 2;
-            continue;
-        }
-        if (identifier_char(text[i])) {
-            size_t end = i;
-            while (end < text.size() && identifier_char(text[end])) ++end;
-            on_word(i, end);
-            i = end;
-            continue;
-        }
-        ++i;
-    }
-}
-
-bool reduced(std::string_view word) { return word == "mediump" || word == "lowp"; }
+// The words the preprocessor sees (comments, continuations and CR-only line
+// ends as GLSL ES reads them), directives included: `#define P mediump`
+// lowers the precision of whatever P is written before.
+bool reduced(const Token& t) { return t.kind == TokenKind::identifier && (t.is("mediump") || t.is("lowp")); }
 
 }  // namespace
 
@@ -49,23 +26,16 @@ std::string_view precision_mode_name(PrecisionMode mode) {
 }
 
 bool asks_for_reduced_precision(const std::string& text) {
-    bool found = false;
-    for_each_word(text, [&](size_t b, size_t e) { found = found || reduced(std::string_view(text).substr(b, e - b)); });
-    return found;
+    const TokenizedSource src = tokenize_glsl(text);
+    return std::any_of(src.tokens.begin(), src.tokens.end(), reduced);
 }
 
 std::string promote_precision(const std::string& text) {
-    std::string out;
-    out.reserve(text.size() + 16);
-    size_t copied = 0;
-    for_each_word(text, [&](size_t b, size_t e) {
-        if (!reduced(std::string_view(text).substr(b, e - b))) return;
-        out.append(text, copied, b - copied);
-        out += "highp";
-        copied = e;
-    });
-    out.append(text, copied, std::string::npos);
-    return out;
+    const TokenizedSource src = tokenize_glsl(text);
+    SourceRewriter edit(text);
+    for (const Token& t : src.tokens)
+        if (reduced(t)) edit.replace(t, "highp");
+    return edit.empty() ? text : edit.result();
 }
 
 }  // namespace glint

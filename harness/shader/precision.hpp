@@ -14,12 +14,14 @@ enum class PrecisionMode { browser, as_written };
 std::optional<PrecisionMode> parse_precision_mode(std::string_view name);  // "browser", "as-written"
 std::string_view precision_mode_name(PrecisionMode mode);
 
-// Whether the source asks for mediump or lowp anywhere outside comments (a
-// precision statement or a qualifier).
+// Whether the source asks for mediump or lowp anywhere the preprocessor sees
+// a token (a precision statement, a qualifier, a macro's body): comments,
+// continuations and line ends as shader/glsl_tokens.hpp reads them.
 bool asks_for_reduced_precision(const std::string& text);
 
-// Every whole-word mediump and lowp outside comments becomes highp. Only
-// those words change, never a newline, so every line keeps its number.
+// Every mediump and lowp token becomes highp (shader/source_rewriter.hpp):
+// no line end is added or removed, so every line keeps its number, and
+// promoting twice gives what promoting once does.
 std::string promote_precision(const std::string& text);
 
 }  // namespace glint

@@ -3,11 +3,13 @@
 #include <algorithm>
 #include <climits>
 #include <fstream>
+#include <optional>
 #include <sstream>
 #include <string_view>
 
 #include <fmt/format.h>
 
+#include "shader/glsl_tokens.hpp"
 #include "util/error.hpp"
 #include "util/input_limits.hpp"
 
@@ -17,8 +19,9 @@ std::string GlslVersion::str() const { return es && number != 100 ? fmt::format(
 
 namespace {
 
-// Hand-written scanning for the directive and the info logs, never std::regex:
-// its backtracking recursion overflowed the stack on a 100,000-character line.
+// Hand-written scanning for the info logs (and glsl_tokens for the directive),
+// never std::regex: its backtracking recursion overflowed the stack on a
+// 100,000-character line.
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 
 // Digits at s[i...] as an int, saturating at INT_MAX (a line or version
@@ -32,41 +35,25 @@ int read_int(std::string_view s, size_t& i) {
     return int(v);
 }
 
-size_t skip_blanks(std::string_view s, size_t i) {
-    while (i < s.size() && (s[i] == ' ' || s[i] == '\t')) ++i;
-    return i;
-}
 
 }  // namespace
 
 GlslVersion detect_version(const std::string& text) {
-    // #version must come before anything but comments and whitespace; find the first token.
-    size_t i = 0;
-    while (i < text.size()) {
-        if (std::isspace(static_cast<unsigned char>(text[i]))) { ++i; continue; }
-        if (text.compare(i, 2, "//") == 0) { i = text.find('\n', i); if (i == std::string::npos) break; continue; }
-        if (text.compare(i, 2, "/*") == 0) { i = text.find("*/", i + 2); if (i == std::string::npos) break; i += 2; continue; }
-        break;
-    }
+    // #version counts only as the first token (comments and line ends as the
+    // preprocessor reads them: a CR-only file, a continuation).
+    const TokenizedSource src = tokenize_glsl(text);
     GlslVersion v;
-    if (i >= text.size() || text[i] != '#') return v;
-    // #[ \t]*version[ \t]+DIGITS([ \t]+PROFILE)?
-    const std::string_view line = std::string_view(text).substr(i, text.find('\n', i) - i);
-    size_t p = skip_blanks(line, 1);
-    if (line.compare(p, 7, "version") != 0) return v;
-    p += 7;
-    const size_t digits = skip_blanks(line, p);
-    if (digits == p || digits >= line.size() || !is_digit(line[digits])) return v;
-    p = digits;
+    if (src.tokens.empty()) return v;
+    const Directive* d = src.directive_of(src.tokens.front());
+    if (!d || d->name != "version" || d->end_token < d->first_token + 3) return v;
+    const Token& number = src.tokens[d->first_token + 2];
+    if (number.kind != TokenKind::number || !is_digit(number.spelling[0])) return v;
+    size_t p = 0;
     // A number past any GLSL version saturates; glslang then rejects the directive.
-    v.number = read_int(line, p);
+    v.number = read_int(number.spelling, p);
     std::string_view profile;
-    const size_t word = skip_blanks(line, p);
-    if (word > p) {
-        size_t e = word;
-        while (e < line.size() && (std::isalnum(static_cast<unsigned char>(line[e])) || line[e] == '_')) ++e;
-        profile = line.substr(word, e - word);
-    }
+    if (d->end_token > d->first_token + 3 && src.tokens[d->first_token + 3].kind == TokenKind::identifier)
+        profile = src.tokens[d->first_token + 3].spelling;
     v.es = v.number == 100 || profile == "es";
     return v;
 }
@@ -80,16 +67,37 @@ std::string Diagnostic::format() const {
 
 namespace {
 
-std::string source_line(const ShaderFile& file, int line) {
-    std::istringstream in(file.text);
-    std::string s;
-    for (int i = 1; std::getline(in, s); ++i)
-        if (i == line) {
-            while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
-            return s;
+// A file's lines, indexed on first use: one pass over the text however many
+// diagnostics quote it (40,000 warnings on a 4 MiB shader).
+class SourceLines {
+public:
+    explicit SourceLines(const ShaderFile& file) : file_(file) {}
+
+    std::string quote(int line) {
+        if (!index_) index_.emplace(file_.text);
+        std::string s(index_->line(line));
+        while (!s.empty() && (s.back() == '\r' || s.back() == ' ')) s.pop_back();
+        return s;
+    }
+
+    // Whether a #line directive follows the prelude: the numbers a compiler
+    // reports are then the student's own (the convention shifted them past
+    // the prelude), not places in the text to quote.
+    bool renumbered() {
+        if (!renumbered_) {
+            const TokenizedSource src = tokenize_glsl(file_.text);
+            renumbered_ = std::any_of(src.directives.begin(), src.directives.end(), [&](const Directive& d) {
+                return d.name == "line" && d.line > file_.prelude_lines;
+            });
         }
-    return {};
-}
+        return *renumbered_;
+    }
+
+private:
+    const ShaderFile& file_;
+    std::optional<LineIndex> index_;
+    std::optional<bool> renumbered_;
+};
 
 std::string trim(std::string s) {
     while (!s.empty() && std::isspace(static_cast<unsigned char>(s.back()))) s.pop_back();
@@ -172,6 +180,8 @@ std::string without_token_quotes(const std::string& message) {
 
 std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile* file, const std::string& origin) {
     std::vector<Diagnostic> out;
+    std::optional<SourceLines> lines;
+    if (file) lines.emplace(*file);
     std::istringstream in(log);
     std::string raw;
     while (std::getline(in, raw)) {
@@ -192,12 +202,15 @@ std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile*
         } else {
             continue;  // informational chatter
         }
-        if (file && d.line > 0 && d.line <= file->prelude_lines) {
+        if (file && d.line > 0 && lines->renumbered()) {
+            d.file = file->name;
+            d.line = std::max(0, d.line - file->prelude_lines);
+        } else if (file && d.line > 0 && d.line <= file->prelude_lines) {
             d.file = file->name + " (the convention's prelude)";
-            d.quoted = source_line(*file, d.line);
+            d.quoted = lines->quote(d.line);
         } else if (file && d.line > 0) {
             d.file = file->name;
-            d.quoted = source_line(*file, d.line);
+            d.quoted = lines->quote(d.line);
             d.line -= file->prelude_lines;
         } else if (file) {
             d.file = file->name;
@@ -207,7 +220,19 @@ std::vector<Diagnostic> parse_info_log(const std::string& log, const ShaderFile*
     return out;
 }
 
-std::string student_line(const ShaderFile& file, int line) { return source_line(file, line + file.prelude_lines); }
+std::string student_line(const ShaderFile& file, int line) { return SourceLines(file).quote(line + file.prelude_lines); }
+
+void quote_student_lines(std::vector<Diagnostic>& diagnostics, const ShaderPair& compiled) {
+    SourceLines lines[2] = {SourceLines(compiled.vertex), SourceLines(compiled.fragment)};
+    for (auto& d : diagnostics) {
+        if (d.line <= 0) continue;
+        for (int s = 0; s < 2; ++s) {
+            const ShaderFile& f = s == 0 ? compiled.vertex : compiled.fragment;
+            if (d.file != f.name) continue;
+            d.quoted = lines[s].renumbered() ? std::string() : lines[s].quote(d.line + f.prelude_lines);
+        }
+    }
+}
 
 ShaderFile read_shader_file(const std::string& path) {
     std::string text = read_capped_file(path, kMaxShaderBytes, "shader file");

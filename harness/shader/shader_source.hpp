@@ -30,7 +30,8 @@ struct GlslVersion {
     std::string str() const;
 };
 
-// Reads the #version directive (after comments and blank lines); 100 when absent, as GLSL ES says.
+// Reads the #version directive (the first token, after comments and blank
+// lines as the preprocessor reads them); 100 when absent, as GLSL ES says.
 GlslVersion detect_version(const std::string& text);
 
 struct Diagnostic {
@@ -52,5 +53,11 @@ ShaderFile read_shader_file(const std::string& path);
 
 // The text of the student's line `line` (counted after any prelude), trimmed at the end.
 std::string student_line(const ShaderFile& file, int line);
+
+// Sets each diagnostic's quote from `compiled`'s files (the student's lines,
+// e.g. after a driver saw a promoted text), reading each file once. A file
+// with a #line directive has no quotes: its reported numbers are the student's
+// own numbering, not places in the text.
+void quote_student_lines(std::vector<Diagnostic>& diagnostics, const ShaderPair& compiled);
 
 }  // namespace glint

@@ -24,3 +24,8 @@ endforeach()
 set(corpus "${PROJECT_SOURCE_DIR}/tests/corpus")
 glint_piglit_test(phong-normal-object-space phong -DSHADERS=${corpus}/phong/buggy/normal-object-space)
 glint_piglit_test(lambert-normal-not-renormalised lambert -DSHADERS=${corpus}/lambert/buggy/normal-not-renormalised)
+# Issue 22: a shader's #define continuation cannot open a [require] section
+# (every case would skip); an attribute only the driver drops is no column.
+set(hostile "${PROJECT_SOURCE_DIR}/tests/reliability/data")
+glint_piglit_test(lambert-injects-require lambert -DSHADERS=${hostile}/piglit-inject)
+glint_piglit_test(lambert-unused-attribute lambert -DSHADERS=${hostile}/piglit-unused-attribute -DCORRECT=ON)

@@ -1,8 +1,10 @@
 # Exports TASK's cases for a shader pair (SHADERS/shader.{vert,frag}, or the
 # task's reference solution) and runs them under piglit's shader_runner.
-# Solution: every file passes (one batch-mode run). Buggy pair: each file in its
-# own run; at least one fails, and every case piglit fails glint fails too.
-#   cmake -DGLINT=... -DRUNNER=... -DTASK=... -DROOT=... -DWORK=... [-DMESH_ARGS=...] [-DSHADERS=dir]
+# Solution (or a correct pair with -DCORRECT=ON): every file passes (one
+# batch-mode run). Buggy pair: each file in its own run; at least one fails
+# (fails, not skips: a skip is no verdict), and every case piglit fails glint
+# fails too.
+#   cmake -DGLINT=... -DRUNNER=... -DTASK=... -DROOT=... -DWORK=... [-DMESH_ARGS=...] [-DSHADERS=dir [-DCORRECT=ON]]
 file(REMOVE_RECURSE "${WORK}")
 set(pair)
 if(DEFINED SHADERS)
@@ -21,7 +23,7 @@ if(n EQUAL 0)
   message(FATAL_ERROR "glint export wrote no files")
 endif()
 set(ENV{PIGLIT_PLATFORM} surfaceless_egl)
-if(NOT DEFINED SHADERS)
+if(NOT DEFINED SHADERS OR CORRECT)
   execute_process(COMMAND "${RUNNER}" ${files} -auto -fbo RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   # Batch mode reports each file as a subtest; any that is not "pass" fails the run.
   if(NOT "${out}${err}" MATCHES "PIGLIT: {\"result\": \"pass\" }" OR "${out}${err}" MATCHES "\" : \"(fail|crash|skip)\"")
@@ -43,6 +45,10 @@ foreach(f IN LISTS files)
   execute_process(COMMAND "${RUNNER}" "${f}" -auto -fbo OUTPUT_VARIABLE out ERROR_VARIABLE err)
   if("${out}${err}" MATCHES "\"result\": \"pass\"")
     continue()
+  endif()
+  if(NOT "${out}${err}" MATCHES "\"result\": \"fail\"")
+    message("${out}${err}")
+    message(FATAL_ERROR "piglit does not fail ${f} (glint's pair is buggy): it must say fail, not skip or crash")
   endif()
   math(EXPR piglit_failed "${piglit_failed} + 1")
   set(verdict "")

@@ -88,3 +88,38 @@ add_test(NAME reliability/report-dir-whole-or-marked
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DOUT=${out}/marked" "-DROOT=${PROJECT_SOURCE_DIR}"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/report_marker.cmake")
 set_tests_properties(reliability/report-dir-whole-or-marked PROPERTIES LABELS reliability)
+
+# 5. Issue 22: the source rewriter reads a shader as the driver's preprocessor does.
+set(three_material "${PROJECT_SOURCE_DIR}/tests/corpus/phong/valid/three-material")
+file(STRINGS "${three_material}/args.txt" three_args)
+set(mediump_vert "${PROJECT_SOURCE_DIR}/tests/corpus/phong/valid/mediump-es300/shader.vert")
+glint_hostile(three-version-line-30000-characters 0 "verdict: PASS"
+              check --task phong "${three_material}/shader.vert" "${made}/three-long-version.frag" ${three_args} ${glint_root_args})
+# A // comment ends at a lone CR: the mediump after it runs at highp, as LF's does (not FAIL 0/17 at 16 bits).
+glint_hostile(cr-only-line-ends-promoted 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+              check --task phong "${made}/cr-only-mediump.vert" "${made}/cr-only-mediump.frag" ${glint_root_args})
+glint_hostile(cr-only-three-keeps-the-shader 0 "verdict: PASS"
+              check --task phong "${three_material}/shader.vert" "${made}/cr-only-three.frag" ${three_args} ${glint_root_args})
+glint_hostile(continued-mediump-promoted 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+              check --task phong "${mediump_vert}" "${made}/continued-mediump.frag" ${glint_root_args})
+glint_hostile(continued-comment-opens-no-block-comment 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+              check --task phong "${mediump_vert}" "${made}/continued-comment.frag" ${glint_root_args})
+glint_hostile(three-comment-naming-gl-fragcolor 0 "verdict: PASS"
+              check --task phong "${three_material}/shader.vert" "${made}/three-own-output.frag" ${three_args} ${glint_root_args})
+glint_hostile(three-line-directive-blames-the-student 2 "three-line-directive.frag:8: error: vNormall"
+              check --task phong "${PROJECT_SOURCE_DIR}/tests/conventions/threejs/material-syntax-error/shader.vert"
+              "${made}/three-line-directive.frag" --convention three ${glint_root_args})
+glint_hostile(three-late-version-rejected 2 "three-late-version.frag:28: error: #version: must occur first in shader"
+              check --task phong "${three_material}/shader.vert" "${made}/three-late-version.frag" ${three_args} ${glint_root_args})
+# Quadratic before: each of the 40,000 diagnostics (glslang's and the driver's) re-read the file.
+glint_hostile(forty-thousand-warnings-linear 0 "forty-thousand-warnings.frag:40001: warning"
+              check --task phong "${mediump_vert}" "${made}/forty-thousand-warnings.frag" ${glint_root_args})
+set_tests_properties(reliability/forty-thousand-warnings-linear PROPERTIES TIMEOUT 60)
+# The piglit export: no shader line opens a shader_runner section; only the driver's attributes are columns.
+foreach(pair IN ITEMS piglit-inject piglit-unused-attribute)
+  add_test(NAME reliability/export-${pair}
+           COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DOUT=${out}/export-${pair}"
+                   "-DSHADERS=${data}/${pair}" "-DROOT=${PROJECT_SOURCE_DIR}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/piglit_export_sections.cmake")
+  set_tests_properties(reliability/export-${pair} PROPERTIES LABELS reliability)
+endforeach()

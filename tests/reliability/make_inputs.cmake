@@ -43,3 +43,41 @@ json_string("${vert}" vert)
 json_string("${frag}" frag)
 file(WRITE "${OUT}/unbound-uniform.json"
      "{\"passes\": {\"Model\": {\"base\": {\"shaders\": {\"vertex\": ${vert}, \"fragment\": ${frag}}}}}, \"model\": {\"mesh\": \"cube\"}}\n")
+
+# Issue 22 (hostile submissions, round 3): shaders that the token rewriter
+# (harness/shader/glsl_tokens.hpp) must read as the driver does.
+set(corpus "${SRC}/../corpus")
+file(READ "${corpus}/phong/valid/three-material/shader.frag" three_frag)
+file(READ "${corpus}/phong/valid/three-material/shader.vert" three_vert)
+# 3: a #version line of 30,000 characters (std::regex recursed per character).
+string(REPEAT " " 30000 blanks)
+file(WRITE "${OUT}/three-long-version.frag" "#version 300 es${blanks}// long\n${three_frag}")
+# 5: CR-only line ends, with and without the three.js convention.
+file(READ "${corpus}/phong/valid/mediump-es300/shader.frag" mediump_frag)
+file(READ "${corpus}/phong/valid/mediump-es300/shader.vert" mediump_vert)
+string(REPLACE "precision mediump float;" "// CR-only line ends\nprecision mediump float;" cr_frag "${mediump_frag}")
+string(REPLACE "\n" "\r" cr_frag "${cr_frag}")
+string(REPLACE "\n" "\r" cr_vert "${mediump_vert}")
+file(WRITE "${OUT}/cr-only-mediump.frag" "${cr_frag}")
+file(WRITE "${OUT}/cr-only-mediump.vert" "${cr_vert}")
+string(REPLACE "\n" "\r" cr_three "#version 300 es\n${three_frag}")
+file(WRITE "${OUT}/cr-only-three.frag" "${cr_three}")
+# 7: continuations hide mediump from a scanner, not from the driver.
+string(REPLACE "precision mediump float;" "precision medi\\\nump float;" split_frag "${mediump_frag}")
+file(WRITE "${OUT}/continued-mediump.frag" "${split_frag}")
+string(REPLACE "precision mediump float;" "// a comment \\\n/* continued, so this opens no comment\nprecision mediump float; // */"
+       comment_frag "${mediump_frag}")
+file(WRITE "${OUT}/continued-comment.frag" "${comment_frag}")
+# 8: three.js: a comment naming gl_FragColor; #line 1; a #version after the first line.
+string(REPLACE "gl_FragColor = vec4(color, 1.0);" "fragColor = vec4(color, 1.0);  // not gl_FragColor" own_frag "${three_frag}")
+file(WRITE "${OUT}/three-own-output.frag" "#version 300 es\nout highp vec4 fragColor;\n${own_frag}")
+file(READ "${SRC}/../conventions/threejs/material-syntax-error/shader.frag" syntax_frag)
+file(WRITE "${OUT}/three-line-directive.frag" "#line 1\n${syntax_frag}")
+file(WRITE "${OUT}/three-late-version.frag" "${three_frag}#version 300 es\n")
+# 2: 40,000 warnings, each quoting its line.
+set(ext "")
+foreach(i RANGE 1 40000)
+  string(APPEND ext "#extension GL_EXT_glint_unknown_${i} : warn\n")
+endforeach()
+string(REPLACE "#version 300 es\n" "#version 300 es\n${ext}" warn_frag "${mediump_frag}")
+file(WRITE "${OUT}/forty-thousand-warnings.frag" "${warn_frag}")

@@ -12,6 +12,8 @@ add_executable(glint_unit_tests
   conditioning_compare_test.cpp
   reference_properties_test.cpp
   parallel_test.cpp
+  glsl_tokens_test.cpp
+  shader_rewrites_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(rapidcheck REQUIRED CONFIG)

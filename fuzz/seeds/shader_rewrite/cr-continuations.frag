@@ -1,0 +1,1 @@
+#version 300 esprecision medi\ump float;// c \/* xlowp
