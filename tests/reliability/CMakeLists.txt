@@ -1,13 +1,19 @@
 # Reliability under hostile input and faults (issue 11): every input here has
 # its expected exit code and message. Unit-level checks are in the gtest
 # programs (labels unit;reliability); the CLI's in the reliability/ tests.
-add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp)
+add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp info_log_scale_test.cpp)
 target_link_libraries(glint_reliability_tests PRIVATE glint_core GTest::gtest_main PkgConfig::LIBZIP)
 gtest_discover_tests(glint_reliability_tests
   TEST_PREFIX "reliability/"
+  TEST_FILTER "-InfoLogScale.*"
   PROPERTIES LABELS "unit;reliability"
   DISCOVERY_TIMEOUT 30
 )
+# Linear or it times out: quadratic quoting took minutes here (issue 22, finding 2).
+add_test(NAME reliability/InfoLogScale.FourMiBShaderWithAWarningOnEveryLine
+         COMMAND glint_reliability_tests --gtest_filter=InfoLogScale.FourMiBShaderWithAWarningOnEveryLine)
+set_tests_properties(reliability/InfoLogScale.FourMiBShaderWithAWarningOnEveryLine
+                     PROPERTIES TIMEOUT 60 LABELS "unit;reliability")
 
 set(data "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(shaders "${PROJECT_SOURCE_DIR}/shaders")
@@ -111,10 +117,6 @@ glint_hostile(three-line-directive-blames-the-student 2 "three-line-directive.fr
               "${made}/three-line-directive.frag" --convention three ${glint_root_args})
 glint_hostile(three-late-version-rejected 2 "three-late-version.frag:28: error: #version: must occur first in shader"
               check --task phong "${three_material}/shader.vert" "${made}/three-late-version.frag" ${three_args} ${glint_root_args})
-# Quadratic before: each of the 40,000 diagnostics (glslang's and the driver's) re-read the file.
-glint_hostile(forty-thousand-warnings-linear 0 "forty-thousand-warnings.frag:40001: warning"
-              check --task phong "${mediump_vert}" "${made}/forty-thousand-warnings.frag" ${glint_root_args})
-set_tests_properties(reliability/forty-thousand-warnings-linear PROPERTIES TIMEOUT 60)
 # The piglit export: no shader line opens a shader_runner section; only the driver's attributes are columns.
 foreach(pair IN ITEMS piglit-inject piglit-unused-attribute)
   add_test(NAME reliability/export-${pair}

@@ -74,10 +74,3 @@ file(WRITE "${OUT}/three-own-output.frag" "#version 300 es\nout highp vec4 fragC
 file(READ "${SRC}/../conventions/threejs/material-syntax-error/shader.frag" syntax_frag)
 file(WRITE "${OUT}/three-line-directive.frag" "#line 1\n${syntax_frag}")
 file(WRITE "${OUT}/three-late-version.frag" "${three_frag}#version 300 es\n")
-# 2: 40,000 warnings, each quoting its line.
-set(ext "")
-foreach(i RANGE 1 40000)
-  string(APPEND ext "#extension GL_EXT_glint_unknown_${i} : warn\n")
-endforeach()
-string(REPLACE "#version 300 es\n" "#version 300 es\n${ext}" warn_frag "${mediump_frag}")
-file(WRITE "${OUT}/forty-thousand-warnings.frag" "${warn_frag}")

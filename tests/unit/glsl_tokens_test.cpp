@@ -83,13 +83,18 @@ TEST(GlslTokens, MatchGlslangOnCrOnlyTokens) {
     // glslang ends comments and directives at a lone CR but numbers its lines
     // by LF only (a CR-only file is all line 1 to it); Mesa and the GLSL ES
     // spec count the CR. The tokens agree; the lines are checked below.
-    const std::string text = "#version 300 es\r// mediump\rprecision mediump float;\rout vec4 c;\rvoid main() { c = vec4(1.0); }\r";
+    // (The #version line ends in LF: glslang echoes a directive without
+    // separating it from a token after a CR.)
+    const std::string text = "#version 300 es\n// mediump\r#define X mediump\rprecision mediump float;\rout vec4 c;"
+                             "\rvoid main() { c = vec4(1.0); }\r";
     expect_same_as_glslang(text, false);
     const TokenizedSource src = tokenize_glsl(text);
-    ASSERT_GE(src.tokens.size(), 4u);
-    EXPECT_EQ(src.tokens[3].line, 1);           // es
-    EXPECT_EQ(src.tokens[4].spelling, "precision");
+    ASSERT_GE(src.tokens.size(), 9u);
+    EXPECT_EQ(src.tokens[4].spelling, "#");
     EXPECT_EQ(src.tokens[4].line, 3);
+    EXPECT_EQ(src.tokens[8].spelling, "precision");
+    EXPECT_EQ(src.tokens[8].directive, -1);
+    EXPECT_EQ(src.tokens[8].line, 4);
 }
 
 TEST(GlslTokens, MatchGlslangOnDirectives) {
@@ -180,8 +185,9 @@ TEST(SourceRewriterTest, EraseKeepsLineEndsAndDropsContinuations) {
     ASSERT_EQ(src.directives.size(), 1u);
     SourceRewriter edit(text);
     edit.erase(src.directives[0].offset, src.directives[0].end);
-    // The comment's lone CR and the directive's LF stay two line ends.
-    EXPECT_EQ(edit.result(), "\r\n\r \nrest\n");
+    // Line ends that come together only by the erasure are kept apart (a lone
+    // CR and the LF after it would be one line end, and LF CR is one to Mesa).
+    EXPECT_EQ(edit.result(), "\r\n \r \nrest\n");
     EXPECT_EQ(count_line_ends(edit.result()), count_line_ends(text));
 }
 

@@ -124,22 +124,23 @@ TEST(ThreeJsTokens, StudentLinesMapBack) {
 }
 
 TEST(InfoLog, QuotesComeFromOneIndexOfTheFile) {
-    // Finding 2: each diagnostic re-read the file. One log of 40,000 warnings
-    // over a 40,000-line file must take well under a second, not half a minute.
+    // Finding 2's quotes (its scale: reliability/InfoLogScale.*), from one
+    // index per file, right on every line and through quote_student_lines.
     std::string text = "#version 300 es\n", log;
-    for (int i = 2; i <= 40001; ++i) {
+    for (int i = 2; i <= 4001; ++i) {
         text += "#extension GL_EXT_unknown_" + std::to_string(i) + " : warn\n";
         log += "WARNING: 0:" + std::to_string(i) + ": '#extension' : extension not supported\n";
     }
     const ShaderFile file{"s.frag", text};
     const auto d = parse_info_log(log, &file, "glslang");
-    ASSERT_EQ(d.size(), 40000u);
-    EXPECT_EQ(d.back().line, 40001);
-    EXPECT_EQ(d.back().quoted, "#extension GL_EXT_unknown_40001 : warn");
+    ASSERT_EQ(d.size(), 4000u);
+    EXPECT_EQ(d.back().line, 4001);
+    EXPECT_EQ(d.back().quoted, "#extension GL_EXT_unknown_4001 : warn");
+    EXPECT_EQ(d[1233].quoted, "#extension GL_EXT_unknown_1235 : warn");
     std::vector<Diagnostic> driver = d;
     for (auto& x : driver) x.quoted.clear();
     quote_student_lines(driver, {{"s.vert", ""}, file});
-    EXPECT_EQ(driver.back().quoted, "#extension GL_EXT_unknown_40001 : warn");
+    EXPECT_EQ(driver.back().quoted, "#extension GL_EXT_unknown_4001 : warn");
 }
 
 TEST(DetectVersion, ReadsTheFirstTokenAsThePreprocessorDoes) {
