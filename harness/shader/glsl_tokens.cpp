@@ -91,12 +91,6 @@ public:
         while (next_ < cuts_.size() && cuts_[next_].logical <= i) removed_ = cuts_[next_++].removed;
         return i + removed_;
     }
-    // Whether a cut lies strictly inside logical (b, e].
-    bool cut_inside(size_t b, size_t e) const {
-        const auto it = std::upper_bound(cuts_.begin(), cuts_.end(), b,
-                                         [](size_t v, const Spliced::Cut& c) { return v < c.logical; });
-        return it != cuts_.end() && it->logical < e;
-    }
 
 private:
     const std::vector<Spliced::Cut>& cuts_;
