@@ -9,6 +9,8 @@
 #   fuzz/fuzz_info_log    info logs, #version     seeds: fuzz/seeds/info_log/, shaders/
 #   fuzz/fuzz_bind        --bind specs, every uniform type  seeds: fuzz/seeds/bind/
 #   fuzz/fuzz_grade_walk  submission discovery over a built tree with links  seeds: fuzz/seeds/grade_walk/
+#   fuzz/fuzz_shader_rewrite  precision promotion and the three.js prelude (line invariants)
+#                                                 seeds: fuzz/seeds/shader_rewrite/, shaders/, tests/conventions/
 set(GLINT_FUZZ_SECONDS 30 CACHE STRING "seconds each fuzz target runs in ctest")
 
 set(seeds "${CMAKE_CURRENT_SOURCE_DIR}/seeds")
@@ -21,7 +23,10 @@ set(fuzz_info_log_seeds "${seeds}/info_log" "${PROJECT_SOURCE_DIR}/shaders")
 set(fuzz_bind_seeds "${seeds}/bind")
 set(fuzz_grade_walk_seeds "${seeds}/grade_walk")
 
-foreach(target IN ITEMS fuzz_case_file fuzz_obj_loader fuzz_project fuzz_info_log fuzz_bind fuzz_grade_walk)
+set(fuzz_shader_rewrite_seeds "${seeds}/shader_rewrite" "${PROJECT_SOURCE_DIR}/shaders"
+    "${PROJECT_SOURCE_DIR}/tests/conventions/precision" "${PROJECT_SOURCE_DIR}/tests/conventions/threejs")
+
+foreach(target IN ITEMS fuzz_case_file fuzz_obj_loader fuzz_project fuzz_info_log fuzz_bind fuzz_grade_walk fuzz_shader_rewrite)
   add_executable(${target} ${target}.cpp)
   target_link_libraries(${target} PRIVATE glint_core)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)

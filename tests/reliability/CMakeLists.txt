@@ -1,13 +1,20 @@
 # Reliability under hostile input and faults (issue 11): every input here has
 # its expected exit code and message. Unit-level checks are in the gtest
 # programs (labels unit;reliability); the CLI's in the reliability/ tests.
-add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp hostile_round3_test.cpp)
+add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp hostile_round3_test.cpp
+               info_log_scale_test.cpp)
 target_link_libraries(glint_reliability_tests PRIVATE glint_core GTest::gtest_main PkgConfig::LIBZIP)
 gtest_discover_tests(glint_reliability_tests
   TEST_PREFIX "reliability/"
+  TEST_FILTER "-InfoLogScale.*"
   PROPERTIES LABELS "unit;reliability"
   DISCOVERY_TIMEOUT 30
 )
+# Linear or it times out: quadratic quoting took minutes here (issue 22, finding 2).
+add_test(NAME reliability/InfoLogScale.FourMiBShaderWithAWarningOnEveryLine
+         COMMAND glint_reliability_tests --gtest_filter=InfoLogScale.FourMiBShaderWithAWarningOnEveryLine)
+set_tests_properties(reliability/InfoLogScale.FourMiBShaderWithAWarningOnEveryLine
+                     PROPERTIES TIMEOUT 60 LABELS "unit;reliability")
 
 set(data "${CMAKE_CURRENT_SOURCE_DIR}/data")
 set(shaders "${PROJECT_SOURCE_DIR}/shaders")
@@ -111,3 +118,33 @@ string(ASCII 27 esc_byte)
 file(WRITE "${out}/control-bytes.frag" "void main() {}\n// ${esc_byte}[2J\n")
 glint_hostile(shader-with-control-bytes 3 "control-bytes.frag:2: not a text file \\(byte 0x1b\\)"
               check --task lambert "${shaders}/lambert.vert" "${out}/control-bytes.frag" ${glint_root_args})
+# 6. Issue 22: the source rewriter reads a shader as the driver's preprocessor does.
+set(three_material "${PROJECT_SOURCE_DIR}/tests/corpus/phong/valid/three-material")
+file(STRINGS "${three_material}/args.txt" three_args)
+set(mediump_vert "${PROJECT_SOURCE_DIR}/tests/corpus/phong/valid/mediump-es300/shader.vert")
+glint_hostile(three-version-line-30000-characters 0 "verdict: PASS"
+              check --task phong "${three_material}/shader.vert" "${made}/three-long-version.frag" ${three_args} ${glint_root_args})
+# A // comment ends at a lone CR: the mediump after it runs at highp, as LF's does (not FAIL 0/17 at 16 bits).
+glint_hostile(cr-only-line-ends-promoted 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+              check --task phong "${made}/cr-only-mediump.vert" "${made}/cr-only-mediump.frag" ${glint_root_args})
+glint_hostile(cr-only-three-keeps-the-shader 0 "verdict: PASS"
+              check --task phong "${three_material}/shader.vert" "${made}/cr-only-three.frag" ${three_args} ${glint_root_args})
+glint_hostile(continued-mediump-promoted 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+              check --task phong "${mediump_vert}" "${made}/continued-mediump.frag" ${glint_root_args})
+glint_hostile(continued-comment-opens-no-block-comment 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+              check --task phong "${mediump_vert}" "${made}/continued-comment.frag" ${glint_root_args})
+glint_hostile(three-comment-naming-gl-fragcolor 0 "verdict: PASS"
+              check --task phong "${three_material}/shader.vert" "${made}/three-own-output.frag" ${three_args} ${glint_root_args})
+glint_hostile(three-line-directive-blames-the-student 2 "three-line-directive.frag:8: error: vNormall"
+              check --task phong "${PROJECT_SOURCE_DIR}/tests/conventions/threejs/material-syntax-error/shader.vert"
+              "${made}/three-line-directive.frag" --convention three ${glint_root_args})
+glint_hostile(three-late-version-rejected 2 "three-late-version.frag:28: error: #version: must occur first in shader"
+              check --task phong "${three_material}/shader.vert" "${made}/three-late-version.frag" ${three_args} ${glint_root_args})
+# The piglit export: no shader line opens a shader_runner section; only the driver's attributes are columns.
+foreach(pair IN ITEMS piglit-inject piglit-unused-attribute)
+  add_test(NAME reliability/export-${pair}
+           COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> "-DOUT=${out}/export-${pair}"
+                   "-DSHADERS=${data}/${pair}" "-DROOT=${PROJECT_SOURCE_DIR}"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/piglit_export_sections.cmake")
+  set_tests_properties(reliability/export-${pair} PROPERTIES LABELS reliability)
+endforeach()
