@@ -50,7 +50,7 @@ ExitCode run_export(const ExportArgs& a) {
     if (!program.ok()) {
         for (const auto& d : program.diagnostics()) std::cerr << d.format() << "\n";
         std::cerr << "glint: the driver rejects the shaders: nothing to export\n";
-        return 2;
+        return ExitCode::rejected;
     }
     const std::vector<std::string> active_attributes = program.active_attributes();
     const Binding binding = resolve_binding(v.reflection, parse_bind_flags(a.binds));
