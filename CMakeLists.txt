@@ -78,13 +78,6 @@ endif()
 # The .deb depends on these plus what dpkg-shlibdeps reads from the binary's
 # NEEDED entries; install/deb-loaded-in-depends checks what a check loads.
 set(GLINT_LOADED_PACKAGES libegl1 libgles2 libegl-mesa0 libgl1-mesa-dri)
-# What the setup.sh that `glint autograder` writes installs before glint's
-# .deb: the packages of the shared libraries glint links, and the loaded ones.
-# Kept by hand because the binary carries it; install/autograder-packages
-# fails when a NEEDED library of the built binary is in none of them.
-set(GLINT_RUNTIME_PACKAGES
-    libc6 libstdc++6 libgcc-s1 libepoxy0 libfmt9 libpng16-16 libzip4 libtinyobjloader2rc10 libtomlplusplus3
-    ${GLINT_LOADED_PACKAGES})
 set(GLINT_RECOMMENDED_PACKAGES gnuplot-nox chromium)  # glint sweep's plots; --cross-check browser
 
 # cmake --install: glint on PATH, its data under share/glint.

@@ -76,6 +76,7 @@ add_library(glint_core STATIC
   grade/grade_result.cpp
   grade/grade_runner.cpp
   grade/autograder_script.cpp
+  grade/autograder_bundle.cpp
   grade/grade_in_workers.cpp
   sweep/knob.cpp
   sweep/sweep.cpp
@@ -119,10 +120,8 @@ add_executable(glint
   cli/sweep_verb.cpp
   cli/autograder_verb.cpp
 )
-string(REPLACE ";" " " glint_runtime_packages "${GLINT_RUNTIME_PACKAGES}")
 target_compile_definitions(glint PRIVATE
   GLINT_VERSION="${PROJECT_VERSION}"
   GLINT_BUILD_EGL_VERSION="${EGL_VERSION}"
-  GLINT_BUILD_MESA_VERSION="${GLINT_BUILD_MESA_VERSION}"
-  GLINT_RUNTIME_PACKAGES="${glint_runtime_packages}")
+  GLINT_BUILD_MESA_VERSION="${GLINT_BUILD_MESA_VERSION}")
 target_link_libraries(glint PRIVATE glint_core)

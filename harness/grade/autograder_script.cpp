@@ -30,7 +30,8 @@ set -u
 AUTOGRADER_ROOT="${{AUTOGRADER_ROOT:-/autograder}}"
 SUBMISSION="${{GLINT_SUBMISSION:-$AUTOGRADER_ROOT/submission}}"
 RESULTS="${{GLINT_RESULTS:-$AUTOGRADER_ROOT/results}}"
-GLINT="${{GLINT:-glint}}"
+# The glint that the autograder zip carries (setup.sh), unless told otherwise.
+GLINT="${{GLINT:-$AUTOGRADER_ROOT/source/glint/bin/glint}}"
 
 mkdir -p "$RESULTS"
 rm -f "$RESULTS/results.json"
@@ -50,36 +51,57 @@ exit 0
 }
 
 std::string setup_script(const AutograderSpec& spec) {
-    const std::string deb = spec.deb_file.empty() ? "glint_*.deb" : spec.deb_file;
     return fmt::format(R"sh(#!/usr/bin/env bash
 # Gradescope runs this once, as root, when it builds the autograder image; the
 # autograder zip's files are in $AUTOGRADER_ROOT/source. Written by glint {version}.
-# The package names are Debian 12's (choose a Debian 12 base image).
+# It installs nothing: glint/ beside this script carries glint, its data and
+# every shared library it loads except the C library (glibc), which must be
+# glibc {glibc} or newer. Choose Gradescope's Ubuntu 24.04 base image (glibc
+# 2.39); Ubuntu 22.04 has glibc 2.35, too old, and this script stops there.
 set -euo pipefail
 AUTOGRADER_ROOT="${{AUTOGRADER_ROOT:-/autograder}}"
-export DEBIAN_FRONTEND=noninteractive
+source_dir="$AUTOGRADER_ROOT/source"
+bundle="$source_dir/glint"
+need={glibc}
 
-# What glint needs at run time: the libraries it links, Mesa's EGL driver and
-# llvmpipe (the renderer glint judges with).
-packages=({packages})
-apt-get update -qq
-apt-get install -y -qq --no-install-recommends "${{packages[@]}}"
-
-# glint itself: the Debian package built from a glint checkout with
-#   cmake --preset release && cmake --build --preset release && (cd build/release && cpack -G DEB)
-# put beside this script in the autograder zip.
-deb=$(ls "$AUTOGRADER_ROOT"/source/{deb} 2>/dev/null | head -n 1 || true)
-if [ -z "$deb" ]; then
-  echo "setup.sh: no {deb} in $AUTOGRADER_ROOT/source; add glint's .deb to the autograder zip" >&2
+if [ "${{HOSTTYPE:-}}" != {arch} ]; then
+  echo "setup.sh: this image is ${{HOSTTYPE:-of unknown architecture}}; the bundled glint is built for {arch}" >&2
   exit 1
 fi
-apt-get install -y -qq --no-install-recommends "$deb"
-cp "$AUTOGRADER_ROOT/source/run_autograder" "$AUTOGRADER_ROOT/run_autograder"
-chmod +x "$AUTOGRADER_ROOT/run_autograder"
-glint --version
+# The image's glibc, asked of its own loader (every dynamic program has it),
+# else getconf; shell builtins otherwise, so nothing needs installing first.
+have=""
+if out=$({loader} --version 2>/dev/null) && [[ $out =~ version\ ([0-9]+\.[0-9]+) ]]; then
+  have=${{BASH_REMATCH[1]}}
+elif out=$(getconf GNU_LIBC_VERSION 2>/dev/null) && [[ $out =~ ([0-9]+\.[0-9]+) ]]; then
+  have=${{BASH_REMATCH[1]}}
+fi
+if [ -z "$have" ]; then
+  echo "setup.sh: cannot tell this image's C library version ({loader} --version, getconf); glint needs glibc $need or newer" >&2
+  exit 1
+fi
+if (( ${{have%%.*}} * 1000 + ${{have#*.}} < ${{need%%.*}} * 1000 + ${{need#*.}} )); then
+  echo "setup.sh: this image's C library is glibc $have; the glint in this autograder and the libraries it" >&2
+  echo "carries were built with glibc $need and need it or newer. Choose Gradescope's Ubuntu 24.04 base" >&2
+  echo "image (glibc 2.39); Ubuntu 22.04 (glibc 2.35) cannot run this bundle." >&2
+  exit 1
+fi
+
+# The zip records the executable bits; an unpacker that drops them would stop glint here.
+chmod 755 "$bundle/bin/glint" "$bundle/libexec/glint" "$source_dir/run_autograder"
+cp "$source_dir/run_autograder" "$AUTOGRADER_ROOT/run_autograder"
+chmod 755 "$AUTOGRADER_ROOT/run_autograder"
+"$bundle/bin/glint" --version
+# A GL stack that cannot start on this image fails the image build here, once,
+# rather than every student's submission: the bundled Lambert solution must pass.
+data="$bundle/share/glint"
+if [ -f "$data/shaders/lambert.vert" ] && [ -d "$data/cases/lambert" ]; then
+  "$bundle/bin/glint" check --task lambert "$data/shaders/lambert.vert" "$data/shaders/lambert.frag" --timeout 120
+fi
+echo "setup.sh: the bundled glint runs on this image (glibc $have); nothing was installed"
 )sh",
-                       fmt::arg("version", spec.glint_version), fmt::arg("packages", spec.runtime_packages),
-                       fmt::arg("deb", deb));
+                       fmt::arg("version", spec.glint_version), fmt::arg("glibc", spec.c_library_version),
+                       fmt::arg("arch", spec.architecture), fmt::arg("loader", spec.loader));
 }
 
 }  // namespace glint

@@ -2,8 +2,9 @@
 // The two files `glint autograder` writes for Gradescope (and platforms that
 // copy its layout): run_autograder, which checks the one submission in
 // $AUTOGRADER_ROOT/submission and writes $AUTOGRADER_ROOT/results/results.json
-// through `glint check --submission --gradescope`; and setup.sh, which
-// installs glint's Debian packages and glint itself when the image is built.
+// through `glint check --submission --gradescope` of the glint bundled beside
+// it in the zip; and setup.sh, which checks when the image is built that the
+// image's C library can run that glint (it installs nothing).
 #include <string>
 #include <vector>
 
@@ -13,8 +14,9 @@ struct AutograderSpec {
     std::string task;
     std::vector<std::string> check_args;  // baked into the check: --bind, --param, --timeout, ...
     std::string glint_version;
-    std::string runtime_packages;         // space-separated Debian package names
-    std::string deb_file;                 // the .deb's file name beside setup.sh, or empty
+    std::string c_library_version;        // glibc the bundle's libraries were built for and traced on, "2.36"
+    std::string architecture;             // bash's $HOSTTYPE on the build machine, "x86_64"
+    std::string loader;                   // the ELF interpreter there, "/lib64/ld-linux-x86-64.so.2"
 };
 
 // POSIX shell single-quoting.

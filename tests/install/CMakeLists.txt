@@ -29,9 +29,6 @@ endfunction()
 # names (and libEGL's run-time pieces are there too) ...
 glint_deb_test(deb-depends-cover-needed deb_needed.cmake -DROOT=${deb_work}/root -DMODE=depends
                -DLOADED=${loaded})
-# ... and in the packages the Gradescope setup.sh installs (GLINT_RUNTIME_PACKAGES).
-glint_deb_test(autograder-packages-cover-needed deb_needed.cmake -DROOT=${deb_work}/root -DMODE=autograder
-               -DOUT=${deb_work}/autograder -DLOADED=${loaded})
 # ... and every library a real check loads (dlopen included) comes with Depends.
 glint_deb_test(deb-loaded-in-depends deb_loaded.cmake)
 glint_deb_test(deb-lintian deb_lintian.cmake)

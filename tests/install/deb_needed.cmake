@@ -1,11 +1,11 @@
-# cmake -DROOT=<unpacked package> -DMODE=depends|autograder [-DDEB=<the .deb>] [-DOUT=<dir>]
+# cmake -DROOT=<unpacked package> -DMODE=depends [-DDEB=<the .deb>]
 #       [-DLOADED=<pkg,...>] -P deb_needed.cmake
 # Every NEEDED entry of ROOT/usr/bin/glint (readelf -d) is resolved to the
 # library this machine loads for it (ldd), and dpkg -S names the package that
 # holds that file; the test fails unless that package is in the list checked:
 #   depends     the .deb's Depends field (what apt installs with the package)
-#   autograder  the packages=(...) of the setup.sh that this glint's
-#               `glint autograder` writes (what Gradescope installs first)
+# (The Gradescope setup.sh installs no packages any more: the autograder zip
+# carries its libraries, and tests/autograder's isolated-root test runs it.)
 # LOADED (libEGL and libGLESv2, which libepoxy dlopens; Mesa's EGL driver and llvmpipe; seen by no
 # linker) must be in the list too.
 cmake_policy(SET CMP0057 NEW)  # IN_LIST
@@ -34,21 +34,8 @@ if(MODE STREQUAL "depends")
   string(REGEX REPLACE "\\([^)]*\\)" "" names "${field}")
   string(REGEX REPLACE "[ ]*[,|][ ]*" ";" names "${names}")
   set(what "Depends of ${DEB}")
-elseif(MODE STREQUAL "autograder")
-  file(REMOVE_RECURSE "${OUT}")
-  execute_process(COMMAND "${glint}" autograder --task lambert --out "${OUT}" RESULT_VARIABLE rc
-                  OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "glint autograder exited ${rc}:\n${out}${err}")
-  endif()
-  file(STRINGS "${OUT}/setup.sh" field REGEX "^packages=\\(")
-  if(NOT field MATCHES "^packages=\\(([^)]*)\\)$")
-    message(FATAL_ERROR "no packages=(...) line in ${OUT}/setup.sh")
-  endif()
-  string(REGEX REPLACE " +" ";" names "${CMAKE_MATCH_1}")
-  set(what "packages=(...) of ${OUT}/setup.sh")
 else()
-  message(FATAL_ERROR "MODE=${MODE}: depends or autograder")
+  message(FATAL_ERROR "MODE=${MODE}: depends")
 endif()
 string(STRIP "${names}" names)
 message("${what}:\n  ${field}")
