@@ -18,6 +18,7 @@ packages=(
   help2man  # the man page, generated from glint --help at build time (packaging/)
   file      # cpack's DEB generator finds the ELF files for dpkg-shlibdeps with it
   lintian man-db  # tests/install: lintian on the .deb, man -l on its page
+  bash-static busybox-static  # tests/autograder/isolated_root.sh: the shell and tools of a root that holds only glibc and the zip
 )
 
 missing=()

@@ -40,6 +40,7 @@ struct AutograderArgs {
     std::string task, out, root, meshes;
     std::vector<std::string> binds, params;
     double timeout_s = 30.0;
+    bool scripts_only = false;
 };
 
 void write_executable(const fs::path& path, const std::string& text) {
@@ -80,6 +81,11 @@ ExitCode run_autograder_verb(const AutograderArgs& a) {
     bundle.setup = setup_script(spec);
     write_executable(out / "run_autograder", bundle.run_autograder);
     write_executable(out / "setup.sh", bundle.setup);
+    if (a.scripts_only) {
+        std::cout << fmt::format("wrote {0}/run_autograder and {0}/setup.sh for --task {1} (no zip: --scripts-only)\n",
+                                 out.string(), a.task);
+        return ExitCode::pass;
+    }
     std::cout << fmt::format("tracing what `glint check` loads (the Lambert solution, LD_DEBUG=files) ...\n");
     std::cout.flush();
     const BundleSummary summary = write_autograder_zip(bundle, out / "autograder.zip");
@@ -116,6 +122,9 @@ Verb add_autograder_verb(CLI::App& app) {
         ->check(CLI::PositiveNumber);
     cmd->add_option("--root", args->root,
                     "data root whose cases/, shaders/, references/ the bundle carries (default: $GLINT_ROOT, else glint's own)");
+    cmd->add_flag("--scripts-only", args->scripts_only,
+                  "write run_autograder and setup.sh but no zip (to read them, or to run run_autograder with GLINT=... "
+                  "against a simulated /autograder)");
     cmd->add_option("--meshes", args->meshes, "directory of OBJ meshes the bundle carries (default: $GLINT_MESHES; none: OBJ cases are n/a)");
     return {cmd, [args] { return run_autograder_verb(*args); }};
 }

@@ -18,7 +18,8 @@ glint_autograder_usage_test(unknown-task 3 "not one of" --task toon --out "${out
 glint_autograder_usage_test(no-out 3 "--out is required" --task phong)
 glint_autograder_usage_test(bad-bind 3 "--bind" --task phong --out "${out}" --bind nonsense)
 glint_autograder_usage_test(bad-param 3 "--param" --task lambert --out "${out}" --param shininess=8)
-glint_autograder_usage_test(missing-deb 3 "no such file" --task phong --out "${out}" --deb /nonexistent/glint.deb)
+glint_autograder_usage_test(missing-meshes 3 "not a directory" --task phong --out "${out}" --meshes /nonexistent/meshes)
+glint_autograder_usage_test(missing-root 3 "no cases/" --task phong --out "${out}" --root /nonexistent/root)
 
 # Links out of the submission refused without their contents; a nested pair graded (issue 22; issue 21, item 4).
 add_test(NAME autograder/hostile-submission
@@ -26,3 +27,15 @@ add_test(NAME autograder/hostile-submission
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_submission.cmake)
 set_tests_properties(autograder/hostile-submission PROPERTIES TIMEOUT 600 LABELS autograder)
+
+# The zip on a machine with nothing but the C library (Gradescope's image
+# brings glibc; everything else must be in the zip): an isolated root holding
+# glibc, a static bash and busybox and /autograder/source with the unpacked
+# zip, under chroot in its own mount namespace; setup.sh, then run_autograder
+# for a passing, a failing, a broken and an empty submission, each
+# results.json checked, and the loader trace showing nothing from outside the
+# bundle but the C library. Skipped (77) where chroot or namespaces are denied.
+add_test(NAME autograder/isolated-root
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/isolated_root.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/isolated "${GLINT_TEST_MESHES}")
+set_tests_properties(autograder/isolated-root PROPERTIES TIMEOUT 900 LABELS autograder SKIP_RETURN_CODE 77)

@@ -6,7 +6,7 @@
 cmake_policy(SET CMP0054 NEW)
 file(REMOVE_RECURSE "${WORK}")
 set(source "${WORK}/source")
-execute_process(COMMAND "${GLINT}" autograder --task lambert --out "${source}" --timeout 120 RESULT_VARIABLE rc)
+execute_process(COMMAND "${GLINT}" autograder --task lambert --out "${source}" --timeout 120 --scripts-only RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "glint autograder exited ${rc}")
 endif()

@@ -6,7 +6,7 @@
 cmake_policy(SET CMP0054 NEW)  # "passed" is a word, not a variable
 file(REMOVE_RECURSE "${WORK}")
 set(source "${WORK}/source")
-execute_process(COMMAND "${GLINT}" autograder --task lambert --out "${source}" --timeout 120
+execute_process(COMMAND "${GLINT}" autograder --task lambert --out "${source}" --timeout 120 --scripts-only
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "glint autograder exited ${rc}:\n${out}${err}")
@@ -29,11 +29,23 @@ foreach(script run_autograder setup.sh)
   endif()
 endforeach()
 file(READ "${source}/setup.sh" setup)
-foreach(needed "apt-get install" libegl-mesa0 libgl1-mesa-dri libepoxy0 "glint_\\*\\.deb")
+# setup.sh installs nothing (the zip carries glint's libraries) and refuses an
+# image whose C library is older than the build's.
+if(setup MATCHES "apt-get|dpkg")
+  message(FATAL_ERROR "setup.sh uses the image's package manager:\n${setup}")
+endif()
+foreach(needed "need=[0-9]+\\.[0-9]+" "Ubuntu 24\\.04" "ld-linux" "glint check --task lambert")
   if(NOT setup MATCHES "${needed}")
     message(FATAL_ERROR "setup.sh does not mention ${needed}:\n${setup}")
   endif()
 endforeach()
+file(READ "${source}/run_autograder" run)
+if(NOT run MATCHES "GLINT:-\\$AUTOGRADER_ROOT/source/glint/bin/glint")
+  message(FATAL_ERROR "run_autograder does not default to the zip's own glint:\n${run}")
+endif()
+if(EXISTS "${source}/autograder.zip")
+  message(FATAL_ERROR "--scripts-only wrote autograder.zip")
+endif()
 
 # run_submission(NAME FILE...): the files become submission/'s contents.
 function(run_submission name)
