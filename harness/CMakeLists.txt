@@ -61,6 +61,8 @@ add_library(glint_core STATIC
   report/html_report.cpp
   report/junit_report.cpp
   report/gradescope_report.cpp
+  report/course_file.cpp
+  report/class_index.cpp
   run/shader_under_test.cpp
   run/case_runner.cpp
   run/reference_images.cpp
@@ -77,6 +79,7 @@ add_library(glint_core STATIC
   grade/grade_runner.cpp
   grade/autograder_script.cpp
   grade/grade_in_workers.cpp
+  grade/shards.cpp
   sweep/knob.cpp
   sweep/sweep.cpp
   sweep/sweep_output.cpp

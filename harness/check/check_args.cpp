@@ -11,7 +11,13 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
     app->add_option("--json", o.json, "write the full report as JSON to FILE");
     app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json, summary.txt and index.html (a page of it all) to DIR");
     app->add_option("--junit", o.junit, "write a JUnit XML report (one testcase per case) to FILE");
-    app->add_option("--gradescope", o.gradescope, "write Gradescope's results.json (one point per applicable case) to FILE");
+    app->add_option("--gradescope", o.gradescope,
+                    "write Gradescope's results.json (Markdown feedback; one point per applicable case, or as --config "
+                    "says) to FILE");
+    app->add_option("--config", o.config,
+                    "a course file (TOML) for --gradescope: the task's total points, weights and visibility per case "
+                    "(glob patterns on case names), which cases count, how n/a cases score; the total is then the "
+                    "same for every submission (docs/grading-at-scale.md)");
     app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
         ->check(CLI::PositiveNumber);
     app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")

@@ -16,6 +16,7 @@ namespace glint {
 struct CommonOptions {
     std::string root, meshes, json, report;
     std::string junit, gradescope;
+    std::string config;  // --config: the course file --gradescope scores by
     double timeout_s = 10.0;
     double memory_limit_mib = 8192;
     bool no_isolation = false;

@@ -152,7 +152,7 @@ void CheckJob::State::prepare() {
             group.cases.push_back(&c);
     }
 
-    check_outputs(a.common);
+    check_outputs(a.common, a.task);
 }
 
 ExitCode CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {

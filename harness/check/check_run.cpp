@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "report/course_file.hpp"
 #include "report/gradescope_report.hpp"
 #include "report/image_report.hpp"
 #include "outcome/outcome_json.hpp"
@@ -28,7 +29,14 @@ constexpr const char* kIncompleteMarker = "INCOMPLETE";
 
 }  // namespace
 
-void check_outputs(const CommonOptions& o) {
+void check_outputs(const CommonOptions& o, std::string_view task) {
+    if (!o.config.empty()) {
+        if (o.gradescope.empty())
+            throw InputError(fmt::format("--config {}: only --gradescope reads a course file; give --gradescope FILE too",
+                                         o.config));
+        const CourseFile course = load_course_file(o.config);
+        if (!task.empty()) check_course_task(course, task);
+    }
     if (!o.json.empty()) check_file_writable(o.json, "--json");
     if (!o.junit.empty()) check_file_writable(o.junit, "--junit");
     if (!o.gradescope.empty()) check_file_writable(o.gradescope, "--gradescope");
@@ -72,7 +80,11 @@ RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions&
 void write_outputs(const RunReport& report, const CommonOptions& o, std::ostream& out) {
     if (!o.json.empty()) write_file_atomically(o.json, dump_json(to_json(report), 2) + "\n");
     if (!o.junit.empty()) write_file_atomically(o.junit, to_junit_xml(report));
-    if (!o.gradescope.empty()) write_file_atomically(o.gradescope, gradescope_text(report, o.report));
+    if (!o.gradescope.empty()) {
+        const std::optional<CourseFile> course =
+            o.config.empty() ? std::nullopt : std::optional<CourseFile>(load_course_file(o.config));
+        write_file_atomically(o.gradescope, gradescope_text(report, course ? &*course : nullptr));
+    }
     if (!o.report.empty()) {
         write_report_dir(o.report, report);
         // A child killed mid-write leaves NAME.tmpPID behind.

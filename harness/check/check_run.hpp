@@ -20,7 +20,9 @@ RunOptions run_options(const CommonOptions& o, const DataPaths& paths, bool chec
 // Every output location is tried before anything renders (OutputError
 // otherwise): a read-only or full report directory is an output error, never a
 // CRASH or FAIL of the shader. Marks --report INCOMPLETE until finish() is done.
-void check_outputs(const CommonOptions& o);
+// With --config, the course file is read (and, given the task, checked to
+// have a total for it) here too, so that a bad one is an input error up front.
+void check_outputs(const CommonOptions& o, std::string_view task = {});
 
 // check_outputs, then runs the groups (isolated unless --no-isolation), PNGs into --report as cases finish.
 RunReport run_groups(const std::vector<SuiteGroup>& groups, const CommonOptions& o, const DataPaths& paths,

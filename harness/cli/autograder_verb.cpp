@@ -8,6 +8,8 @@
 
 #include "cli/verbs.hpp"
 #include "grade/autograder_script.hpp"
+#include "report/course_file.hpp"
+#include "util/input_limits.hpp"
 #include "scene/param_overrides.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -26,7 +28,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct AutograderArgs {
-    std::string task, out, deb;
+    std::string task, out, deb, config;
     std::vector<std::string> binds, params;
     double timeout_s = 30.0;
 };
@@ -44,6 +46,12 @@ ExitCode run_autograder_verb(const AutograderArgs& a) {
     parse_bind_flags(a.binds);
     parse_param_flags(a.params, *task);
     if (!a.deb.empty() && !fs::is_regular_file(a.deb)) throw InputError(fmt::format("--deb {}: no such file", a.deb));
+    // Read now, as every check will read it: a bad course file fails here, not on the first student.
+    std::string course_text;
+    if (!a.config.empty()) {
+        course_text = read_capped_file(a.config, kMaxCaseBytes, "course file");
+        check_course_task(parse_course_text(course_text, a.config), a.task);
+    }
 
     AutograderSpec spec;
     spec.task = a.task;
@@ -59,11 +67,14 @@ ExitCode run_autograder_verb(const AutograderArgs& a) {
         spec.deb_file = fs::path(a.deb).filename().string();
         fs::copy_file(a.deb, out / spec.deb_file, fs::copy_options::overwrite_existing);
     }
+    spec.course = !a.config.empty();
+    if (spec.course) write_file_atomically(out / "course.toml", course_text);
     write_executable(out / "run_autograder", run_autograder_script(spec));
     write_executable(out / "setup.sh", setup_script(spec));
-    std::cout << fmt::format("wrote {0}/run_autograder and {0}/setup.sh for --task {1}{2}\n"
-                             "zip them with glint's .deb (cpack -G DEB in build/release) and upload the zip to Gradescope\n",
-                             out.string(), a.task, spec.deb_file.empty() ? "" : " and " + spec.deb_file);
+    std::cout << fmt::format("wrote {0}/run_autograder and {0}/setup.sh for --task {1}{2}{3}\n"
+                             "zip them with glint's .deb (cpack -G DEB in build/release){4} and upload the zip to Gradescope\n",
+                             out.string(), a.task, spec.course ? fmt::format(", {}/course.toml", out.string()) : "",
+                             spec.deb_file.empty() ? "" : " and " + spec.deb_file, spec.course ? " and course.toml" : "");
     return ExitCode::pass;
 }
 
@@ -80,6 +91,9 @@ Verb add_autograder_verb(CLI::App& app) {
     cmd->add_option("--timeout", args->timeout_s, "wall-time limit per submission's shaders in seconds (default 30)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--deb", args->deb, "glint's .deb to copy beside setup.sh (which installs it)");
+    cmd->add_option("--config", args->config,
+                    "a course file (TOML: total points, weights and visibility per case; docs/grading-at-scale.md), "
+                    "copied to course.toml beside run_autograder, which checks every submission with it");
     return {cmd, [args] { return run_autograder_verb(*args); }};
 }
 

@@ -44,8 +44,21 @@ Verb add_check_verb(CLI::App& app) {
                 try {
                     return run_check(*args);
                 } catch (const InputError& e) {
-                    if (!args->common.gradescope.empty())
-                        write_file_atomically(args->common.gradescope, gradescope_input_error_text("check", args->task, e.what()));
+                    if (!args->common.gradescope.empty()) {
+                        // Scored by the course file when it is readable (it may be the input error itself).
+                        std::optional<CourseFile> course;
+                        try {
+                            if (!args->common.config.empty()) {
+                                course = load_course_file(args->common.config);
+                                check_course_task(*course, args->task);
+                            }
+                        } catch (const InputError&) {
+                            course.reset();
+                        }
+                        write_file_atomically(args->common.gradescope,
+                                              gradescope_input_error_text("check", args->task, e.what(),
+                                                                          course ? &*course : nullptr));
+                    }
                     throw;
                 }
             }};

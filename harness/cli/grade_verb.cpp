@@ -16,6 +16,9 @@
 #include "cli/verbs.hpp"
 #include "grade/grade_in_workers.hpp"
 #include "grade/grade_runner.hpp"
+#include "grade/shards.hpp"
+#include "report/course_file.hpp"
+#include "util/input_limits.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -38,6 +41,8 @@ struct GradeArgs {
     std::string images = "failing";
     bool per_process = false;
     std::string convention, precision;
+    std::string config, shard;
+    std::vector<std::string> merge;
 };
 
 std::atomic<bool> g_stop{false};
@@ -112,7 +117,31 @@ void print_table(std::ostream& out, const std::vector<GradeResult>& results, boo
     }
 }
 
+ExitCode run_merge(const GradeArgs& a) {
+    if (!a.dir.empty() || !a.task.empty() || !a.shard.empty() || !a.config.empty())
+        throw InputError("--merge takes only shard folders and --out (the shards already know their DIR, --task and --config)");
+    if (a.out.empty()) throw InputError("--merge needs --out DIR, where the merged grade goes");
+    std::vector<fs::path> shards(a.merge.begin(), a.merge.end());
+    const ClassRecord merged = merge_shards(shards, a.out);
+    print_table(std::cout, merged.results, colour_wanted(1));
+    std::cout << fmt::format("{} submissions from {} shards merged into {}/ (summary.csv, grade.json, index.html)\n",
+                             merged.results.size(), shards.size(), fs::path(a.out).string());
+    return ExitCode::pass;
+}
+
 ExitCode run_grade(const GradeArgs& a) {
+    if (!a.merge.empty()) return run_merge(a);
+    if (a.dir.empty()) throw InputError("DIR is required (the folder of submissions), or --merge SHARD-OUT...");
+    if (a.task.empty()) throw InputError("--task is required");
+    // Both are read before anything is graded: a bad one is an input error now, not after an hour.
+    const std::optional<ShardSpec> shard = a.shard.empty() ? std::nullopt : std::optional(parse_shard_spec(a.shard));
+    std::optional<CourseFile> course;
+    std::string course_text;
+    if (!a.config.empty()) {
+        course_text = read_capped_file(a.config, kMaxCaseBytes, "course file");
+        course = parse_course_text(course_text, a.config);
+        check_course_task(*course, a.task);
+    }
     if (!parse_task(a.task))
         throw InputError(fmt::format("--task {}: not one of lambert, gouraud, phong, blinn-phong, flat", a.task));
     if (!fs::is_directory(a.dir)) throw InputError(fmt::format("{}: not a directory of submissions", a.dir));
@@ -148,8 +177,9 @@ ExitCode run_grade(const GradeArgs& a) {
         o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
     }
 
-    const auto submissions = find_submissions(dir);
-    if (submissions.empty()) throw InputError(fmt::format("{}: no submission folders in it", dir.string()));
+    const auto listing = find_submissions(dir);
+    if (listing.empty()) throw InputError(fmt::format("{}: no submission folders in it", dir.string()));
+    const auto submissions = shard ? shard_of(listing, *shard) : listing;
     std::error_code ec;
     fs::create_directories(out, ec);
     if (ec || !fs::is_directory(out))
@@ -165,21 +195,31 @@ ExitCode run_grade(const GradeArgs& a) {
     Stopwatch wall;
     ProgressBar bar;
     const auto draw = [&](const GradeProgress& p) { bar.draw(p); };
-    const auto results = a.per_process ? grade_submissions(submissions, o, draw, &g_stop)
-                                       : grade_in_workers(submissions, o, draw, &g_stop);
+    auto results = a.per_process ? grade_submissions(submissions, o, draw, &g_stop)
+                                 : grade_in_workers(submissions, o, draw, &g_stop);
     bar.clear();
     ::sigaction(SIGINT, &old_int, nullptr);
     ::sigaction(SIGTERM, &old_term, nullptr);
 
-    write_file_atomically(out / "summary.csv", summary_csv(results));
+    if (course) apply_course(results, *course, a.task);
+    ClassRecord record;
+    record.task = a.task;
+    record.shard = shard;
+    for (const auto& s : listing) record.listing.push_back(s.name);
+    record.course = course ? course_digest(course_text) : "";
+    record.results = results;
+    write_class_files(out, record);
     print_table(std::cout, results, colour_wanted(1));
     std::map<GradeVerdict, size_t> counts;
     for (const auto& r : results) ++counts[r.verdict];
     std::string tally;
     for (const auto& [v, n] : counts) tally += fmt::format("{}{} {}", tally.empty() ? "" : ", ", n, grade_verdict_name(v));
-    std::cout << fmt::format("{} of {} submissions graded: {}  ({:.1f} s, --jobs {})\n", results.size(),
-                             submissions.size(), tally, wall.ms() / 1000.0, a.jobs);
-    std::cout << "summary written to " << (out / "summary.csv").string() << ", reports in " << out.string() << "/\n";
+    std::cout << fmt::format("{} of {} submissions graded{}: {}  ({:.1f} s, --jobs {})\n", results.size(),
+                             submissions.size(),
+                             shard ? fmt::format(" (shard {}/{} of {})", shard->index, shard->count, listing.size()) : "",
+                             tally, wall.ms() / 1000.0, a.jobs);
+    std::cout << "summary written to " << (out / "summary.csv").string() << ", the class overview to "
+              << (out / "index.html").string() << ", reports in " << out.string() << "/\n";
     if (g_stop) {
         std::cerr << "glint: grade interrupted; the summary lists the submissions graded so far\n";
         return ExitCode::interrupted;
@@ -196,12 +236,14 @@ Verb add_grade_verb(CLI::App& app) {
         "Grade a folder of submissions (one sub-folder each: one *.vert and one *.frag, or a ShaderLabWeb export) in "
         "parallel; per-submission reports and summary.csv in OUTDIR. Exit 0 once every submission has a verdict "
         "(pass, fail, rejected, input-error, timed-out, crashed, cannot-check), 3 on usage errors");
-    cmd->add_option("DIR", args->dir, "folder with one sub-folder per submission")->required();
-    cmd->add_option("--task", args->task, "lambert | gouraud | phong | blinn-phong | flat")->required();
+    cmd->add_option("DIR", args->dir, "folder with one sub-folder per submission (required unless --merge)");
+    cmd->add_option("--task", args->task, "lambert | gouraud | phong | blinn-phong | flat (required unless --merge)");
     cmd->add_option("--jobs,-j", args->jobs, "submissions checked at once (default 2)")->check(CLI::Range(1, 256));
     cmd->add_option("--out", args->out,
-                    "where OUTDIR/<submission>/ (check.json, output.txt, report/) and OUTDIR/summary.csv go "
-                    "(default: DIR.grade beside DIR); score = cases passed / applicable cases");
+                    "where OUTDIR/<submission>/ (check.json, output.txt, report/), OUTDIR/summary.csv, "
+                    "OUTDIR/grade.json (the class record --merge reads) and OUTDIR/index.html (the class overview, "
+                    "one self-contained page) go (default: DIR.grade beside DIR); score = cases passed / applicable "
+                    "cases");
     cmd->add_option("--timeout", args->timeout_s, "wall-time limit in seconds for each submission's shaders (default 10)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--memory-limit", args->memory_limit_mib,
@@ -218,6 +260,16 @@ Verb add_grade_verb(CLI::App& app) {
                   "isolated workers, a fresh one after any crash or timeout)");
     cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw for every submission, as for check");
     cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
+    cmd->add_option("--config", args->config,
+                    "a course file (TOML): the task's total points, weights per case (glob patterns on case names), "
+                    "which count, how n/a cases score; summary.csv gains points,max_points (docs/grading-at-scale.md)");
+    cmd->add_option("--shard", args->shard,
+                    "K/N: grade only shard K of N (1 <= K <= N): the submissions whose index in DIR's sorted listing "
+                    "is K-1 modulo N; merge the shards' OUTDIRs with --merge");
+    cmd->add_option("--merge", args->merge,
+                    "SHARD-OUT...: merge the OUTDIRs of every shard of one class into --out, as one run would have "
+                    "written them (no DIR or --task)")
+        ->expected(1, -1);
     add_common_options(cmd, args->common, false);
     return {cmd, [args] { return run_grade(*args); }};
 }

@@ -31,13 +31,13 @@ AUTOGRADER_ROOT="${{AUTOGRADER_ROOT:-/autograder}}"
 SUBMISSION="${{GLINT_SUBMISSION:-$AUTOGRADER_ROOT/submission}}"
 RESULTS="${{GLINT_RESULTS:-$AUTOGRADER_ROOT/results}}"
 GLINT="${{GLINT:-glint}}"
-
+{course_line}
 mkdir -p "$RESULTS"
 rm -f "$RESULTS/results.json"
 rm -rf "$RESULTS/report"
 # Run inside the submission so messages name the student's own files.
 cd "$SUBMISSION" || {{ echo "run_autograder: no submission folder $SUBMISSION" >&2; exit 1; }}
-"$GLINT" check --task {task} --submission . --gradescope "$RESULTS/results.json" --report "$RESULTS/report"{args}
+"$GLINT" check --task {task} --submission . --gradescope "$RESULTS/results.json" --report "$RESULTS/report"{course}{args}
 code=$?
 # 0 pass, 1 some case fails, 2 shaders rejected, 3 input error: glint wrote
 # results.json for each. Anything else (glint missing, killed) still leaves one.
@@ -46,7 +46,12 @@ if [ ! -s "$RESULTS/results.json" ]; then
 fi
 exit 0
 )sh",
-                       fmt::arg("task", spec.task), fmt::arg("version", spec.glint_version), fmt::arg("args", args));
+                       fmt::arg("task", spec.task), fmt::arg("version", spec.glint_version), fmt::arg("args", args),
+                       fmt::arg("course", spec.course ? " --config \"$COURSE\"" : ""),
+                       fmt::arg("course_line",
+                                spec.course ? "# The course file (points, weights, visibility), bundled beside this script.\n"
+                                              "COURSE=\"${GLINT_COURSE:-$(dirname \"$0\")/course.toml}\"\n"
+                                            : ""));
 }
 
 std::string setup_script(const AutograderSpec& spec) {
@@ -76,10 +81,11 @@ fi
 apt-get install -y -qq --no-install-recommends "$deb"
 cp "$AUTOGRADER_ROOT/source/run_autograder" "$AUTOGRADER_ROOT/run_autograder"
 chmod +x "$AUTOGRADER_ROOT/run_autograder"
-glint --version
+{course}glint --version
 )sh",
                        fmt::arg("version", spec.glint_version), fmt::arg("packages", spec.runtime_packages),
-                       fmt::arg("deb", deb));
+                       fmt::arg("deb", deb),
+                       fmt::arg("course", spec.course ? "cp \"$AUTOGRADER_ROOT/source/course.toml\" \"$AUTOGRADER_ROOT/course.toml\"\n" : ""));
 }
 
 }  // namespace glint

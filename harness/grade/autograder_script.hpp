@@ -15,6 +15,7 @@ struct AutograderSpec {
     std::string glint_version;
     std::string runtime_packages;         // space-separated Debian package names
     std::string deb_file;                 // the .deb's file name beside setup.sh, or empty
+    bool course = false;                  // course.toml beside run_autograder: every check's --config
 };
 
 // POSIX shell single-quoting.

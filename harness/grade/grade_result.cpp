@@ -1,11 +1,13 @@
 #include "grade/grade_result.hpp"
 
+#include <algorithm>
 #include <cstring>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "outcome/exit_code.hpp"
+#include "report/course_file.hpp"
 #include "report/outcome_text.hpp"
 #include "util/printable.hpp"
 
@@ -22,6 +24,13 @@ std::string_view grade_verdict_name(GradeVerdict v) {
         case GradeVerdict::cannot_check: return "cannot-check";
     }
     return "?";
+}
+
+std::optional<GradeVerdict> parse_grade_verdict(std::string_view name) {
+    for (GradeVerdict v : {GradeVerdict::pass, GradeVerdict::fail, GradeVerdict::rejected, GradeVerdict::input_error,
+                           GradeVerdict::timed_out, GradeVerdict::crashed, GradeVerdict::cannot_check})
+        if (grade_verdict_name(v) == name) return v;
+    return std::nullopt;
 }
 
 namespace {
@@ -97,6 +106,7 @@ std::string first_shader_error(const nlohmann::json& report) {
 GradeResult invalid_submission(const Submission& s) {
     GradeResult r;
     r.submission = printable(s.name);  // a folder name is the student's bytes: ESC shown, not obeyed
+    r.folder = s.name;
     r.verdict = GradeVerdict::input_error;
     r.diagnosis = one_line(s.problem);
     return r;
@@ -106,6 +116,7 @@ GradeResult classify_check(const Submission& s, const CheckExit& exit, const std
                            std::string_view output) {
     GradeResult r;
     r.submission = printable(s.name);  // a folder name is the student's bytes: ESC shown, not obeyed
+    r.folder = s.name;
     const bool have = report && report->is_object();
     std::string first_failure_reason;
     bool timed_out = false, crashed = false, any_compared_failure = false;
@@ -114,6 +125,7 @@ GradeResult classify_check(const Submission& s, const CheckExit& exit, const std
         for (const auto& c : report->value("cases", nlohmann::json::array())) {
             if (!c.is_object()) continue;
             const std::string v = c.value("verdict", "");
+            r.cases.emplace_back(sanitise_text(c.value("name", "")), v);
             if (v == "n/a") continue;
             ++r.cases_total;
             if (v == "pass") ++r.cases_passed;
@@ -197,10 +209,15 @@ std::string csv_field(std::string_view text) {
 }
 
 std::string summary_csv(const std::vector<GradeResult>& results) {
-    std::string out = "submission,verdict,cases_passed,cases_total,score,diagnosis\n";
-    for (const auto& r : results)
-        out += fmt::format("{},{},{},{},{:.3f},{}\n", csv_field(r.submission), grade_verdict_name(r.verdict),
-                           r.cases_passed, r.cases_total, r.score, csv_field(r.diagnosis));
+    const bool points = std::any_of(results.begin(), results.end(), [](const GradeResult& r) { return r.max_points.has_value(); });
+    std::string out = points ? "submission,verdict,cases_passed,cases_total,score,points,max_points,diagnosis\n"
+                             : "submission,verdict,cases_passed,cases_total,score,diagnosis\n";
+    for (const auto& r : results) {
+        out += fmt::format("{},{},{},{},{:.3f},", csv_field(r.submission), grade_verdict_name(r.verdict), r.cases_passed,
+                           r.cases_total, r.score);
+        if (points) out += fmt::format("{},{},", round_points(r.points.value_or(0.0)), round_points(r.max_points.value_or(0.0)));
+        out += csv_field(r.diagnosis) + "\n";
+    }
     return out;
 }
 

@@ -31,8 +31,15 @@ struct GradeResult {
     size_t cases_total = 0;  // applicable cases (not "n/a")
     double score = 0.0;      // cases_passed / cases_total, 0 when none ran
     std::string diagnosis;   // the check's diagnosis, the shader error, or what went wrong
-    double wall_s = 0.0;
+    double wall_s = 0.0;     // the only timing: summary.csv and index.html leave it out
+    std::string folder;      // the folder's own bytes: OUT/<folder>/ holds its files
+    // Every case the check reported, with check.json's verdict word ("pass", "FAIL", "n/a", ...).
+    std::vector<std::pair<std::string, std::string>> cases;
+    std::optional<double> points, max_points;  // with a course file (grade --config)
 };
+
+// The verdict from its name; nullopt for an unknown one.
+std::optional<GradeVerdict> parse_grade_verdict(std::string_view name);
 
 // `report` is the child's --json (nullopt when it wrote none or it does not
 // parse); `output` is what it printed (for the message of an input error).
@@ -42,7 +49,8 @@ GradeResult classify_check(const Submission& s, const CheckExit& exit, const std
 // A submission that could not be run (no shaders, ambiguous files).
 GradeResult invalid_submission(const Submission& s);
 
-// submission,verdict,cases_passed,cases_total,score,diagnosis — one row per result, in the order given.
+// submission,verdict,cases_passed,cases_total,score,diagnosis — one row per result, in the order given;
+// with points (a course file) also points,max_points before the diagnosis. No timing column.
 std::string summary_csv(const std::vector<GradeResult>& results);
 
 // A CSV field: quoted when it has to be, newlines folded, and a leading

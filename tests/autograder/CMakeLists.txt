@@ -19,6 +19,10 @@ glint_autograder_usage_test(no-out 3 "--out is required" --task phong)
 glint_autograder_usage_test(bad-bind 3 "--bind" --task phong --out "${out}" --bind nonsense)
 glint_autograder_usage_test(bad-param 3 "--param" --task lambert --out "${out}" --param shininess=8)
 glint_autograder_usage_test(missing-deb 3 "no such file" --task phong --out "${out}" --deb /nonexistent/glint.deb)
+glint_autograder_usage_test(bad-config 3 "bad_course.toml:2: unknown key bonus" --task phong --out "${out}"
+                           --config "${PROJECT_SOURCE_DIR}/tests/grade/bad_course.toml")
+glint_autograder_usage_test(config-without-task-points 3 "no points for task phong" --task phong --out "${out}"
+                           --config "${CMAKE_CURRENT_SOURCE_DIR}/lambert_only_course.toml")
 
 # Links out of the submission refused without their contents; a nested pair graded (issue 22; issue 21, item 4).
 add_test(NAME autograder/hostile-submission

@@ -1,7 +1,9 @@
 # glint grade: submission discovery, verdicts and the CSV (unit tests); twenty
 # generated submissions graded end to end; the verb's usage errors.
 if(NOT GLINT_DATA_TESTS_ONLY)
-  add_executable(glint_grade_tests grade_test.cpp)
+  add_executable(glint_grade_tests grade_test.cpp course_test.cpp)
+  # course_test reads the reporters' hand-made RunReports.
+  target_include_directories(glint_grade_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/report)
   target_link_libraries(glint_grade_tests PRIVATE glint_core GTest::gtest_main)
   gtest_discover_tests(glint_grade_tests
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
@@ -46,3 +48,15 @@ glint_grade_usage_test(out-inside-dir 3 "must not lie inside" "${corpus}" --task
                        --root "${PROJECT_SOURCE_DIR}")
 glint_grade_usage_test(out-inside-dir-trailing-slash 3 "must not lie inside" "${corpus}/" --task lambert
                        --out "${corpus}//graded/" --root "${PROJECT_SOURCE_DIR}")
+
+# Two shards merged equal one run (issue 21, item 5); the class overview's
+# escaping (item 6); the merge's and --shard's refusals; a course file's points (item 3).
+add_test(NAME grade/shards-merge-as-one-run
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/shards
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge.cmake)
+set_tests_properties(grade/shards-merge-as-one-run PROPERTIES TIMEOUT 900 RUN_SERIAL TRUE LABELS grade)
+glint_grade_usage_test(bad-config 3 "bad_course.toml:2: unknown key" "${corpus}" --task lambert
+                       --config "${CMAKE_CURRENT_SOURCE_DIR}/bad_course.toml" --root "${PROJECT_SOURCE_DIR}")
+glint_grade_usage_test(bad-shard 3 "counted from 1" "${corpus}" --task lambert --shard 0/2)
+glint_grade_usage_test(merge-missing 3 "grade.json: no such file" --merge /nonexistent/shard --out /tmp/glint-merge-never)
