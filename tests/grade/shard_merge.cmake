@@ -7,6 +7,7 @@
 # byte) and the merge's refusals.
 #   cmake -DGLINT=<glint> -DSOURCE=<glint root> -DWORK=<dir> -P shard_merge.cmake
 cmake_policy(SET CMP0054 NEW)
+cmake_policy(SET CMP0007 NEW)  # a list of lines keeps its empty ones
 file(REMOVE_RECURSE "${WORK}")
 set(subs "${WORK}/submissions")
 set(corpus "${SOURCE}/tests/corpus/lambert")
@@ -23,8 +24,10 @@ pair(alice "${WORK}/ref")
 pair(bob "${corpus}/buggy/light-reversed")
 pair(carol "${corpus}/broken/syntax-error")
 # Hostile names take the broken pair: rejected at once, so they cost no rendering.
-pair("<script>alert(1)</script>" "${corpus}/broken/syntax-error")
-pair("dave${esc}[31mred" "${corpus}/broken/syntax-error")
+# (A folder name cannot hold '/', so the tag is left open.)
+pair("<script>alert(1)" "${corpus}/broken/syntax-error")
+# (No "[" after it: CMake lists treat brackets specially.)
+pair("dave${esc}red" "${corpus}/broken/syntax-error")
 file(WRITE "${WORK}/course.toml" "points = 100\n[weight]\n\"lambert/stiff/*\" = 0.5\n")
 
 function(glint_ok what)
@@ -61,8 +64,21 @@ endif()
 function(normalised file dir out_var)
   file(READ "${file}" text)
   string(REPLACE "${dir}" "OUT" text "${text}")
+  string(REGEX REPLACE "\"timings_ms\": *{[^}]*}" "\"timings_ms\": {}" text "${text}")
   string(REGEX REPLACE "\"(wall_s|wall_ms|[a-z_]*_ms)\": *[-0-9.e+]+" "\"\\1\": 0" text "${text}")
+  # The cost table (check.json's "accounting", the text report's closing table) lists cases slowest first.
+  string(REGEX REPLACE "\"accounting\": *\\[[^]]*\\]" "\"accounting\": []" text "${text}")
   string(REGEX REPLACE "[0-9]+(\\.[0-9]+)? ?(ms|s)([^a-z])" "T\\2\\3" text "${text}")
+  if(NOT file MATCHES "\\.json$")
+    # ... so in the text files only which lines there are is compared, not their order; and its
+    # time columns are bare numbers: every decimal figure there is compared in check.json instead.
+    string(REGEX REPLACE "[0-9]+\\.[0-9]+" "N" text "${text}")
+    string(REGEX REPLACE " +" " " text "${text}")  # columns as wide as the figures
+    string(REPLACE ";" "<semicolon>" text "${text}")
+    string(REPLACE "\n" ";" lines "${text}")
+    list(SORT lines)
+    string(REPLACE ";" "\n" text "${lines}")
+  endif()
   set(${out_var} "${text}" PARENT_SCOPE)
 endfunction()
 
@@ -124,8 +140,8 @@ foreach(bad "<script" "${esc}" "src=\"http" "href=\"http" "<link" "@import")
     message(FATAL_ERROR "index.html holds '${bad}' (an unescaped name or something from outside)")
   endif()
 endforeach()
-foreach(good "&lt;script&gt;alert(1)&lt;/script&gt;" "dave\\x1b[31mred" "href=\"alice/report/index.html\""
-        "href=\"%3Cscript%3Ealert%281%29%3C%2Fscript%3E/report/index.html\"" "<h2 id=\"failed-cases\">"
+foreach(good "&lt;script&gt;alert(1)" "dave\\x1bred" "href=\"alice/report/index.html\""
+        "href=\"%3Cscript%3Ealert%281%29/report/index.html\"" "<h2 id=\"failed-cases\">"
         "<h2 id=\"diagnoses\">" "syntax error")
   string(FIND "${html}" "${good}" at)
   if(at EQUAL -1)
