@@ -20,7 +20,7 @@ std::string markdown_text(std::string_view raw) {
         else if (ch == '<') out += "&lt;";
         else if (ch == '>') out += "&gt;";
         else if (ch == '\n') out += "  \n";  // a line break, not a new paragraph
-        else if (std::strchr("\\`*_{}[]()#+-.!|~\"'", ch) && ch != '\0') out += std::string("\\") + ch;
+        else if (std::strchr("\\`*_[]#|~!", ch) && ch != '\0') out += std::string("\\") + ch;  // emphasis, code, links, headings, tables
         else out += ch;
     }
     return out;
@@ -72,7 +72,7 @@ nlohmann::json to_gradescope_json(const RunReport& r, const CourseFile* course) 
     const double total = course ? course->total(r.task) : 0.0;
     double score = 0;
     const auto not_judged = [&](std::string message) {
-        nlohmann::json t = {{"name", "shaders"},       {"score", 0},        {"max_score", course ? round_points(total) : 0},
+        nlohmann::json t = {{"name", "shaders"},       {"score", 0},        {"max_score", course ? nlohmann::json(round_points(total)) : nlohmann::json(0)},
                             {"status", "failed"},      {"output", message}, {"output_format", "md"},
                             {"number", "1"}};
         if (course) t["visibility"] = "visible";
@@ -120,7 +120,7 @@ nlohmann::json to_gradescope_json(const RunReport& r, const CourseFile* course) 
         tests.push_back(std::move(test));
     }
     std::string output = fmt::format("**glint {}{}: {}**  \n{} of {} cases passed",
-                                     markdown_text(r.command), r.task.empty() ? "" : " \\-\\-task " + markdown_text(r.task),
+                                     markdown_text(r.command), r.task.empty() ? "" : " --task " + markdown_text(r.task),
                                      run_verdict_word(r), r.count(Verdict::passed),
                                      r.cases.size() - r.count(Verdict::not_applicable));
     if (const size_t na = r.count(Verdict::not_applicable)) output += fmt::format(" ({} not applicable)", na);
@@ -139,7 +139,7 @@ nlohmann::json to_gradescope_json(const RunReport& r, const CourseFile* course) 
         for (const auto& s : r.shaders) details += shader_details(s);
         output += markdown_code(details);
     }
-    nlohmann::json j = {{"score", course ? round_points(score) : score},
+    nlohmann::json j = {{"score", course ? nlohmann::json(round_points(score)) : nlohmann::json(int(score))},
                         {"execution_time", std::round(r.wall_ms) / 1000.0},
                         {"output", output},
                         {"output_format", "md"},
@@ -159,8 +159,8 @@ std::string gradescope_text(const RunReport& report, const CourseFile* course) {
 std::string gradescope_input_error_text(const std::string& command, const std::string& task, const std::string& message,
                                         const CourseFile* course) {
     const std::string output = fmt::format("**glint {}{}: could not check the submission**\n\n{}", markdown_text(command),
-                                           task.empty() ? "" : " \\-\\-task " + markdown_text(task), markdown_code(message));
-    const double max = course && !task.empty() ? round_points(course->total(task)) : 0.0;
+                                           task.empty() ? "" : " --task " + markdown_text(task), markdown_code(message));
+    const nlohmann::json max = course && !task.empty() ? nlohmann::json(round_points(course->total(task))) : nlohmann::json(0);
     nlohmann::json test = {{"name", "submission"}, {"score", 0},           {"max_score", max},
                            {"status", "failed"},   {"output", markdown_code(message)}, {"output_format", "md"},
                            {"number", "1"}};

@@ -249,7 +249,7 @@ TEST(GradescopeSchema, ResultsFollowItWithAndWithoutACourseFile) {
 
 TEST(GradescopeMarkdown, StudentTextIsNeitherMarkupNorAFenceBreaker) {
     EXPECT_EQ(markdown_text("<b>[x](javascript:1)</b> & *y*"),
-              "&lt;b&gt;\\[x\\]\\(javascript:1\\)&lt;/b&gt; &amp; \\*y\\*");
+              "&lt;b&gt;\\[x\\](javascript:1)&lt;/b&gt; &amp; \\*y\\*");
     const std::string block = markdown_code("a ```` b");
     EXPECT_EQ(block.rfind("`````text\n", 0), 0u) << block;  // longer than any run inside
     EXPECT_EQ(block.find('\x1b'), std::string::npos);
