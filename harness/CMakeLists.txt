@@ -64,6 +64,8 @@ add_library(glint_core STATIC
   report/html_report.cpp
   report/junit_report.cpp
   report/gradescope_report.cpp
+  report/course_file.cpp
+  report/class_index.cpp
   run/shader_under_test.cpp
   run/case_runner.cpp
   run/reference_images.cpp
@@ -81,6 +83,7 @@ add_library(glint_core STATIC
   grade/autograder_script.cpp
   grade/autograder_bundle.cpp
   grade/grade_in_workers.cpp
+  grade/shards.cpp
   sweep/knob.cpp
   sweep/sweep.cpp
   sweep/sweep_output.cpp

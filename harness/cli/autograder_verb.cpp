@@ -11,6 +11,8 @@
 #include "cli/verbs.hpp"
 #include "grade/autograder_bundle.hpp"
 #include "grade/autograder_script.hpp"
+#include "report/course_file.hpp"
+#include "util/input_limits.hpp"
 #include "scene/param_overrides.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
@@ -37,7 +39,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct AutograderArgs {
-    std::string task, out, root, meshes;
+    std::string task, out, root, meshes, config;
     std::vector<std::string> binds, params;
     double timeout_s = 30.0;
     bool scripts_only = false;
@@ -58,6 +60,12 @@ ExitCode run_autograder_verb(const AutograderArgs& a) {
     const DataPaths data = resolve_paths(a.root, a.meshes);
     const fs::path exe = executable_path();
     if (exe.empty()) throw InputError("cannot tell where this glint is (/proc/self/exe) to put it in the bundle");
+    // Read now, as every check will read it: a bad course file fails here, not on the first student.
+    std::string course_text;
+    if (!a.config.empty()) {
+        course_text = read_capped_file(a.config, kMaxCaseBytes, "course file");
+        check_course_task(parse_course_text(course_text, a.config), a.task);
+    }
 
     AutograderSpec spec;
     spec.task = a.task;
@@ -77,10 +85,13 @@ ExitCode run_autograder_verb(const AutograderArgs& a) {
     bundle.meshes = data.meshes;
     bundle.trace_root = default_data_root();
     bundle.work = out / "bundle-trace";
+    spec.course = !a.config.empty();
+    bundle.course = course_text;
     bundle.run_autograder = run_autograder_script(spec);
     bundle.setup = setup_script(spec);
     write_executable(out / "run_autograder", bundle.run_autograder);
     write_executable(out / "setup.sh", bundle.setup);
+    if (spec.course) write_file_atomically(out / "course.toml", course_text);
     if (a.scripts_only) {
         std::cout << fmt::format("wrote {0}/run_autograder and {0}/setup.sh for --task {1} (no zip: --scripts-only)\n",
                                  out.string(), a.task);
@@ -126,6 +137,9 @@ Verb add_autograder_verb(CLI::App& app) {
                   "write run_autograder and setup.sh but no zip (to read them, or to run run_autograder with GLINT=... "
                   "against a simulated /autograder)");
     cmd->add_option("--meshes", args->meshes, "directory of OBJ meshes the bundle carries (default: $GLINT_MESHES; none: OBJ cases are n/a)");
+    cmd->add_option("--config", args->config,
+                    "a course file (TOML: total points, weights and visibility per case; docs/grading-at-scale.md), "
+                    "carried in the zip as course.toml beside run_autograder, which checks every submission with it");
     return {cmd, [args] { return run_autograder_verb(*args); }};
 }
 

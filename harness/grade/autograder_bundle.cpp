@@ -287,6 +287,7 @@ BundleSummary write_autograder_zip(const BundleSpec& spec, const fs::path& zip) 
         ZipWriter z(tmp);
         z.add_text("setup.sh", spec.setup, true);
         z.add_text("run_autograder", spec.run_autograder, true);
+        if (!spec.course.empty()) z.add_text("course.toml", spec.course, false);
         z.add_text("glint/bin/glint", bundle_launcher_script(), true);
         z.add_file("glint/libexec/glint", spec.glint_exe, true);
         z.add_text("glint/share/glvnd/egl_vendor.d/50_mesa.json", egl_vendor_json(egl_mesa->source.filename().string()),

@@ -31,6 +31,7 @@ struct BundleSpec {
     std::filesystem::path work;        // scratch for the trace (created, removed on success)
     std::string run_autograder;        // the two scripts at the zip's root
     std::string setup;
+    std::string course;                // course.toml at the zip's root ("" none)
 };
 
 struct BundleSummary {

@@ -32,13 +32,13 @@ SUBMISSION="${{GLINT_SUBMISSION:-$AUTOGRADER_ROOT/submission}}"
 RESULTS="${{GLINT_RESULTS:-$AUTOGRADER_ROOT/results}}"
 # The glint that the autograder zip carries (setup.sh), unless told otherwise.
 GLINT="${{GLINT:-$AUTOGRADER_ROOT/source/glint/bin/glint}}"
-
+{course_line}
 mkdir -p "$RESULTS"
 rm -f "$RESULTS/results.json"
 rm -rf "$RESULTS/report"
 # Run inside the submission so messages name the student's own files.
 cd "$SUBMISSION" || {{ echo "run_autograder: no submission folder $SUBMISSION" >&2; exit 1; }}
-"$GLINT" check --task {task} --submission . --gradescope "$RESULTS/results.json" --report "$RESULTS/report"{args}
+"$GLINT" check --task {task} --submission . --gradescope "$RESULTS/results.json" --report "$RESULTS/report"{course}{args}
 code=$?
 # 0 pass, 1 some case fails, 2 shaders rejected, 3 input error: glint wrote
 # results.json for each. Anything else (glint missing, killed) still leaves one.
@@ -47,7 +47,12 @@ if [ ! -s "$RESULTS/results.json" ]; then
 fi
 exit 0
 )sh",
-                       fmt::arg("task", spec.task), fmt::arg("version", spec.glint_version), fmt::arg("args", args));
+                       fmt::arg("task", spec.task), fmt::arg("version", spec.glint_version), fmt::arg("args", args),
+                       fmt::arg("course", spec.course ? " --config \"$COURSE\"" : ""),
+                       fmt::arg("course_line",
+                                spec.course ? "# The course file (points, weights, visibility), bundled beside this script.\n"
+                                              "COURSE=\"${GLINT_COURSE:-$(dirname \"$0\")/course.toml}\"\n"
+                                            : ""));
 }
 
 std::string setup_script(const AutograderSpec& spec) {
@@ -91,7 +96,7 @@ fi
 chmod 755 "$bundle/bin/glint" "$bundle/libexec/glint" "$source_dir/run_autograder"
 cp "$source_dir/run_autograder" "$AUTOGRADER_ROOT/run_autograder"
 chmod 755 "$AUTOGRADER_ROOT/run_autograder"
-"$bundle/bin/glint" --version
+{course}"$bundle/bin/glint" --version
 # A GL stack that cannot start on this image fails the image build here, once,
 # rather than every student's submission: the bundled Lambert solution must pass.
 data="$bundle/share/glint"
@@ -101,7 +106,8 @@ fi
 echo "setup.sh: the bundled glint runs on this image (glibc $have); nothing was installed"
 )sh",
                        fmt::arg("version", spec.glint_version), fmt::arg("glibc", spec.c_library_version),
-                       fmt::arg("arch", spec.architecture), fmt::arg("loader", spec.loader));
+                       fmt::arg("arch", spec.architecture), fmt::arg("loader", spec.loader),
+                       fmt::arg("course", spec.course ? "cp \"$source_dir/course.toml\" \"$AUTOGRADER_ROOT/course.toml\"\n" : ""));
 }
 
 }  // namespace glint

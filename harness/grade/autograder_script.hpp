@@ -17,6 +17,7 @@ struct AutograderSpec {
     std::string c_library_version;        // glibc the bundle's libraries were built for and traced on, "2.36"
     std::string architecture;             // bash's $HOSTTYPE on the build machine, "x86_64"
     std::string loader;                   // the ELF interpreter there, "/lib64/ld-linux-x86-64.so.2"
+    bool course = false;                  // course.toml beside run_autograder: every check's --config
 };
 
 // POSIX shell single-quoting.

@@ -20,6 +20,10 @@ glint_autograder_usage_test(bad-bind 3 "--bind" --task phong --out "${out}" --bi
 glint_autograder_usage_test(bad-param 3 "--param" --task lambert --out "${out}" --param shininess=8)
 glint_autograder_usage_test(missing-meshes 3 "not a directory" --task phong --out "${out}" --meshes /nonexistent/meshes)
 glint_autograder_usage_test(missing-root 3 "no cases/" --task phong --out "${out}" --root /nonexistent/root)
+glint_autograder_usage_test(bad-config 3 "bad_course.toml:2: unknown key bonus" --task phong --out "${out}"
+                           --config "${PROJECT_SOURCE_DIR}/tests/grade/bad_course.toml")
+glint_autograder_usage_test(config-without-task-points 3 "no points for task phong" --task phong --out "${out}"
+                           --config "${CMAKE_CURRENT_SOURCE_DIR}/lambert_only_course.toml")
 
 # Links out of the submission refused without their contents; a nested pair graded (issue 22; issue 21, item 4).
 add_test(NAME autograder/hostile-submission
