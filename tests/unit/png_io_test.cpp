@@ -1,4 +1,4 @@
-// report/png_io.hpp: 16- and 8-bit PNGs, round trips and row order.
+// util/png_io.hpp: 16- and 8-bit PNGs, round trips and row order.
 #include "util/png_io.hpp"
 
 #include <vector>

@@ -1,4 +1,4 @@
-// scene/value.hpp (constants), scene/semantics.hpp (the semantic table) and
+// shader/glsl_value.hpp (constants), scene/semantics.hpp (the semantic table) and
 // scene/binding.hpp (resolving a reflected program's variables).
 #include <string>
 #include <vector>
