@@ -65,6 +65,7 @@ add_library(glint_core STATIC
   run/case_runner.cpp
   run/reference_images.cpp
   run/suite_runner.cpp
+  run/isolated_validation.cpp
   check/data_paths.cpp
   check/check_args.cpp
   check/check_run.cpp

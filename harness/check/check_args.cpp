@@ -4,6 +4,18 @@
 
 namespace glint {
 
+void add_limit_options(CLI::App* app, double& timeout_s, double& memory_limit_mib, const std::string& what) {
+    app->add_option("--timeout", timeout_s,
+                    "CPU-time limit in seconds for " + what +
+                        ", all its threads together (default 10): load on the machine does not stretch it, and a "
+                        "pair that runs out of it gets TIMEOUT on every case; the child is also killed after 2 x "
+                        "this + 30 s of wall time. The browser cross-check gets 60 s plus this, in wall time, per case")
+        ->check(CLI::PositiveNumber);
+    app->add_option("--memory-limit", memory_limit_mib,
+                    "address-space limit in MiB for " + what + " (default 8192; 0 = none)")
+        ->check(CLI::NonNegativeNumber);
+}
+
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
     app->add_option("--root", o.root, "glint data root holding cases/, shaders/, references/ (default: $GLINT_ROOT, else the installed share/glint beside bin/glint, else the source tree)");
     app->add_option("--meshes", o.meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES); OBJ cases are n/a without it");
@@ -12,10 +24,7 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
     app->add_option("--report", o.report, "write per-case result/reference/error PNGs, report.json, summary.txt and index.html (a page of it all) to DIR");
     app->add_option("--junit", o.junit, "write a JUnit XML report (one testcase per case) to FILE");
     app->add_option("--gradescope", o.gradescope, "write Gradescope's results.json (one point per applicable case) to FILE");
-    app->add_option("--timeout", o.timeout_s, "wall-time limit in seconds for each shader pair's child process (default 10)")
-        ->check(CLI::PositiveNumber);
-    app->add_option("--memory-limit", o.memory_limit_mib, "address-space limit in MiB for each child process (default 8192; 0 = none)")
-        ->check(CLI::NonNegativeNumber);
+    add_limit_options(app, o.timeout_s, o.memory_limit_mib, "each shader pair's child process");
     app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
     app->add_option("--images", o.images,
                     "which cases get result/reference/error PNGs in --report: all (default) or failing (the ones a "

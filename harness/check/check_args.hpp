@@ -26,6 +26,9 @@ struct CommonOptions {
     IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };
 
+// --timeout (CPU seconds) and --memory-limit (MiB), for `what` ("each shader pair's child process").
+void add_limit_options(CLI::App* app, double& timeout_s, double& memory_limit_mib, const std::string& what);
+
 // --root and --meshes; with `outputs` also --json, --report, --junit, --gradescope, --timeout, --memory-limit, --no-isolation.
 void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 

@@ -12,6 +12,7 @@
 #include "check/submission.hpp"
 #include "check/submission_files.hpp"
 #include "project/project_case.hpp"
+#include "run/isolated_validation.hpp"
 #include "project/project_file.hpp"
 #include "scene/param_overrides.hpp"
 #include "util/atomic_file.hpp"
@@ -223,12 +224,23 @@ std::optional<CrossCheckSummary> CheckJob::State::cross_check(RunReport& report)
         s.not_run = "the shaders were rejected, so there is nothing to compare";
         return s;
     }
-    CrossCheckInput in{group.shaders, group.binds, {}, paths.meshes, !a.common.report.empty()};
+    CrossCheckInput in{group.shaders, std::nullopt, "", a.common.timeout_s, group.binds, {}, paths.meshes,
+                       !a.common.report.empty()};
     for (const auto& outcome : report.cases) {
         if (outcome.verdict != Verdict::passed && outcome.verdict != Verdict::failed) continue;
         for (const CaseFile* c : group.cases)
             if (c->name == outcome.name) in.cases.push_back({c, outcome.shown});
     }
+    if (in.cases.empty()) {
+        CrossCheckSummary s;
+        s.not_run = "no case passed or failed on llvmpipe, so there is nothing to compare";
+        return s;
+    }
+    // The bindings need glslang's reflection here, in the parent: it runs in a
+    // child under the check's own limits, as it did in the check's child.
+    IsolatedValidation v = validate_isolated(group.shaders, a.common.limits());
+    in.validation = std::move(v.result);
+    in.validation_failure = std::move(v.failure);
     CrossCheckSummary s = cross_check_browser(in);
     const fs::path dir = a.common.report;
     if (!dir.empty() && !s.page.empty()) write_file_atomically(dir / "cross-check.html", s.page);
@@ -243,6 +255,9 @@ std::optional<CrossCheckSummary> CheckJob::State::cross_check(RunReport& report)
             }
         }
     if (!s.shader_warning.empty() && !report.shaders.empty()) report.shaders.front().warnings.push_back(s.shader_warning);
+    if (!s.no_sandbox.empty() && !report.shaders.empty())
+        report.shaders.front().warnings.push_back(
+            fmt::format("cross-check: Chromium ran as {} without its sandbox: {}", s.chromium_user, s.no_sandbox));
     return s;
 }
 

@@ -11,6 +11,7 @@
 #include "cli/verbs.hpp"
 #include "export/piglit_export.hpp"
 #include "run/case_runner.hpp"
+#include "run/isolated_validation.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -26,6 +27,8 @@ struct ExportArgs {
     std::string task, vert, frag, out;
     std::vector<std::string> binds;
     int probes = 48;
+    double timeout_s = 10.0, memory_limit_mib = 8192;
+    IsolationLimits limits() const { return {timeout_s, size_t(memory_limit_mib * 1024 * 1024)}; }
 };
 
 ExitCode run_export(const ExportArgs& a) {
@@ -36,7 +39,15 @@ ExitCode run_export(const ExportArgs& a) {
     const DataPaths paths = resolve_paths(a.common.root, a.common.meshes);
     const ShaderPair shaders = a.vert.empty() ? reference_shaders(paths, *task)
                                               : ShaderPair{read_shader_file(a.vert), read_shader_file(a.frag)};
-    const ValidationResult v = validate_with_glslang(shaders);
+    // glslang in a child under --timeout and --memory-limit: a macro bomb in a
+    // student's shader grows glslang to gigabytes, and its deep expression
+    // trees overflow the stack.
+    const IsolatedValidation isolated = validate_isolated(shaders, a.limits());
+    if (!isolated.result) {
+        std::cerr << "glint: " << isolated.failure << ": nothing to export\n";
+        return ExitCode::rejected;
+    }
+    const ValidationResult& v = *isolated.result;
     if (!v.ok) {
         for (const auto& d : v.diagnostics) std::cerr << d.format() << "\n";
         std::cerr << "glint: glslang rejects the shaders: nothing to export\n";
@@ -81,6 +92,7 @@ Verb add_export_verb(CLI::App& app) {
     cmd->add_option("--out", args->out, "directory for the .shader_test files (OUT/<case>.shader_test)")->required();
     cmd->add_option("--probes", args->probes, "probes per file (default 48)")->check(CLI::Range(1, 100000));
     add_common_options(cmd, args->common, false);
+    add_limit_options(cmd, args->timeout_s, args->memory_limit_mib, "glslang's validation of the shaders");
     return {cmd, [args] { return run_export(*args); }};
 }
 

@@ -15,6 +15,8 @@ namespace glint {
 
 struct BrowserAgreement {
     std::string browser;            // the renderer Chromium reported, e.g. "ANGLE (Google, Vulkan ... SwiftShader ...)"
+    bool sandboxed = false;         // Chromium ran with its own sandbox (else --no-sandbox; the run says why)
+    std::string chromium_user;      // whom Chromium ran as, e.g. "nobody (uid 65534)"
     double threshold_lsb = 2.0;     // a pixel differs beyond this (max channel difference)
     int max_full_lsb = 0;           // largest difference on fully covered pixels
     int max_edge_lsb = 0;           // largest difference on partial (edge) pixels

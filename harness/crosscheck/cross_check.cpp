@@ -1,5 +1,6 @@
 #include "crosscheck/cross_check.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <ostream>
 
@@ -10,7 +11,6 @@
 #include "crosscheck/chromium.hpp"
 #include "reference/reference_renderer.hpp"
 #include "case/case_scene.hpp"
-#include "shader/glslang_validator.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -45,6 +45,10 @@ struct Planned {
 
 }  // namespace
 
+double browser_time_limit_s(double timeout_s, size_t cases) {
+    return kBrowserLaunchAllowance_s + timeout_s * double(std::max<size_t>(cases, 1));
+}
+
 size_t CrossCheckSummary::compared() const {
     size_t n = 0;
     for (const auto& c : cases) n += c.agreement.has_value();
@@ -65,7 +69,11 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
                                                   : "no Chromium on PATH (Debian: apt-get install chromium; or set $GLINT_CHROMIUM)";
         return s;
     }
-    const ValidationResult v = validate_with_glslang(in.shaders);
+    if (!in.validation) {
+        s.not_run = in.validation_failure.empty() ? "no glslang validation of the shaders" : in.validation_failure;
+        return s;
+    }
+    const ValidationResult& v = *in.validation;
     if (!v.ok) {
         s.not_run = "glslang rejects the shaders";
         return s;
@@ -100,13 +108,16 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
     s.page = browser_page(in.shaders, page_cases);
     const fs::path page_file = scratch.path / "cross-check.html";
     write_file_atomically(page_file, s.page);
-    // A launch costs a few seconds, a case a second or two on SwiftShader; a
-    // loaded machine needs more.
-    const double timeout_s = 120.0 + 20.0 * double(planned.size());
-    const ChromiumRun run = dump_dom(*chromium, page_file, scratch.path, timeout_s);
+    s.time_limit_s = browser_time_limit_s(in.timeout_s, planned.size());
+    const ChromiumRun run = dump_dom(*chromium, page_file, scratch.path, s.time_limit_s);
     s.browser_s = run.wall_s;
+    s.chromium_user = run.user;
+    s.no_sandbox = run.no_sandbox;
     if (!run.ok) {
-        s.not_run = run.error;
+        s.not_run = run.timed_out ? fmt::format("{} (the launch allowance, {:g} s, plus --timeout {:g} s for each of "
+                                                "its {} cases): a shader that runs forever on SwiftShader?",
+                                                run.error, kBrowserLaunchAllowance_s, in.timeout_s, planned.size())
+                                  : run.error;
         return s;
     }
     const BrowserRun br = parse_browser_dom(run.dom, planned.size());
@@ -143,6 +154,8 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         const double threshold = 2.0 * p.in->file->tolerance.lsb;
         BrowserAgreement a = measure_agreement(llvmpipe, browser, p.coverage, threshold);
         a.browser = short_renderer(br.renderer);
+        a.sandboxed = run.no_sandbox.empty();
+        a.chromium_user = run.user;
         if (a.implementation_dependent()) {
             out.warning = agreement_warning(a);
             if (in.keep_images) {
@@ -161,13 +174,27 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
     return s;
 }
 
+namespace {
+
+void write_sandbox_line(std::ostream& out, const CrossCheckSummary& s) {
+    if (s.chromium_user.empty()) return;
+    if (s.no_sandbox.empty())
+        out << fmt::format("  Chromium ran as {}, in its sandbox\n", s.chromium_user);
+    else
+        out << fmt::format("  Chromium ran as {} WITHOUT its sandbox (--no-sandbox): {}\n", s.chromium_user, s.no_sandbox);
+}
+
+}  // namespace
+
 void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s) {
     if (!s.ran) {
         out << "cross-check browser: not run: " << s.not_run << "\n";
+        write_sandbox_line(out, s);
         for (const auto& n : s.notes) out << "  " << n << "\n";
         return;
     }
     out << fmt::format("cross-check against Chromium's WebGL 2 ({}), one launch, {:.1f} s:\n", s.renderer, s.browser_s);
+    write_sandbox_line(out, s);
     out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10}\n", "case", "full px", "max LSB", "off-edge", "edge px",
                        "edge LSB", "edge diff");
     const BrowserAgreement* first = nullptr;

@@ -17,6 +17,7 @@
 #include "crosscheck/agreement.hpp"
 #include "util/image.hpp"
 #include "scene/binding.hpp"
+#include "shader/glslang_validator.hpp"
 #include "shader/shader_source.hpp"
 
 namespace glint {
@@ -30,6 +31,14 @@ struct CrossCheckCase {
 
 struct CrossCheckInput {
     ShaderPair shaders;
+    // glslang's answer on `shaders`, got by the caller under the check's limits
+    // (run/isolated_validation.hpp: never glslang on a student's text in this
+    // process); nullopt with `validation_failure` saying why there is none.
+    std::optional<ValidationResult> validation;
+    std::string validation_failure;
+    // The check's --timeout: the browser's page gets it per case, on top of a
+    // fixed allowance for Chromium's launch (browser_time_limit_s).
+    double timeout_s = 10.0;
     BindOverrides binds;
     std::vector<CrossCheckCase> cases;
     std::filesystem::path mesh_dir;
@@ -49,6 +58,9 @@ struct CrossCheckSummary {
     std::string not_run;                  // why the browser did not run (no Chromium, rejected shaders, ...)
     std::string renderer;
     double browser_s = 0.0;
+    double time_limit_s = 0.0;            // what the browser run was allowed
+    std::string chromium_user;            // whom Chromium ran as
+    std::string no_sandbox;               // "" when Chromium's sandbox ran; else why not
     std::string page;                     // the self-contained page the browser ran (cross-check.html)
     std::vector<CaseAgreement> cases;     // per compared case, in the input's order
     std::string shader_warning;           // the browser rejects the shaders llvmpipe accepted ("" none)
@@ -56,6 +68,14 @@ struct CrossCheckSummary {
     size_t compared() const;
     size_t flagged() const;
 };
+
+// The wall time Chromium gets for a page of `cases` cases: a launch allowance
+// (a cold start on a loaded machine) plus --timeout per case. Wall time, not
+// CPU time like the check's own: the browser is a dozen processes glint does
+// not control, and SwiftShader is slower than llvmpipe, so each case gets what
+// the whole pair gets there.
+double browser_time_limit_s(double timeout_s, size_t cases);
+constexpr double kBrowserLaunchAllowance_s = 60.0;
 
 CrossCheckSummary cross_check_browser(const CrossCheckInput& input);
 

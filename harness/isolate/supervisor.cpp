@@ -8,7 +8,6 @@
 #include <iostream>
 
 #include <cmath>
-#include <thread>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -54,10 +53,11 @@ void send_error(int fd, const char* event, const std::string& message) {
 void bind_child_to_parent(pid_t parent, const IsolationLimits& limits) {
     ::prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (::getppid() != parent) ::_exit(72);  // the parent died before the line above
-    const double backstop_s = std::ceil(limits.timeout_s) + 2.0;
-    ::alarm(unsigned(std::min(backstop_s, 1e6)));
-    // CPU time counts every thread (llvmpipe renders on all cores): a looser backstop.
-    const rlim_t cpu = rlim_t(std::min(backstop_s * std::max(1u, std::thread::hardware_concurrency()), 1e7));
+    ::alarm(unsigned(std::min(std::ceil(limits.wall_backstop_s()) + 2.0, 1e6)));
+    // The parent measures CPU time every 50 ms, and all of llvmpipe's threads
+    // spinning can burn a second of it in that time: the kernel's limit stays
+    // well clear of the parent's, which decides. (A SIGXCPU still reads as a timeout.)
+    const rlim_t cpu = rlim_t(std::min(2.0 * std::ceil(limits.timeout_s) + 5.0, 1e7));
     const rlimit rl{cpu, cpu + 5};
     ::setrlimit(RLIMIT_CPU, &rl);
 }
@@ -67,7 +67,10 @@ void bind_child_to_parent(pid_t parent, const IsolationLimits& limits) {
 std::string ChildOutcome::describe() const {
     switch (kind) {
         case Kind::exited: return fmt::format("exited with code {}", exit_code);
-        case Kind::timed_out: return fmt::format("timed out after {:.1f} s", wall_s);
+        case Kind::timed_out:
+            return wall_backstop ? fmt::format("timed out after {:.0f} s of wall time (the backstop; {:.1f} s of CPU time used)",
+                                               wall_s, cpu_s)
+                                 : fmt::format("timed out (used its {:g} s of CPU time)", limit_s);
         case Kind::crashed: {
             const char* name = sigabbrev_np(signal);
             return exit_code != 0 && signal == 0 ? fmt::format("crashed (exit code {})", exit_code)
@@ -75,6 +78,25 @@ std::string ChildOutcome::describe() const {
         }
     }
     return "?";
+}
+
+double process_cpu_seconds(int pid) {
+    char path[64];
+    std::snprintf(path, sizeof path, "/proc/%d/stat", pid);
+    FILE* f = std::fopen(path, "re");
+    if (!f) return -1.0;
+    char buf[1024];
+    const size_t n = std::fread(buf, 1, sizeof buf - 1, f);
+    std::fclose(f);
+    buf[n] = 0;
+    // The command name (field 2) may hold spaces and parentheses: count from its last ')'.
+    const char* p = std::strrchr(buf, ')');
+    if (!p) return -1.0;
+    unsigned long long utime = 0, stime = 0;
+    // After ')': state(3) ... utime is field 14, stime 15.
+    if (std::sscanf(p + 1, " %*c %*d %*d %*d %*d %*d %*u %*u %*u %*u %*u %llu %llu", &utime, &stime) != 2) return -1.0;
+    static const double tick = double(::sysconf(_SC_CLK_TCK));
+    return double(utime + stime) / tick;
 }
 
 void send_progress(int fd, const std::string& line) {
@@ -131,16 +153,19 @@ ChildOutcome run_isolated(const std::function<int(int)>& body, const IsolationLi
     ChildOutcome out;
     std::string buffer;
     bool timed_out = false;
-    const auto deadline = start + std::chrono::duration<double>(limits.timeout_s);
+    const auto wall_deadline = start + std::chrono::duration<double>(limits.wall_backstop_s());
     for (;;) {
         const auto now = std::chrono::steady_clock::now();
-        if (now >= deadline) {
+        const double cpu = process_cpu_seconds(pid);
+        if (cpu >= 0) out.cpu_s = cpu;
+        if (out.cpu_s >= limits.timeout_s || now >= wall_deadline) {
             timed_out = true;
+            out.wall_backstop = out.cpu_s < limits.timeout_s;
             break;
         }
-        const int wait_ms = int(std::chrono::duration_cast<std::chrono::milliseconds>(deadline - now).count()) + 1;
+        // CPU time is sampled: often enough that a runaway child overshoots by little.
         pollfd pfd{fds[0], POLLIN, 0};
-        const int r = ::poll(&pfd, 1, wait_ms);
+        const int r = ::poll(&pfd, 1, 50);
         if (r < 0 && errno == EINTR) continue;
         if (r <= 0) continue;
         char chunk[4096];
@@ -156,6 +181,8 @@ ChildOutcome run_isolated(const std::function<int(int)>& body, const IsolationLi
     while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
     ::close(fds[0]);
     out.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    out.limit_s = limits.timeout_s;
+    if (!timed_out && WIFSIGNALED(status) && WTERMSIG(status) == SIGXCPU) timed_out = true;  // its own backstop
     if (timed_out) {
         out.kind = ChildOutcome::Kind::timed_out;
         out.signal = SIGKILL;

@@ -11,8 +11,15 @@
 namespace glint {
 
 struct IsolationLimits {
-    double timeout_s = 10.0;                      // wall time for the whole child
+    // CPU seconds the whole child may use, all its threads together (llvmpipe's
+    // and the judging threads): the work a shader costs, which load on the
+    // machine does not stretch, so a verdict does not depend on what else runs.
+    double timeout_s = 10.0;
     size_t address_space_bytes = size_t(8) << 30; // RLIMIT_AS; 0 = unlimited
+    // Wall time after which the child is killed whatever its CPU time says: one
+    // that blocks, or is starved far beyond any ordinary load. Kept below glint
+    // grade's per-process watchdog (2 x timeout + 60 s).
+    double wall_backstop_s() const { return 2.0 * timeout_s + 30.0; }
 };
 
 struct ChildOutcome {
@@ -20,8 +27,14 @@ struct ChildOutcome {
     int exit_code = 0;       // when exited
     int signal = 0;          // when crashed (or the SIGKILL of a timeout)
     double wall_s = 0.0;
+    double cpu_s = 0.0;      // the child's CPU time (for a worker: this job's), as last measured
+    double limit_s = 0.0;    // when timed out: the CPU-time limit it ran past
+    bool wall_backstop = false;  // when timed out: by the wall-clock backstop, not its CPU time
     std::vector<std::string> lines;  // everything the child wrote to its progress pipe
-    std::string describe() const;    // "timed out after 10.0 s", "crashed (signal 11, SIGSEGV)"
+    // "timed out (used its 10 s of CPU time)", "crashed (signal 11, SIGSEGV)"; the
+    // words of a CPU-time timeout name the limit, not a measured time, so the
+    // same shader reads the same in every run.
+    std::string describe() const;
 };
 
 // Runs `body(progress_fd)` in a forked child under `limits`. The child's
@@ -34,6 +47,10 @@ ChildOutcome run_isolated(const std::function<int(int progress_fd)>& body, const
 // False in a build under AddressSanitizer, whose shadow memory needs far more
 // address space than any useful RLIMIT_AS: there --memory-limit is not applied.
 bool address_space_limit_supported();
+
+// The CPU time (user + system, every thread, the exited ones included) a
+// process has used, from /proc/PID/stat; a negative value when it cannot be read.
+double process_cpu_seconds(int pid);
 
 // Writes one progress line (no newline inside) to the pipe; a no-op for fd < 0.
 void send_progress(int fd, const std::string& line);

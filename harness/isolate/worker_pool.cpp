@@ -1,5 +1,6 @@
 #include "isolate/worker_pool.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
@@ -31,7 +32,9 @@ struct Worker {
     int progress_fd = -1;  // worker -> parent: the body's lines, then the done marker
     size_t served = 0;
     std::optional<size_t> job;
-    Clock::time_point start, deadline;
+    Clock::time_point start, deadline;  // deadline: the wall-clock backstop
+    double cpu_start = 0.0, cpu_limit = 0.0;  // the worker's CPU time when handed the job; the job's budget
+    double cpu_used = 0.0;
     ChildOutcome outcome;
     std::string buffer;
     bool alive() const { return pid > 0; }
@@ -134,13 +137,19 @@ int reap(Worker& w) {
     return status;
 }
 
-bool hand_job(Worker& w, size_t job, double timeout_s) {
+bool hand_job(Worker& w, size_t job, const IsolationLimits& limits) {
+    // An idle worker blocks on its command pipe, so its CPU time stands still until the write.
+    const double cpu = process_cpu_seconds(w.pid);
     const std::string line = std::to_string(job) + "\n";
     const ssize_t n = ::write(w.command_fd, line.data(), line.size());
     if (n != ssize_t(line.size())) return false;
     w.job = job;
     w.start = Clock::now();
-    w.deadline = w.start + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(timeout_s));
+    w.deadline = w.start +
+                 std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(limits.wall_backstop_s()));
+    w.cpu_start = cpu < 0 ? 0.0 : cpu;
+    w.cpu_limit = limits.timeout_s;
+    w.cpu_used = 0.0;
     w.outcome = ChildOutcome{};
     w.buffer.clear();
     ++w.served;
@@ -177,13 +186,16 @@ void run_in_workers(size_t count, const std::function<IsolationLimits(size_t)>& 
         const size_t job = *w.job;
         w.job.reset();
         outcome.wall_s = seconds_since(w.start);
+        outcome.cpu_s = w.cpu_used;
+        outcome.limit_s = w.cpu_limit;
         outcome.lines = std::move(w.outcome.lines);
         done(job, std::move(outcome));
     };
     // The worker is gone mid-job (crashed, or killed after its time ran out).
-    const auto lost = [&](Worker& w, bool timed_out) {
+    const auto lost = [&](Worker& w, bool timed_out, bool by_wall = false) {
         const int status = reap(w);
         ChildOutcome o;
+        o.wall_backstop = by_wall;
         if (timed_out) {
             o.kind = ChildOutcome::Kind::timed_out;
             o.signal = SIGKILL;
@@ -201,7 +213,7 @@ void run_in_workers(size_t count, const std::function<IsolationLimits(size_t)>& 
             while (!w.job && next < count && !stopping()) {
                 if (w.alive() && options.jobs_per_worker && w.served >= options.jobs_per_worker) reap(w);
                 if (!w.alive()) start_worker(w, workers, limits, body);
-                if (hand_job(w, next, limits(next).timeout_s)) {
+                if (hand_job(w, next, limits(next))) {
                     ++next;
                 } else {
                     reap(w);  // it died between jobs: the job goes to a fresh one
@@ -210,13 +222,15 @@ void run_in_workers(size_t count, const std::function<IsolationLimits(size_t)>& 
         }
         std::vector<pollfd> fds;
         std::vector<Worker*> busy;
-        auto wait = std::chrono::milliseconds(250);  // checks `stop` this often
+        // CPU time is sampled this often while a job runs; `stop` is checked at least every 250 ms.
+        auto wait = std::chrono::milliseconds(250);
         for (Worker& w : workers) {
             if (!w.job) continue;
             fds.push_back({w.progress_fd, POLLIN, 0});
             busy.push_back(&w);
             const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(w.deadline - Clock::now());
-            wait = std::max(std::chrono::milliseconds(0), std::min(wait, left + std::chrono::milliseconds(1)));
+            wait = std::max(std::chrono::milliseconds(0),
+                            std::min({wait, left + std::chrono::milliseconds(1), std::chrono::milliseconds(50)}));
         }
         if (busy.empty()) break;
         const int r = ::poll(fds.data(), fds.size(), int(wait.count()));
@@ -244,9 +258,12 @@ void run_in_workers(size_t count, const std::function<IsolationLimits(size_t)>& 
                 }
                 if (!w.job) w.buffer.clear();
             }
-            if (w.job && Clock::now() >= w.deadline) {
+            if (!w.job) continue;
+            if (const double cpu = process_cpu_seconds(w.pid); cpu >= 0) w.cpu_used = cpu - w.cpu_start;
+            const bool out_of_cpu = w.cpu_used >= w.cpu_limit;
+            if (out_of_cpu || Clock::now() >= w.deadline) {
                 ::kill(w.pid, SIGKILL);
-                lost(w, true);
+                lost(w, true, !out_of_cpu);
             }
         }
     }

@@ -97,6 +97,8 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
         if (c.reference_drift) j["reference_drift_pixels"] = *c.reference_drift;
         if (const auto& a = c.cross_check)
             j["cross_check"] = {{"browser", a->browser},
+                                {"sandboxed", a->sandboxed},
+                                {"chromium_user", a->chromium_user},
                                 {"threshold_lsb", a->threshold_lsb},
                                 {"max_full_lsb", a->max_full_lsb},
                                 {"max_edge_lsb", a->max_edge_lsb},

@@ -159,9 +159,35 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
     const bool rejected = !report.shaders.empty() &&
                           (report.shaders.back().rejected || !report.shaders.back().cannot_check.empty()) &&
                           current.empty() && done.empty();
+    // A pair that runs out of time gets TIMEOUT on every case, those finished
+    // before it included: how far it got depends on the machine and its load,
+    // and the same submission must get the same score in every run
+    // (docs/reliability.md, "Timeouts").
+    const bool timed_out = child.kind == ChildOutcome::Kind::timed_out && !rejected;
+    const std::string where = current.empty() ? std::string("before the first case (compiling the shaders)")
+                                              : fmt::format("at {}", current);
     bool reached = false;
     for (const CaseFile* c : g.cases) {
         auto it = std::find_if(done.begin(), done.end(), [&](const auto& o) { return o.name == c->name; });
+        if (timed_out) {
+            // A fresh outcome: what a finished case measured is no evidence for the diagnosis now.
+            CaseOutcome o;
+            o.name = c->name;
+            o.description = c->description;
+            o.task = c->task;
+            o.tolerance = c->tolerance;
+            if (it != done.end())
+                o.reason = fmt::format("{} {}; this case had finished ({}), but every case of a pair that times out "
+                                       "is TIMEOUT, whatever finished first",
+                                       why, where, verdict_name(it->verdict));
+            else
+                o.reason = c->name == current || current.empty()
+                               ? fmt::format("{} {}", why, where)
+                               : fmt::format("{} {}; every case of a pair that times out is TIMEOUT", why, where);
+            o.verdict = Verdict::timed_out;
+            report.cases.push_back(std::move(o));
+            continue;
+        }
         if (it != done.end()) {
             report.cases.push_back(std::move(*it));
             continue;

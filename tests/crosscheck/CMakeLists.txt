@@ -34,3 +34,15 @@ add_test(NAME crosscheck/unknown-kind
                  $<TARGET_FILE:glint> check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert
                  ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --root ${PROJECT_SOURCE_DIR} --cross-check firefox)
 set_tests_properties(crosscheck/unknown-kind PROPERTIES LABELS crosscheck)
+
+# Issue 22, round 3: Chromium never as root, in its sandbox where the kernel
+# allows (finding 6), and its time tied to --timeout (finding 14).
+add_test(NAME crosscheck/sandbox
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/sandbox -P ${CMAKE_CURRENT_SOURCE_DIR}/sandbox.cmake)
+set_tests_properties(crosscheck/sandbox PROPERTIES LABELS crosscheck TIMEOUT 300)
+add_test(NAME crosscheck/browser-endless-loop
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser-endless -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_timeout.cmake)
+set_tests_properties(crosscheck/browser-endless-loop PROPERTIES
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 400 RUN_SERIAL TRUE LABELS crosscheck)

@@ -1,7 +1,7 @@
 # Reliability under hostile input and faults (issue 11): every input here has
 # its expected exit code and message. Unit-level checks are in the gtest
 # programs (labels unit;reliability); the CLI's in the reliability/ tests.
-add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp hostile_round3_test.cpp)
+add_executable(glint_reliability_tests input_reliability_test.cpp fault_reliability_test.cpp hostile_round3_test.cpp limits_round3_test.cpp)
 target_link_libraries(glint_reliability_tests PRIVATE glint_core GTest::gtest_main PkgConfig::LIBZIP)
 gtest_discover_tests(glint_reliability_tests
   TEST_PREFIX "reliability/"
@@ -111,3 +111,23 @@ string(ASCII 27 esc_byte)
 file(WRITE "${out}/control-bytes.frag" "void main() {}\n// ${esc_byte}[2J\n")
 glint_hostile(shader-with-control-bytes 3 "control-bytes.frag:2: not a text file \\(byte 0x1b\\)"
               check --task lambert "${shaders}/lambert.vert" "${out}/control-bytes.frag" ${glint_root_args})
+
+# Issue 22, round 3: glslang under the check's limits in export --piglit (finding 2), and
+# timeouts that neither load nor how far a shader got decide (finding 15).
+glint_hostile(export-macro-bomb 2 "glint: glslang (did not finish within --timeout|ran out of memory).*nothing to export"
+              export --piglit --task lambert "${shaders}/lambert.vert" "${data}/shaders/macro-bomb.frag"
+              --out "${out}/macro-bomb" --timeout 5 --memory-limit 2048 ${glint_root_args})
+set_tests_properties(reliability/export-macro-bomb PROPERTIES TIMEOUT 60)
+glint_hostile(export-deep-expression 2 "glint: glslang crashed \\(signal 11, SIGSEGV\\).*nothing to export"
+              export --piglit --task lambert "${shaders}/lambert.vert" "${data}/shaders/macro-deep-expression.frag"
+              --out "${out}/deep-expression" ${glint_root_args})
+glint_hostile(check-macro-bomb 1 "TIMEOUT|CRASH"
+              check --task lambert "${shaders}/lambert.vert" "${data}/shaders/macro-bomb.frag"
+              --timeout 5 --memory-limit 2048 ${glint_root_args})
+set_tests_properties(reliability/check-macro-bomb PROPERTIES TIMEOUT 60)
+add_test(NAME reliability/timeout-deterministic-under-load
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/timeout-determinism
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/timeout_determinism.cmake)
+set_tests_properties(reliability/timeout-deterministic-under-load PROPERTIES
+  TIMEOUT 300 RUN_SERIAL TRUE LABELS reliability)

@@ -131,8 +131,9 @@ TEST(Supervisor, TheChildHasItsOwnClockAndLimits) {
         {3.0, size_t(1) << 33});
     ASSERT_EQ(out.lines.size(), 1u);
     const auto j = nlohmann::json::parse(out.lines[0]);
-    EXPECT_GE(j["alarm"].get<unsigned>(), 4u);  // ceil(3) + 2 s, less what has passed
-    EXPECT_LE(j["alarm"].get<unsigned>(), 5u);
+    // The wall-clock backstop (2 x 3 + 30 s) + 2 s, less what has passed: --timeout itself is CPU time.
+    EXPECT_GE(j["alarm"].get<unsigned>(), 37u);
+    EXPECT_LE(j["alarm"].get<unsigned>(), 38u);
     EXPECT_TRUE(j["cpu"].get<bool>());
     // Under ASan RLIMIT_AS would break the shadow memory: the limit is skipped there.
     EXPECT_EQ(j["as"].get<double>(), address_space_limit_supported() ? double(size_t(1) << 33) : 0.0);
