@@ -77,7 +77,7 @@ Verb add_autograder_verb(CLI::App& app) {
     cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE, passed to every check (see glint check --help)")
         ->take_all();
     cmd->add_option("--param", args->params, "KEY=VALUE, passed to every check (see glint check --help)")->take_all();
-    cmd->add_option("--timeout", args->timeout_s, "wall-time limit per submission's shaders in seconds (default 30)")
+    cmd->add_option("--timeout", args->timeout_s, "CPU-time limit per submission's shaders in seconds, as check's --timeout (default 30)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--deb", args->deb, "glint's .deb to copy beside setup.sh (which installs it)");
     return {cmd, [args] { return run_autograder_verb(*args); }};

@@ -202,7 +202,7 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_option("--out", args->out,
                     "where OUTDIR/<submission>/ (check.json, output.txt, report/) and OUTDIR/summary.csv go "
                     "(default: DIR.grade beside DIR); score = cases passed / applicable cases");
-    cmd->add_option("--timeout", args->timeout_s, "wall-time limit in seconds for each submission's shaders (default 10)")
+    cmd->add_option("--timeout", args->timeout_s, "CPU-time limit in seconds for each submission's shaders, all their child's threads together (default 10; load does not stretch it, and a pair that runs out of it gets TIMEOUT on every case; wall-clock backstop 2 x this + 30 s)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--memory-limit", args->memory_limit_mib,
                     "address-space limit in MiB for each submission's shader process (default: check's)")

@@ -211,7 +211,7 @@ Verb add_sweep_verb(CLI::App& app) {
     cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE for every series' shaders (as in check)")->take_all()->allow_extra_args(false);
     cmd->add_option("--root", args->root, "glint data root holding cases/, shaders/ (default: $GLINT_ROOT, else the source tree)");
     cmd->add_option("--meshes", args->meshes, "directory of OBJ meshes that cases name (default: $GLINT_MESHES)");
-    cmd->add_option("--timeout", args->timeout_s, "wall-time limit in seconds for each point's child process (default 60)")
+    cmd->add_option("--timeout", args->timeout_s, "CPU-time limit in seconds for each point's child process, all its threads together (default 60; wall-clock backstop 2 x this + 30 s)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--memory-limit", args->memory_limit_mib, "address-space limit in MiB per child (default 8192; 0 = none)")
         ->check(CLI::NonNegativeNumber);

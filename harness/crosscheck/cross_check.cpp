@@ -114,10 +114,14 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
     s.chromium_user = run.user;
     s.no_sandbox = run.no_sandbox;
     if (!run.ok) {
-        s.not_run = run.timed_out ? fmt::format("{} (the launch allowance, {:g} s, plus --timeout {:g} s for each of "
-                                                "its {} cases): a shader that runs forever on SwiftShader?",
-                                                run.error, kBrowserLaunchAllowance_s, in.timeout_s, planned.size())
-                                  : run.error;
+        s.not_run = run.error;
+        if (run.timed_out) {
+            // The why goes on the first line, before the tail of Chromium's log.
+            const size_t nl = std::min(s.not_run.find('\n'), s.not_run.size());
+            s.not_run.insert(nl, fmt::format(" (the launch allowance, {:g} s, plus --timeout {:g} s for each of its {} "
+                                             "cases): a shader that runs forever on SwiftShader?",
+                                             kBrowserLaunchAllowance_s, in.timeout_s, planned.size()));
+        }
         return s;
     }
     const BrowserRun br = parse_browser_dom(run.dom, planned.size());

@@ -37,7 +37,7 @@ endfunction()
 
 run_check(first)
 set(first "${verdicts}")
-if(NOT first MATCHES "=timeout")
+if(NOT first MATCHES "=TIMEOUT")
   message(FATAL_ERROR "the endless loop did not time out under --timeout ${TIMEOUT}:\n${first}")
 endif()
 run_check(second)
