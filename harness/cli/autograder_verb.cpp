@@ -129,7 +129,7 @@ Verb add_autograder_verb(CLI::App& app) {
     cmd->add_option("--bind", args->binds, "NAME=SEMANTIC or NAME=VALUE, passed to every check (see glint check --help)")
         ->take_all();
     cmd->add_option("--param", args->params, "KEY=VALUE, passed to every check (see glint check --help)")->take_all();
-    cmd->add_option("--timeout", args->timeout_s, "wall-time limit per submission's shaders in seconds (default 30)")
+    cmd->add_option("--timeout", args->timeout_s, "CPU-time limit per submission's shaders in seconds, as check's --timeout (default 30)")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--root", args->root,
                     "data root whose cases/, shaders/, references/ the bundle carries (default: $GLINT_ROOT, else glint's own)");
