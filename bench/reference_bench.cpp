@@ -17,7 +17,7 @@
 
 #include "case/case_file.hpp"
 #include "compare/image_compare.hpp"
-#include "compare/shown_image.hpp"
+#include "compare/student_image.hpp"
 #include "mesh/mesh_spec.hpp"
 #include "reference/formulation.hpp"
 #include "reference/reference_renderer.hpp"
@@ -81,8 +81,8 @@ void register_case(const glint::CaseFile& c, const glint::Scene& scene) {
         glint::FloatImage raw(ref.width(), ref.height());
         const glint::DoubleImage exact = glint::exact_image(ref);
         for (size_t p = 0; p < raw.size(); ++p) raw.pixels[p] = glm::vec4(exact.pixels[p]);
-        const glint::Rgba8Image shown = glint::shown_image(raw);
-        for (auto _ : st) benchmark::DoNotOptimize(glint::compare_images(raw, shown, ref, c.tolerance));
+        const glint::StudentImage student = glint::student_image(std::move(raw), {});
+        for (auto _ : st) benchmark::DoNotOptimize(glint::compare_images(student, ref, c.tolerance));
     })->Unit(benchmark::kMillisecond);
 }
 

@@ -45,10 +45,12 @@ add_library(glint_core STATIC
   reference/formulation.cpp
   reference/shading_samples.cpp
   reference/reference_renderer.cpp
+  diagnose/material_parameter.cpp
   diagnose/parameter_fit.cpp
   diagnose/judge.cpp
   diagnose/diagnosis.cpp
   compare/shown_image.cpp
+  compare/student_image.cpp
   compare/image_compare.cpp
   util/png_io.cpp
   outcome/verdict.cpp

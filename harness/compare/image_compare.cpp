@@ -53,7 +53,7 @@ std::string stability_text(const CompareMetrics& m) {
     return out + " pixels";
 }
 
-CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
+CompareResult compare_images(const StudentImage& student, const ReferenceImage& reference,
                              const Tolerance& tolerance, const Conditioning* conditioning, NanOutput nan_output,
                              const std::vector<uint32_t>* pixels) {
     const RasterResult& r = *reference.raster;
@@ -117,8 +117,8 @@ CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, con
 
     const auto visit = [&](int x, int y) {
         const size_t p = r.pixel(x, y);
-        const Rgba8& s = shown.at(x, y);
-        const glm::vec4& raw_px = raw.at(x, y);
+        const Rgba8& s = student.shown.at(x, y);
+        const glm::vec4& raw_px = student.raw.at(x, y);
         const Coverage cov = r.coverage.at(x, y);
         m.full += cov == Coverage::full;
         m.partial += cov == Coverage::partial;

@@ -10,6 +10,7 @@
 #include <glm/vec4.hpp>
 
 #include "compare/shown_image.hpp"
+#include "compare/student_image.hpp"
 #include "case/tolerance.hpp"
 #include "reference/reference_renderer.hpp"
 #include "util/image.hpp"
@@ -71,7 +72,7 @@ enum class NanOutput { fails, matches_nan };
 // and counted, and only the metrics are computed (error_map and status stay
 // empty, p99_error 0): a diagnosis screens its formulations on a sample, and the
 // reference's colours elsewhere need not exist.
-CompareResult compare_images(const FloatImage& raw, const Rgba8Image& shown, const ReferenceImage& reference,
+CompareResult compare_images(const StudentImage& student, const ReferenceImage& reference,
                              const Tolerance& tolerance, const Conditioning* conditioning = nullptr,
                              NanOutput nan_output = NanOutput::fails, const std::vector<uint32_t>* pixels = nullptr);
 

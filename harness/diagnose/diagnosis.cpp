@@ -84,8 +84,8 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
 // The parameters' fitted/case ratios, median over the cases the fit explains;
 // and whether the deviations agree from case to case.
 struct FitSummary {
-    std::map<std::string, double> ratios;
-    std::vector<std::string> deviations;
+    std::map<Parameter, double> ratios;
+    std::vector<Deviation> deviations;  // in the enum's order, which is the names' order
     size_t explained = 0;
     double worst_rmse = 0.0, closest = 0.0;
     bool consistent = true;
@@ -93,48 +93,51 @@ struct FitSummary {
 
 FitSummary summarise_fits(const std::vector<CaseEvidence>& cases, const Evidence& counts) {
     FitSummary s;
-    std::map<std::string, std::vector<double>> ratios;
-    std::map<std::string, size_t> deviation_cases;
+    std::map<Parameter, std::vector<double>> ratios;
+    std::map<Deviation, size_t> deviation_cases;
     for (const auto& c : cases) {
         if (!counts(c) || !c.fit || !c.fit->explains) continue;
         ++s.explained;
         for (const auto& p : c.fit->parameters)
-            if (p.determined && p.expected != 0.0) ratios[p.name].push_back(p.ratio());
+            if (p.determined && p.expected != 0.0) ratios[p.parameter].push_back(p.ratio());
         for (const auto& d : c.fit->deviations) ++deviation_cases[d];
         if (c.fit->rmse >= s.worst_rmse) {
             s.worst_rmse = c.fit->rmse;
             s.closest = c.closest_variant_rmse;
         }
     }
-    for (auto& [name, v] : ratios) {
+    for (auto& [parameter, v] : ratios) {
         const double m = median(v);
-        s.ratios[name] = m;
+        s.ratios[parameter] = m;
         // The same wrong number from case to case: three quarters of the cases within 15 % of the median
         // (a case whose highlight or diffuse term clips on screen may fit less well), or near zero together.
         const size_t agreeing = size_t(std::count_if(v.begin(), v.end(), [&](double r) {
             return std::abs(r - m) <= 0.15 * std::max(std::abs(m), 0.1);
         }));
-        if (agreeing < needed(v.size()) && deviation_cases.count(deviation_name(name, m))) s.consistent = false;
+        if (agreeing < needed(v.size()) && deviation_cases.count(deviation_of(parameter, m))) s.consistent = false;
     }
     // A deviation must show in most of the cases where its parameter could be told apart.
-    for (const auto& [name, n] : deviation_cases)
-        if (n * 2 > s.explained) s.deviations.push_back(name);
+    for (const auto& [deviation, n] : deviation_cases)
+        if (n * 2 > s.explained) s.deviations.push_back(deviation);
     return s;
 }
 
 std::string fit_description(const FitSummary& s) {
     std::vector<std::string> parts;
-    for (const auto& d : s.deviations) {
-        const auto ratio = [&](const char* p) { return s.ratios.count(p) ? s.ratios.at(p) : 0.0; };
-        if (d == "ambient-missing") parts.push_back("the ambient term is missing (ka fitted at 0x the case's)");
-        else if (d == "diffuse-missing") parts.push_back("the diffuse term is missing");
-        else if (d == "specular-missing") parts.push_back("the specular term is missing");
-        else if (d == "ambient-scaled") parts.push_back(fmt::format("ka is {:.2f}x the case's", ratio("ka")));
-        else if (d == "diffuse-scaled") parts.push_back(fmt::format("kd is {:.2f}x the case's", ratio("kd")));
-        else if (d == "specular-scaled") parts.push_back(fmt::format("ks is {:.2f}x the case's", ratio("ks")));
-        else if (d == "shininess-off") parts.push_back(fmt::format("the exponent is {:.2f}x the case's shininess", ratio("shininess")));
-        else if (d == "specular-tinted") parts.push_back("the specular colour is tinted (not the light colour)");
-        else parts.push_back(d);
+    const auto ratio = [&](Parameter p) { return s.ratios.count(p) ? s.ratios.at(p) : 0.0; };
+    for (const Deviation d : s.deviations) {
+        switch (d) {
+            case Deviation::ambient_missing: parts.push_back("the ambient term is missing (ka fitted at 0x the case's)"); break;
+            case Deviation::diffuse_missing: parts.push_back("the diffuse term is missing"); break;
+            case Deviation::specular_missing: parts.push_back("the specular term is missing"); break;
+            case Deviation::ambient_scaled: parts.push_back(fmt::format("ka is {:.2f}x the case's", ratio(Parameter::ka))); break;
+            case Deviation::diffuse_scaled: parts.push_back(fmt::format("kd is {:.2f}x the case's", ratio(Parameter::kd))); break;
+            case Deviation::specular_scaled: parts.push_back(fmt::format("ks is {:.2f}x the case's", ratio(Parameter::ks))); break;
+            case Deviation::shininess_off:
+                parts.push_back(fmt::format("the exponent is {:.2f}x the case's shininess", ratio(Parameter::shininess)));
+                break;
+            case Deviation::specular_tinted: parts.push_back("the specular colour is tinted (not the light colour)"); break;
+        }
     }
     std::string out = "the material parameters are off: ";
     for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
@@ -154,7 +157,10 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cas
     const bool fit_diagnoses = fits.explained >= needed(failing) && fits.consistent && !fits.deviations.empty();
     if (!d && fit_diagnoses) {
         d = Diagnosis{};
-        for (const auto& dev : fits.deviations) d->name += (d->name.empty() ? "" : "+") + dev;
+        for (const Deviation dev : fits.deviations) {
+            if (!d->name.empty()) d->name += '+';
+            d->name += deviation_name(dev);
+        }
         d->description = fit_description(fits);
         d->rmse = fits.worst_rmse;
         d->closest_variant_rmse = fits.closest;

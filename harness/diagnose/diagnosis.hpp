@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "diagnose/judge.hpp"
+#include "diagnose/material_parameter.hpp"
 #include "diagnose/parameter_fit.hpp"
 
 namespace glint {
@@ -21,7 +22,7 @@ struct Diagnosis {
     std::vector<std::string> also_possible;  // other mistakes that explain every failing case as well
     // Fitted / case value per parameter, median over the failing cases the fit
     // explains (empty when the fit explains none).
-    std::map<std::string, double> fit_ratios;
+    std::map<Parameter, double> fit_ratios;
     std::string fit_text;
 };
 

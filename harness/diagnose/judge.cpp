@@ -113,16 +113,16 @@ struct Screened {
 };
 
 std::vector<Screened> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
-                             std::span<const Formulation> fs, const Sample& sample, const FloatImage& raw,
-                             const Rgba8Image& shown, const Tolerance& tolerance, const Conditioning* spread,
+                             std::span<const Formulation> fs, const Sample& sample, const StudentImage& student,
+                             const Tolerance& tolerance, const Conditioning* spread,
                              NanOutput nan_output, bool on_grid, VertexCache<double>& cache,
                              const std::vector<uint8_t>* undefined_from = nullptr) {
     const std::vector<uint8_t> candidates = candidates_of(sample.all, *raster);
     std::vector<Screened> out(fs.size());
     for_each_shaded(scene, raster, fs, &candidates, [&](size_t i, ReferenceImage&& shaded) {
         if (undefined_from) shaded.candidate_undefined = *undefined_from;
-        out[i].all = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample.all).metrics;
-        if (on_grid) out[i].grid = compare_images(raw, shown, shaded, tolerance, spread, nan_output, &sample.grid).metrics;
+        out[i].all = compare_images(student, shaded, tolerance, spread, nan_output, &sample.all).metrics;
+        if (on_grid) out[i].grid = compare_images(student, shaded, tolerance, spread, nan_output, &sample.grid).metrics;
     }, &cache);
     return out;
 }
@@ -169,7 +169,7 @@ bool worth_a_full_look(const CompareMetrics& m, const CompareMetrics& closest) {
 
 }  // namespace
 
-Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
+Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance& tolerance,
                 const JudgeOptions& options) {
     Judgement j;
     Stopwatch reference_time;
@@ -198,7 +198,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     }
     {
         Stopwatch c;
-        cmp[0] = compare_images(raw, shown, refs[0], tolerance, options.estimate_spread ? &spreads[0] : nullptr);
+        cmp[0] = compare_images(student, refs[0], tolerance, options.estimate_spread ? &spreads[0] : nullptr);
         j.compare_ms += c.ms();
     }
     if (cmp[0].metrics.passed) return pass(0, std::move(cmp[0]), refs);
@@ -217,7 +217,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
         const Sample sample = screening_pixels(cmp[0], tolerance.lsb);
         const std::vector<Screened> on_sample =
-            screen(scene, raster, variants, sample, raw, shown, tolerance, nullptr, NanOutput::fails, true, vertices);
+            screen(scene, raster, variants, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
         const double scale = double(cmp[0].metrics.pixels) / double(std::max<size_t>(1, sample.grid.size()));
         const bool stiff = stiff_where_failing(scene, *raster, refs[0], accepted[0], sample);
         size_t closest_on_sample = 0;
@@ -236,7 +236,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         Stopwatch c;
         for (size_t i = 1; i < accepted.size(); ++i) {
             if (!full[i]) continue;
-            cmp[i] = compare_images(raw, shown, refs[i], tolerance);
+            cmp[i] = compare_images(student, refs[i], tolerance);
             if (cmp[i].metrics.passed) {
                 j.compare_ms += c.ms();
                 return pass(i, std::move(cmp[i]), refs);
@@ -268,7 +268,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
         spreads[i] = std::move(estimate_conditioning(scene, std::span(&refs[i], 1), std::span(&accepted[i], 1), &mask)[0]);
         j.reference_ms += t.ms();
         Stopwatch c;
-        cmp[i] = compare_images(raw, shown, refs[i], tolerance, &spreads[i]);
+        cmp[i] = compare_images(student, refs[i], tolerance, &spreads[i]);
         j.compare_ms += c.ms();
         if (cmp[i].metrics.passed) return pass(i, std::move(cmp[i]), refs);
     }
@@ -293,11 +293,11 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     const Conditioning* reference_spread = spreads[0].spread.empty() ? nullptr : &spreads[0];
     const Sample sample = screening_pixels(cmp[closest], tolerance.lsb);
     const CompareMetrics closest_on_sample =
-        compare_images(raw, shown, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
+        compare_images(student, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
                        NanOutput::fails, &sample.all)
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
-    const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, raw, shown, tolerance,
+    const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
                                                   &refs[0].candidate_undefined);
     std::vector<Formulation> promising;
@@ -307,7 +307,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
         shaded.candidate_undefined = refs[0].candidate_undefined;
         // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
-        const CompareResult m = compare_images(raw, shown, shaded, tolerance, reference_spread, NanOutput::matches_nan);
+        const CompareResult m = compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan);
         MistakeMatch match{promising[i].name, promising[i].description, m.metrics.rmse, m.metrics.failing_fraction};
         if (!explains(match, j.closest_variant)) return;
         auto it = best.find(match.name);
@@ -317,7 +317,7 @@ Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& sho
     std::sort(j.explaining.begin(), j.explaining.end(), [](const auto& a, const auto& b) { return a.rmse < b.rmse; });
     j.result = std::move(cmp[0]);
     j.reference = std::move(refs[0]);
-    j.fit = fit_parameters(scene, j.reference, shown, tolerance, j.closest_variant.rmse);
+    j.fit = fit_parameters(scene, j.reference, student.shown, tolerance, j.closest_variant.rmse);
     j.diagnose_ms = diagnose_time.ms();
     return j;
 }

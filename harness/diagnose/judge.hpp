@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "compare/image_compare.hpp"
+#include "compare/student_image.hpp"
 #include "case/tolerance.hpp"
 #include "diagnose/parameter_fit.hpp"
 #include "reference/reference_renderer.hpp"
@@ -44,7 +45,7 @@ struct JudgeOptions {
     bool estimate_spread = false; // the reference's fp32 spread at every pixel (glint stability), not only where needed
 };
 
-Judgement judge(const Scene& scene, const FloatImage& raw, const Rgba8Image& shown, const Tolerance& tolerance,
+Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance& tolerance,
                 const JudgeOptions& options = {});
 
 // A mistake explaining an image by its failing pixels needs at least this many

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "reference/rasteriser.hpp"
 #include "reference/shading_samples.hpp"
 
 namespace glint {
@@ -176,36 +177,42 @@ std::pair<double, double> project(const glm::dvec3& x, const glm::dvec3& e) {
 
 }  // namespace
 
-const FittedParameter* ParameterFit::find(std::string_view name) const {
+const FittedParameter* ParameterFit::find(Parameter which) const {
     for (const auto& p : parameters)
-        if (p.name == name) return &p;
+        if (p.parameter == which) return &p;
     return nullptr;
 }
 
-std::string deviation_name(const std::string& parameter, double ratio) {
-    if (parameter == "ka") return ratio < 0.1 ? "ambient-missing" : "ambient-scaled";
-    if (parameter == "kd") return ratio < 0.1 ? "diffuse-missing" : "diffuse-scaled";
-    if (parameter == "ks") return ratio < 0.1 ? "specular-missing" : "specular-scaled";
-    if (parameter == "shininess") return "shininess-off";
-    return parameter + "-off";
+namespace {
+
+const char* term_word(Parameter p) {
+    switch (p) {
+        case Parameter::ka: return "ambient";
+        case Parameter::kd: return "diffuse";
+        case Parameter::ks:
+        case Parameter::shininess: break;
+    }
+    return "specular";
 }
+
+}  // namespace
 
 std::string ParameterFit::text() const {
     std::vector<std::string> parts;
     for (const auto& p : parameters) {
         if (!p.determined) continue;
-        const bool off = std::find(deviations.begin(), deviations.end(), deviation_name(p.name, p.ratio())) != deviations.end();
+        const bool off = std::find(deviations.begin(), deviations.end(), deviation_of(p.parameter, p.ratio())) != deviations.end();
         if (!off) continue;
-        if (p.name == "shininess") {
+        if (p.parameter == Parameter::shininess) {
             parts.push_back(fmt::format("shininess ≈ {:.3g}, case {:.3g} ({:.2f}x)", p.fitted, p.expected, p.ratio()));
             continue;
         }
         std::string what;
-        if (p.ratio() < 0.1) what = fmt::format(": the {} term is missing", p.name == "ka" ? "ambient" : p.name == "kd" ? "diffuse" : "specular");
+        if (p.ratio() < 0.1) what = fmt::format(": the {} term is missing", term_word(p.parameter));
         else what = fmt::format(" ({:.2f}x)", p.ratio());
-        parts.push_back(fmt::format("{} fitted {:.3f}, case {:.3f}{}", p.name, p.fitted, p.expected, what));
+        parts.push_back(fmt::format("{} fitted {:.3f}, case {:.3f}{}", parameter_name(p.parameter), p.fitted, p.expected, what));
     }
-    if (std::find(deviations.begin(), deviations.end(), "specular-tinted") != deviations.end())
+    if (std::find(deviations.begin(), deviations.end(), Deviation::specular_tinted) != deviations.end())
         parts.push_back(fmt::format("the specular colour is tinted (it departs from the light colour by {:.1f}°)",
                                     std::acos(std::clamp(1.0 - specular_tint, -1.0, 1.0)) * 180.0 / M_PI));
     std::string out;
@@ -221,16 +228,12 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
     const bool specular = has_specular(scene.task) && in.ks > 0.0;
 
     std::vector<FitPixel> pixels;
-    for (int y = 0; y < raster.height; ++y)
-        for (int x = 0; x < raster.width; ++x) {
-            const size_t p = raster.pixel(x, y);
-            if (raster.coverage.at(x, y) != Coverage::full || !raster.has_winner[p]) continue;
-            const size_t c = raster.first[p];
-            if (reference.candidate_undefined[c]) continue;
-            const Rgba8& s = shown.at(x, y);
-            const double d = samples.interpolated(c, [](const TermSample<double>& t) { return std::clamp(t.n_dot_l, 0.0, 1.0); });
-            pixels.push_back({c, glm::dvec3(s.r, s.g, s.b) / 255.0, d});
-        }
+    for_each_full_pixel(raster, [&](int x, int y, size_t, uint32_t c) {
+        if (reference.candidate_undefined[c]) return;
+        const Rgba8& s = shown.at(x, y);
+        const double d = samples.interpolated(c, [](const TermSample<double>& t) { return std::clamp(t.n_dot_l, 0.0, 1.0); });
+        pixels.push_back({c, glm::dvec3(s.r, s.g, s.b) / 255.0, d});
+    });
     if (pixels.size() < kMinPixels) return std::nullopt;
     const Fitter fitter(samples, std::move(pixels), specular);
     const size_t stride = std::max<size_t>(1, fitter.pixels().size() / kSearchPixels);
@@ -251,17 +254,17 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
     const double lsb_per_unit = 255.0;
     const auto determined = [&](int j) { return independent_rms(best.ata, j, fitter.terms(), n) * lsb_per_unit > 2.0; };
     if (scene.task == Task::lambert) {
-        fit.parameters.push_back({"kd", project(d, in.object_color).first, 1.0, determined(1)});
+        fit.parameters.push_back({Parameter::kd, project(d, in.object_color).first, 1.0, determined(1)});
     } else {
-        fit.parameters.push_back({"ka", project(a, surface).first, in.ka, determined(0)});
-        fit.parameters.push_back({"kd", project(d, surface).first, in.kd, determined(1)});
+        fit.parameters.push_back({Parameter::ka, project(a, surface).first, in.ka, determined(0)});
+        fit.parameters.push_back({Parameter::kd, project(d, surface).first, in.kd, determined(1)});
         if (specular) {
             // I_s times lightColor, or (an accepted variant) times objectColor * lightColor: whichever fits.
             const auto by_light = project(s, in.light_color), by_surface = project(s, surface);
             const auto& chosen = by_surface.second < by_light.second ? by_surface : by_light;
-            fit.parameters.push_back({"ks", chosen.first, in.ks, determined(2)});
+            fit.parameters.push_back({Parameter::ks, chosen.first, in.ks, determined(2)});
             fit.specular_tint = chosen.second;
-            fit.parameters.push_back({"shininess", exponent, in.shininess, determined(2) && chosen.first > 0.05 * in.ks});
+            fit.parameters.push_back({Parameter::shininess, exponent, in.shininess, determined(2) && chosen.first > 0.05 * in.ks});
         }
     }
 
@@ -288,15 +291,15 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
         if (!p.determined || p.expected == 0.0) continue;
         const double r = p.ratio();
         bool accepted = std::abs(r - 1.0) <= kRatioTolerance;
-        if (p.name == "shininess" && uses_half_vector(scene.task)) accepted = accepted || std::abs(r / 4.0 - 1.0) <= kRatioTolerance;
-        if (!accepted) fit.deviations.push_back(deviation_name(p.name, r));
+        if (p.parameter == Parameter::shininess && uses_half_vector(scene.task)) accepted = accepted || std::abs(r / 4.0 - 1.0) <= kRatioTolerance;
+        if (!accepted) fit.deviations.push_back(deviation_of(p.parameter, r));
     }
     // A tint of a few degrees is a different colour; noise on a faint highlight is not.
-    const FittedParameter* ks = fit.find("ks");
+    const FittedParameter* ks = fit.find(Parameter::ks);
     if (ks && ks->determined && ks->fitted > 0.05 && fit.specular_tint > 0.002) {
         // A tinted highlight has no one scale: its projection on the light colour is part of the tint.
-        std::erase(fit.deviations, std::string("specular-scaled"));
-        fit.deviations.push_back("specular-tinted");
+        std::erase(fit.deviations, Deviation::specular_scaled);
+        fit.deviations.push_back(Deviation::specular_tinted);
     }
     return fit;
 }

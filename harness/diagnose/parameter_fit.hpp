@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "case/tolerance.hpp"
+#include "diagnose/material_parameter.hpp"
 #include "reference/reference_renderer.hpp"
 #include "scene/scene.hpp"
 #include "util/image.hpp"
@@ -19,7 +20,7 @@
 namespace glint {
 
 struct FittedParameter {
-    std::string name;        // "ka", "kd", "ks", "shininess"
+    Parameter parameter = Parameter::ka;
     double fitted = 0.0;
     double expected = 0.0;   // the case's value
     bool determined = true;  // the case's images tell it apart from the other terms
@@ -33,9 +34,9 @@ struct ParameterFit {
     double failing_fraction = 0.0;  // fitted pixels beyond tolerance
     size_t pixels = 0;
     bool explains = false;        // residual within tolerance and measurably closer than every accepted formulation
-    std::vector<std::string> deviations;  // "ambient-missing", "shininess-off", ... (empty: the parameters are the case's)
+    std::vector<Deviation> deviations;  // empty: the parameters are the case's
 
-    const FittedParameter* find(std::string_view name) const;
+    const FittedParameter* find(Parameter p) const;
     // "ka fitted 0.00, case 0.10: the ambient term is missing; shininess ≈ 29, case 32"
     std::string text() const;
 };
@@ -43,8 +44,5 @@ struct ParameterFit {
 // nullopt when too few pixels can be fitted (the object is tiny or saturated).
 std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceImage& reference, const Rgba8Image& shown,
                                            const Tolerance& tolerance, double closest_accepted_rmse);
-
-// The words for one deviating parameter, given its fitted/case ratio.
-std::string deviation_name(const std::string& parameter, double ratio);
 
 }  // namespace glint

@@ -189,17 +189,13 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
         double spread;
     };
     std::vector<Probe> eligible;
-    for (int y = 0; y < raster.height; ++y)
-        for (int x = 0; x < raster.width; ++x) {
-            const size_t p = raster.pixel(x, y);
-            if (raster.coverage.at(x, y) != Coverage::full || !raster.has_winner[p]) continue;
-            const uint32_t k = raster.first[p];
-            if (ref.candidate_undefined[k] || cond.spread[k] > options.max_spread_lsb) continue;
-            if (painted.at(x, y) != int32_t(raster.candidates[k].triangle)) continue;
-            const glm::dvec3 v = ref.candidate_colour[k];
-            eligible.push_back({x, y, {on_screen(v.r) / 255.0, on_screen(v.g) / 255.0, on_screen(v.b) / 255.0},
-                                double(cond.spread[k])});
-        }
+    for_each_full_pixel(raster, [&](int x, int y, size_t, uint32_t k) {
+        if (ref.candidate_undefined[k] || cond.spread[k] > options.max_spread_lsb) return;
+        if (painted.at(x, y) != int32_t(raster.candidates[k].triangle)) return;
+        const glm::dvec3 v = ref.candidate_colour[k];
+        eligible.push_back({x, y, {on_screen(v.r) / 255.0, on_screen(v.g) / 255.0, on_screen(v.b) / 255.0},
+                            double(cond.spread[k])});
+    });
     const size_t n = std::min(eligible.size(), size_t(std::max(0, options.max_probes)));
     double spread = 0.0;
     std::vector<const Probe*> chosen;

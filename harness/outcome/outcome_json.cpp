@@ -1,9 +1,12 @@
 #include "outcome/outcome_json.hpp"
 
+#include "diagnose/material_parameter.hpp"
 #include "util/base64.hpp"
 
 #include <algorithm>
 #include <cstring>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace glint {
@@ -14,23 +17,34 @@ static_assert(sizeof(Rgba8) == 4, "the shown image crosses the pipe as packed RG
 nlohmann::json fit_json(const ParameterFit& f) {
     nlohmann::json params = nlohmann::json::array();
     for (const auto& p : f.parameters)
-        params.push_back({{"name", p.name}, {"fitted", p.fitted}, {"case", p.expected}, {"determined", p.determined}});
+        params.push_back({{"name", std::string(parameter_name(p.parameter))}, {"fitted", p.fitted}, {"case", p.expected}, {"determined", p.determined}});
+    std::vector<std::string> deviations;
+    for (const Deviation d : f.deviations) deviations.emplace_back(deviation_name(d));
     return {{"parameters", params}, {"specular_tint", f.specular_tint}, {"rmse_lsb", f.rmse},
             {"failing_fraction", f.failing_fraction}, {"pixels", f.pixels}, {"explains", f.explains},
-            {"deviations", f.deviations}, {"text", f.text()}};
+            {"deviations", deviations}, {"text", f.text()}};
 }
 
 ParameterFit fit_from_json(const nlohmann::json& j) {
     ParameterFit f;
+    // The child's own names: one this build does not know is dropped, as a value it cannot stand for.
     for (const auto& p : j.value("parameters", nlohmann::json::array()))
-        f.parameters.push_back({p.value("name", ""), p.value("fitted", 0.0), p.value("case", 0.0), p.value("determined", false)});
+        if (const auto parameter = parse_parameter(p.value("name", "")))
+            f.parameters.push_back({*parameter, p.value("fitted", 0.0), p.value("case", 0.0), p.value("determined", false)});
     f.specular_tint = j.value("specular_tint", 0.0);
     f.rmse = j.value("rmse_lsb", 0.0);
     f.failing_fraction = j.value("failing_fraction", 0.0);
     f.pixels = j.value("pixels", size_t(0));
     f.explains = j.value("explains", false);
-    f.deviations = j.value("deviations", std::vector<std::string>{});
+    for (const auto& name : j.value("deviations", std::vector<std::string>{}))
+        if (const auto d = parse_deviation(name)) f.deviations.push_back(*d);
     return f;
+}
+
+nlohmann::json fit_ratios_json(const std::map<Parameter, double>& ratios) {
+    nlohmann::json out = nlohmann::json::object();
+    for (const auto& [p, ratio] : ratios) out[std::string(parameter_name(p))] = ratio;
+    return out;
 }
 
 nlohmann::json diagnostic_json(const Diagnostic& d) {
@@ -255,7 +269,7 @@ nlohmann::json to_json(const RunReport& r) {
                      {"rmse_lsb", r.diagnosis->rmse},
                      {"closest_variant_rmse_lsb", r.diagnosis->closest_variant_rmse},
                      {"also_possible", r.diagnosis->also_possible},
-                     {"fit", r.diagnosis->fit_ratios},
+                     {"fit", fit_ratios_json(r.diagnosis->fit_ratios)},
                      {"fit_text", r.diagnosis->fit_text}};
     nlohmann::json sixteen = nullptr;
     if (const auto s = r.sixteen_bit())

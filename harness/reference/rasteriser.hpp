@@ -53,6 +53,20 @@ struct RasterResult {
 
 RasterResult rasterise(const RasterInput& input);
 
+// The pixels one primitive certainly owns, each with GL's winner: where a
+// single value is expected, so where probes, fits and "was it drawn" checks
+// can rest without a partial pixel's ambiguity. Row by row from the bottom,
+// as callers' sums and strides depend on the order: f(x, y, pixel, candidate).
+template <typename F>
+void for_each_full_pixel(const RasterResult& r, F&& f) {
+    for (int y = 0; y < r.height; ++y)
+        for (int x = 0; x < r.width; ++x) {
+            const size_t p = r.pixel(x, y);
+            if (r.coverage.at(x, y) != Coverage::full || !r.has_winner[p]) continue;
+            f(x, y, p, r.first[p]);
+        }
+}
+
 // GL's exact coverage only (no classification): for each pixel the triangle
 // index that owns its centre, or -1. Used to check the rules against llvmpipe.
 Image<int32_t> exact_coverage(const RasterInput& input);

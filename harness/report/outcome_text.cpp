@@ -32,8 +32,9 @@ std::string fit_line(const ParameterFit& fit) {
     std::string out;
     for (const auto& p : fit.parameters) {
         if (!out.empty()) out += ", ";
-        out += p.name == "shininess" ? fmt::format("{} {:.3g} (case {:.3g})", p.name, p.fitted, p.expected)
-                                     : fmt::format("{} {:.3f} (case {:.3f})", p.name, p.fitted, p.expected);
+        const std::string_view name = parameter_name(p.parameter);
+        out += p.parameter == Parameter::shininess ? fmt::format("{} {:.3g} (case {:.3g})", name, p.fitted, p.expected)
+                                                   : fmt::format("{} {:.3f} (case {:.3f})", name, p.fitted, p.expected);
         if (!p.determined) out += " undetermined";
     }
     out += fmt::format("; residual {:.2f} LSB", fit.rmse);

@@ -4,8 +4,10 @@
 
 #include <fmt/format.h>
 
+#include "compare/student_image.hpp"
 #include "diagnose/judge.hpp"
 #include "case/case_scene.hpp"
+#include "reference/rasteriser.hpp"
 #include "reference/reference_renderer.hpp"
 #include "run/reference_images.hpp"
 #include "scene/param_overrides.hpp"
@@ -29,12 +31,9 @@ namespace {
 size_t undrawn_pixels(const RasterResult& raster, const Image<uint8_t>& drawn) {
     if (drawn.width != raster.width || drawn.height != raster.height) return 0;
     size_t n = 0;
-    for (int y = 0; y < raster.height; ++y)
-        for (int x = 0; x < raster.width; ++x) {
-            const size_t p = raster.pixel(x, y);
-            if (raster.coverage.at(x, y) != Coverage::full || drawn.pixels[p]) continue;
-            if (raster.has_winner[p] && raster.candidates[raster.first[p]].depth < 0.9999) ++n;
-        }
+    for_each_full_pixel(raster, [&](int, int, size_t p, uint32_t c) {
+        if (!drawn.pixels[p] && raster.candidates[c].depth < 0.9999) ++n;
+    });
     return n;
 }
 
@@ -60,10 +59,10 @@ std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, 
     try {
         const Scene scene = build_scene_for(shader, c, options.mesh_dir);
         const std::vector<UniformValue> uniforms = evaluate_uniforms(shader.binding, scene);
-        const GlRenderer::Output r =
+        GlRenderer::Output r =
             renderer.render(*shader.as_written, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
-        const Rgba8Image shown = r.model_pass.width ? shown_image(r.model_pass) : shown_image(r.raw);
-        const Judgement j = judge(scene, r.raw, shown, c.tolerance, JudgeOptions{false, false});
+        const StudentImage student = student_image(std::move(r.raw), r.model_pass);
+        const Judgement j = judge(scene, student, c.tolerance, JudgeOptions{false, false});
         return SixteenBitRun{j.passed, j.result.metrics.max_error, j.result.metrics.failing};
     } catch (const std::exception&) {
         return std::nullopt;  // the verdict's own run reports what went wrong
@@ -129,14 +128,12 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
     if (!rc.scene) return out;
     try {
         const Scene& scene = *rc.scene;
-        const GlRenderer::Output& rendered = rc.rendered;
-        const FloatImage& raw = rendered.raw;
+        GlRenderer::Output& rendered = rc.rendered;
+        const StudentImage student = student_image(std::move(rendered.raw), rendered.model_pass);
 
-        out.raw = scan_raw(raw);
-        // Opaque fragments: the RGBA8 target would hold the float render quantised.
-        const Rgba8Image shown = rendered.model_pass.width ? shown_image(rendered.model_pass) : shown_image(raw);
+        out.raw = scan_raw(student.raw);
         const ParallelScope reference_threads(unsigned(options.reference_threads));
-        Judgement j = judge(scene, raw, shown, c.tolerance, {options.diagnose, options.estimate_spread});
+        Judgement j = judge(scene, student, c.tolerance, {options.diagnose, options.estimate_spread});
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;
         out.times.diagnose_ms = j.diagnose_ms;
@@ -181,7 +178,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
             }
         }
         if (options.keep_images) {
-            out.shown = shown;
+            out.shown = student.shown;
             out.reference = exact_image(ref);
             out.error_map = std::move(cmp.error_map);
             out.coverage = ref.raster->coverage;

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "compare/image_compare.hpp"
-#include "compare/shown_image.hpp"
+#include "compare/student_image.hpp"
 #include "gl/gl_renderer.hpp"
 #include "reference/reference_renderer.hpp"
 #include "run/case_runner.hpp"
@@ -113,7 +113,7 @@ SweepRow measure(const ShaderUnderTest& shader, GlRenderer& renderer, const Swee
             out = renderer.render(*shader.program, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
             gl_ms.push_back(t.ms());
         }
-        const Rgba8Image shown = out.model_pass.width ? shown_image(out.model_pass) : shown_image(out.raw);
+        const StudentImage student = student_image(std::move(out.raw), out.model_pass);
         const Scene truth = truth_scene(scene, s.against);
         const Formulation f = truth_formulation(s.against);
         ReferenceImage ref;
@@ -122,7 +122,7 @@ SweepRow measure(const ShaderUnderTest& shader, GlRenderer& renderer, const Swee
             ref = shade_reference(truth, rasterise_scene(truth, c.tolerance.coverage_margin), f);
             ref_ms.push_back(t.ms());
         }
-        const CompareResult cmp = compare_images(out.raw, shown, ref, c.tolerance);
+        const CompareResult cmp = compare_images(student, ref, c.tolerance);
         row.rmse = cmp.metrics.rmse;
         row.max = cmp.metrics.max_error;
         row.p99 = cmp.metrics.p99_error;

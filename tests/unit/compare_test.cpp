@@ -57,10 +57,7 @@ ReferenceImage make_reference(const std::vector<PixelSpec>& specs) {
 std::vector<PixelSpec> all_full() { return std::vector<PixelSpec>(W * H); }
 
 // The student's output: the reference's exact image, as raw floats and as shown bytes.
-struct Student {
-    FloatImage raw;
-    Rgba8Image shown;
-};
+using Student = StudentImage;
 void set_pixel(Student& s, size_t p, const glm::dvec4& c) {
     s.raw.pixels[p] = glm::vec4(c);
     s.shown.pixels[p] = {to_unorm8(c.r), to_unorm8(c.g), to_unorm8(c.b), 255};
@@ -75,7 +72,7 @@ Student matching(const ReferenceImage& ref) {
 TEST(CompareImages, IdenticalImagesPass) {
     const ReferenceImage ref = make_reference(all_full());
     const Student s = matching(ref);
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.pixels, 16u);
     EXPECT_EQ(m.full, 16u);
     EXPECT_EQ(m.failing, 0u);
@@ -90,7 +87,7 @@ TEST(CompareImages, OneFullPixelOffByThree) {
     const ReferenceImage ref = make_reference(all_full());
     Student s = matching(ref);
     s.shown.at(1, 0) = {103, 153, 203, 255};  // bottom row, second column
-    const CompareResult result = compare_images(s.raw, s.shown, ref, Tolerance{1.0, 0, 1.0 / 16.0});
+    const CompareResult result = compare_images(s, ref, Tolerance{1.0, 0, 1.0 / 16.0});
     const CompareMetrics& m = result.metrics;
     EXPECT_EQ(m.failing, 1u);
     EXPECT_EQ(m.full_failing, 1u);
@@ -118,7 +115,7 @@ TEST(CompareImages, OneChannelOffRmse) {
     const ReferenceImage ref = make_reference(all_full());
     Student s = matching(ref);
     s.shown.at(3, 3).g = 154;  // +4 in green only
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_NEAR(m.rmse, std::sqrt(16.0 / 48.0), 1e-9);
     EXPECT_NEAR(m.max_error, 4.0, 1e-9);
     ASSERT_EQ(m.first_failures.size(), 1u);
@@ -130,10 +127,10 @@ TEST(CompareImages, ErrorWithinToleranceAndFailingPixelAllowance) {
     Student s = matching(ref);
     s.shown.at(0, 0).r = 101;  // 1 LSB: within the default tolerance
     s.shown.at(2, 1).r = 110;  // 10 LSB: fails
-    const CompareMetrics strict = compare_images(s.raw, s.shown, ref, Tolerance{1.0, 0, 1.0 / 16.0}).metrics;
+    const CompareMetrics strict = compare_images(s, ref, Tolerance{1.0, 0, 1.0 / 16.0}).metrics;
     EXPECT_EQ(strict.failing, 1u);
     EXPECT_FALSE(strict.passed);
-    const CompareMetrics lenient = compare_images(s.raw, s.shown, ref, Tolerance{1.0, 1, 1.0 / 16.0}).metrics;
+    const CompareMetrics lenient = compare_images(s, ref, Tolerance{1.0, 1, 1.0 / 16.0}).metrics;
     EXPECT_EQ(lenient.failing, 1u);
     EXPECT_TRUE(lenient.passed);
 }
@@ -144,7 +141,7 @@ TEST(CompareImages, PartialPixelMayTakeAnotherCandidate) {
     const ReferenceImage ref = make_reference(specs);
     Student s = matching(ref);
     set_pixel(s, 2 * W + 2, kOther);  // the non-winner's colour
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.partial, 1u);
     EXPECT_EQ(m.full, 15u);
     EXPECT_EQ(m.failing, 0u);
@@ -158,7 +155,7 @@ TEST(CompareImages, PartialPixelMayStayBackground) {
     const ReferenceImage ref = make_reference(specs);
     Student s = matching(ref);
     set_pixel(s, 1, kBackground);
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.failing, 0u);
     EXPECT_EQ(m.partial_exact_differs, 1u);
     EXPECT_TRUE(m.passed);
@@ -170,7 +167,7 @@ TEST(CompareImages, BackgroundFailsWhereItIsNotPossible) {
     const ReferenceImage ref = make_reference(specs);
     Student s = matching(ref);
     set_pixel(s, 1, kBackground);
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.failing, 1u);
     EXPECT_EQ(m.partial_exact_differs, 0u);
     ASSERT_EQ(m.first_failures.size(), 1u);
@@ -185,7 +182,7 @@ TEST(CompareImages, FullPixelMustMatchItsWinner) {
     const ReferenceImage ref = make_reference(specs);
     Student s = matching(ref);
     set_pixel(s, 5, kOther);
-    EXPECT_EQ(compare_images(s.raw, s.shown, ref, Tolerance{}).metrics.failing, 1u);
+    EXPECT_EQ(compare_images(s, ref, Tolerance{}).metrics.failing, 1u);
 }
 
 TEST(CompareImages, UncoveredPixelMustBeBackground) {
@@ -193,9 +190,9 @@ TEST(CompareImages, UncoveredPixelMustBeBackground) {
     specs[0] = {Coverage::none, {}, false, true};
     const ReferenceImage ref = make_reference(specs);
     Student s = matching(ref);
-    EXPECT_EQ(compare_images(s.raw, s.shown, ref, Tolerance{}).metrics.failing, 0u);
+    EXPECT_EQ(compare_images(s, ref, Tolerance{}).metrics.failing, 0u);
     set_pixel(s, 0, kColour);
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.none, 1u);
     EXPECT_EQ(m.failing, 1u);
     ASSERT_EQ(m.first_failures.size(), 1u);
@@ -207,7 +204,7 @@ TEST(CompareImages, NaNInRawOutputFails) {
     const ReferenceImage ref = make_reference(all_full());
     Student s = matching(ref);
     s.raw.at(3, 2).g = float(kNaN);  // the shown bytes still match: the raw value decides
-    const CompareResult result = compare_images(s.raw, s.shown, ref, Tolerance{1.0, 100, 1.0 / 16.0});
+    const CompareResult result = compare_images(s, ref, Tolerance{1.0, 100, 1.0 / 16.0});
     EXPECT_EQ(result.metrics.nan_inf, 1u);
     EXPECT_EQ(result.metrics.failing, 1u);
     EXPECT_FALSE(result.metrics.passed);  // not even an allowance of 100 failing pixels lets NaN pass
@@ -218,7 +215,7 @@ TEST(CompareImages, InfInRawOutputFails) {
     const ReferenceImage ref = make_reference(all_full());
     Student s = matching(ref);
     s.raw.at(0, 0).r = std::numeric_limits<float>::infinity();
-    const CompareMetrics m = compare_images(s.raw, s.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(s, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.nan_inf, 1u);
     EXPECT_FALSE(m.passed);
 }

@@ -36,9 +36,10 @@ ReferenceImage four_full_pixels() {
     return ref;
 }
 
-struct Output {
-    FloatImage raw{W, H, glm::vec4(100.0f / 255.0f, 100.0f / 255.0f, 100.0f / 255.0f, 1.0f)};
-    Rgba8Image shown{W, H, Rgba8{100, 100, 100, 255}};
+struct Output : StudentImage {
+    Output()
+        : StudentImage{FloatImage(W, H, glm::vec4(100.0f / 255.0f, 100.0f / 255.0f, 100.0f / 255.0f, 1.0f)),
+                       Rgba8Image(W, H, Rgba8{100, 100, 100, 255})} {}
     void set(int x, int y, uint8_t v) {
         shown.at(x, y) = {v, v, v, 255};
         raw.at(x, y) = glm::vec4(v / 255.0f, v / 255.0f, v / 255.0f, 1.0f);
@@ -51,14 +52,14 @@ TEST(ConditionedCompare, SpreadWidensThatCandidatesTolerance) {
     out.set(0, 0, 104);  // 4 LSB off
     Conditioning cond;
     cond.spread.assign(W * H, 0.0f);
-    EXPECT_EQ(compare_images(out.raw, out.shown, ref, Tolerance{}, &cond).metrics.failing, 1u);
+    EXPECT_EQ(compare_images(out, ref, Tolerance{}, &cond).metrics.failing, 1u);
     cond.spread[0] = 3.5f;  // 1 LSB + 3.5 LSB of fp32 spread covers 4 LSB
-    const CompareMetrics m = compare_images(out.raw, out.shown, ref, Tolerance{}, &cond).metrics;
+    const CompareMetrics m = compare_images(out, ref, Tolerance{}, &cond).metrics;
     EXPECT_EQ(m.failing, 0u);
     EXPECT_TRUE(m.passed);
     EXPECT_FLOAT_EQ(float(m.max_spread), 3.5f);
     cond.spread[0] = 2.5f;  // not enough
-    EXPECT_EQ(compare_images(out.raw, out.shown, ref, Tolerance{}, &cond).metrics.failing, 1u);
+    EXPECT_EQ(compare_images(out, ref, Tolerance{}, &cond).metrics.failing, 1u);
 }
 
 TEST(ConditionedCompare, IllConditionedPixelGetsNoVerdict) {
@@ -68,7 +69,7 @@ TEST(ConditionedCompare, IllConditionedPixelGetsNoVerdict) {
     Conditioning cond;
     cond.spread.assign(W * H, 0.0f);
     cond.spread[1] = 200.0f;  // beyond half the range
-    const CompareResult r = compare_images(out.raw, out.shown, ref, Tolerance{}, &cond);
+    const CompareResult r = compare_images(out, ref, Tolerance{}, &cond);
     EXPECT_EQ(r.metrics.ill_conditioned, 1u);
     EXPECT_EQ(r.metrics.failing, 0u);
     EXPECT_EQ(r.metrics.judged, size_t(W * H - 1));
@@ -83,7 +84,7 @@ TEST(ConditionedCompare, UndefinedPixelGetsNoVerdictAndNamesTheOperation) {
     Output out;
     out.set(0, 1, 0);
     out.raw.at(0, 1) = glm::vec4(std::numeric_limits<float>::quiet_NaN());  // NaN where GLSL is undefined: no failure
-    const CompareResult r = compare_images(out.raw, out.shown, ref, Tolerance{});
+    const CompareResult r = compare_images(out, ref, Tolerance{});
     EXPECT_EQ(r.metrics.undefined, 1u);
     EXPECT_EQ(r.metrics.nan_inf, 0u);
     EXPECT_TRUE(r.metrics.passed);
@@ -96,7 +97,7 @@ TEST(ConditionedCompare, NanWhereTheReferenceIsDefinedFails) {
     Output out;
     out.raw.at(1, 1) = glm::vec4(std::numeric_limits<float>::quiet_NaN());
     out.shown.at(1, 1) = {0, 0, 0, 255};
-    const CompareMetrics m = compare_images(out.raw, out.shown, ref, Tolerance{}).metrics;
+    const CompareMetrics m = compare_images(out, ref, Tolerance{}).metrics;
     EXPECT_EQ(m.nan_inf, 1u);
     EXPECT_FALSE(m.passed);
 }
@@ -107,8 +108,8 @@ TEST(ConditionedCompare, MistakePredictingNanMatchesNanOutput) {
     Output out;
     out.raw.at(1, 1) = glm::vec4(std::numeric_limits<float>::quiet_NaN());
     out.shown.at(1, 1) = {0, 0, 0, 255};
-    EXPECT_TRUE(compare_images(out.raw, out.shown, mistake, Tolerance{}, nullptr, NanOutput::matches_nan).metrics.passed);
-    EXPECT_FALSE(compare_images(out.raw, out.shown, mistake, Tolerance{}, nullptr, NanOutput::fails).metrics.passed);
+    EXPECT_TRUE(compare_images(out, mistake, Tolerance{}, nullptr, NanOutput::matches_nan).metrics.passed);
+    EXPECT_FALSE(compare_images(out, mistake, Tolerance{}, nullptr, NanOutput::fails).metrics.passed);
 }
 
 }  // namespace

@@ -1,0 +1,62 @@
+#include "diagnose/material_parameter.hpp"
+
+#include <array>
+
+namespace glint {
+namespace {
+
+constexpr std::array kParameters{Parameter::ka, Parameter::kd, Parameter::ks, Parameter::shininess};
+constexpr std::array kDeviations{Deviation::ambient_missing,  Deviation::ambient_scaled,  Deviation::diffuse_missing,
+                                 Deviation::diffuse_scaled,   Deviation::shininess_off,   Deviation::specular_missing,
+                                 Deviation::specular_scaled,  Deviation::specular_tinted};
+
+}  // namespace
+
+std::string_view parameter_name(Parameter p) {
+    switch (p) {
+        case Parameter::ka: return "ka";
+        case Parameter::kd: return "kd";
+        case Parameter::ks: return "ks";
+        case Parameter::shininess: return "shininess";
+    }
+    return "?";
+}
+
+std::optional<Parameter> parse_parameter(std::string_view name) {
+    for (Parameter p : kParameters)
+        if (parameter_name(p) == name) return p;
+    return std::nullopt;
+}
+
+std::string_view deviation_name(Deviation d) {
+    switch (d) {
+        case Deviation::ambient_missing: return "ambient-missing";
+        case Deviation::ambient_scaled: return "ambient-scaled";
+        case Deviation::diffuse_missing: return "diffuse-missing";
+        case Deviation::diffuse_scaled: return "diffuse-scaled";
+        case Deviation::shininess_off: return "shininess-off";
+        case Deviation::specular_missing: return "specular-missing";
+        case Deviation::specular_scaled: return "specular-scaled";
+        case Deviation::specular_tinted: return "specular-tinted";
+    }
+    return "?";
+}
+
+std::optional<Deviation> parse_deviation(std::string_view name) {
+    for (Deviation d : kDeviations)
+        if (deviation_name(d) == name) return d;
+    return std::nullopt;
+}
+
+Deviation deviation_of(Parameter p, double ratio) {
+    const bool missing = ratio < 0.1;
+    switch (p) {
+        case Parameter::ka: return missing ? Deviation::ambient_missing : Deviation::ambient_scaled;
+        case Parameter::kd: return missing ? Deviation::diffuse_missing : Deviation::diffuse_scaled;
+        case Parameter::ks: return missing ? Deviation::specular_missing : Deviation::specular_scaled;
+        case Parameter::shininess: return Deviation::shininess_off;
+    }
+    return Deviation::shininess_off;
+}
+
+}  // namespace glint

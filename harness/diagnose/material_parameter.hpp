@@ -1,0 +1,38 @@
+#pragma once
+// The material parameters the fit recovers, and the ways it finds them off, as
+// values: the words are fixed in one place because `--json` (`fit.ka`,
+// `deviations`), a corpus shader's fit.txt and the diagnosis's mistake
+// ("ambient-missing+shininess-off") all read them.
+#include <optional>
+#include <string_view>
+
+namespace glint {
+
+enum class Parameter { ka, kd, ks, shininess };
+
+// "ka", "kd", "ks", "shininess".
+std::string_view parameter_name(Parameter p);
+std::optional<Parameter> parse_parameter(std::string_view name);
+
+// Declared in the order of their names: a diagnosis joins several deviations
+// in this order, and it has always been the names' order.
+enum class Deviation {
+    ambient_missing,
+    ambient_scaled,
+    diffuse_missing,
+    diffuse_scaled,
+    shininess_off,
+    specular_missing,
+    specular_scaled,
+    specular_tinted,
+};
+
+// "ambient-missing", ..., "specular-tinted".
+std::string_view deviation_name(Deviation d);
+std::optional<Deviation> parse_deviation(std::string_view name);
+
+// How a coefficient fitted at `ratio` times the case's is off: missing below a
+// tenth of it, else scaled. An exponent has no "missing": it is only off.
+Deviation deviation_of(Parameter p, double ratio);
+
+}  // namespace glint
