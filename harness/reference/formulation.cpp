@@ -42,7 +42,7 @@ std::vector<Formulation> accepted_formulations(Task task) {
                             f.composition.exponent_factor = four ? 4.0 : 1.0;
                             f.composition.colour_clamped = clamped;
                             f.geometry.normal_normalised_per_vertex = per_vertex_normalised;
-                            f.geometry.face_normal_outward = outward;
+                            f.geometry.face_side = outward ? FaceSide::outward : FaceSide::towards_viewer;
                             std::vector<std::string> parts;
                             if (times_object) parts.push_back("specular*objectColor");
                             if (gate) parts.push_back("specular gated by <n,l>>0");
@@ -87,7 +87,7 @@ std::vector<Formulation> mistake_catalogue(Task task) {
         if (!spec || half) return;
         add_both_clamps(name, description, [&](Formulation& f) {
             tweak(f);
-            f.geometry.reflect_builtin = true;
+            f.geometry.reflection = ReflectionAsWritten::builtin;
         });
     };
     if (!flat) {
@@ -116,11 +116,11 @@ std::vector<Formulation> mistake_catalogue(Task task) {
     add("position-object-space", "the surface position is left in object space (no model matrix) for l and v",
         [](Formulation& f) { f.geometry.position_object_space = true; });
     add("light-reversed", "the light vector points from the light to the surface",
-        [](Formulation& f) { f.geometry.light_reversed = true; });
+        [](Formulation& f) { f.geometry.light_vector = LightAsWritten::reversed; });
     add_every_form("light-not-normalised", "the light vector is not normalised",
                    [](Formulation& f) { f.geometry.light_normalised = false; });
     add("light-position-as-direction", "the light position is used as a direction (l = normalize(lightPosition))",
-        [](Formulation& f) { f.geometry.light_position_as_direction = true; });
+        [](Formulation& f) { f.geometry.light_vector = LightAsWritten::position_as_direction; });
     add("gamma-applied", "a gamma correction (pow(colour, 1/2.2)) is applied to the output",
         [](Formulation& f) { f.composition.gamma_applied = true; });
     if (spec) {
@@ -148,11 +148,11 @@ std::vector<Formulation> mistake_catalogue(Task task) {
             [](Formulation& f) { f.composition.light_color_twice = true; });
         if (!half) {
             add("reflect-wrong-sign", "the reflection uses reflect(l, n) instead of reflect(-l, n)",
-                [](Formulation& f) { f.geometry.reflect_wrong_sign = true; });
+                [](Formulation& f) { f.geometry.reflection = ReflectionAsWritten::wrong_sign; });
             add("reflect-from-clamped-dot", "the reflection is built from the clamped <n,l> (2 max(<n,l>,0) n - l)",
-                [](Formulation& f) { f.geometry.reflect_from_clamped_dot = true; });
+                [](Formulation& f) { f.geometry.reflection = ReflectionAsWritten::from_clamped_dot; });
             add("reflect-swapped", "the reflection swaps n and l (2 <n,l> l - n)",
-                [](Formulation& f) { f.geometry.reflect_swapped = true; });
+                [](Formulation& f) { f.geometry.reflection = ReflectionAsWritten::swapped; });
             if (!flat)
                 add_both_clamps("normal-normalised-in-reflect-only",
                                 "the normal is normalised only inside the reflection; I_d gets it unnormalised",
@@ -188,7 +188,7 @@ std::vector<Formulation> mistake_catalogue(Task task) {
             [](Formulation& f) { f.geometry.stage = EvaluationStage::per_vertex; });
     if (flat) {
         add("face-normal-flipped", "the face normal points away from the viewer",
-            [](Formulation& f) { f.geometry.face_normal_flipped = true; });
+            [](Formulation& f) { f.geometry.face_side = FaceSide::flipped; });
         add("flat-vertex-normals", "the interpolated vertex normal is used instead of the derivative face normal",
             [](Formulation& f) { f.geometry.face_normal = FaceNormal::interpolated; });
         add("flat-provoking-normal", "the provoking vertex's normal (a flat varying) is used instead of the face normal",

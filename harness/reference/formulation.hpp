@@ -30,6 +30,30 @@ enum class FaceNormal {
     provoking_vertex,  // the last vertex's normal through a `flat` varying
 };
 
+// Which way the flat task's face normal points; one of these, as a shader
+// orients it once.
+enum class FaceSide {
+    towards_viewer,  // the side the viewer sees: the reference
+    outward,         // accepted: like the mesh's normals, also on a visible back face
+    flipped,         // away from the viewer
+};
+
+// How a shader forms l from the light uniform L: one expression of these.
+enum class LightAsWritten {
+    to_light,               // L - p for a point light, L for a directional one: the reference
+    reversed,               // p - L (or -L): from the light to the surface
+    position_as_direction,  // L for a point light too: l = normalize(lightPosition)
+};
+
+// How a shader writes Phong's reflection vector r: one expression of these.
+enum class ReflectionAsWritten {
+    handout,           // normalize(2 <n,l> n - l): the reference
+    builtin,           // reflect(-l, n): the same, but unnormalised when n or l is
+    wrong_sign,        // reflect(l, n) instead of reflect(-l, n)
+    from_clamped_dot,  // normalize(2 max(<n,l>, 0) n - l)
+    swapped,           // normalize(2 <n,l> l - n): n reflected about l
+};
+
 // How a shader keeps a cosine in range: the handout's clamp(x, 0, 1), or
 // max(x, 0). They agree for unit vectors; they differ once a mistake leaves a
 // vector unnormalised (an unnormalised normal brightens under max).
@@ -57,13 +81,11 @@ struct Geometry {
     bool normal_normalised_per_vertex = false; // per-fragment tasks: normalised before interpolation too
     bool normal_normalised_in_reflect_only = false;  // I_d gets the unnormalised normal, reflect() a normalised one
     FaceNormal face_normal = FaceNormal::derivative;
-    bool face_normal_outward = false;          // accepted: oriented like the vertex normals, not towards the viewer
-    bool face_normal_flipped = false;
+    FaceSide face_side = FaceSide::towards_viewer;
     // --- the surface point, the light and the camera ---
     bool position_object_space = false;        // the object-space vertex position used for l and v
-    bool light_reversed = false;
+    LightAsWritten light_vector = LightAsWritten::to_light;
     bool light_normalised = true;
-    bool light_position_as_direction = false;  // l = normalize(lightPosition) for a point light
     bool light_left_in_world = false;          // lighting in view space, the light not transformed to it
     bool normal_in_view_space = false;         // the normal (or face normal) in view space, l and v in world space
     bool face_normal_object_space = false;     // flat: the derivatives of the object-space position
@@ -74,10 +96,7 @@ struct Geometry {
     bool view_mixed_spaces = false;            // the world camera minus the view-space position
     // --- the specular vector ---
     bool phong_blinn_swapped = false;
-    bool reflect_wrong_sign = false;           // reflect(l, n) instead of reflect(-l, n)
-    bool reflect_from_clamped_dot = false;     // r = 2 max(<n,l>, 0) n - l
-    bool reflect_builtin = false;              // r = reflect(-l, n): unnormalised when n or l is
-    bool reflect_swapped = false;              // r = 2 <n,l> l - n: n reflected about l
+    ReflectionAsWritten reflection = ReflectionAsWritten::handout;
     bool half_not_normalised = false;          // h = l + v
     // --- interpolation ---
     bool colour_flat = false;                  // per-vertex colour through a `flat` varying (the provoking vertex's)

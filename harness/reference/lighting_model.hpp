@@ -86,11 +86,14 @@ T specular_cosine(const ModelInputs<T>& in, const Geometry& g, const Vec3<T>& n,
         return glm::dot(n, h);
     }
     const Vec3<T> n_r = g.normal_normalised_in_reflect_only ? glsl_normalize(n) : n;
-    Vec3<T> r = g.reflect_from_clamped_dot ? glsl_normalize(T(2) * std::max(glm::dot(n_r, l), T(0)) * n_r - l)
-                : g.reflect_swapped        ? glsl_normalize(T(2) * glm::dot(n_r, l) * l - n_r)
-                : g.reflect_builtin        ? T(2) * glm::dot(n_r, l) * n_r - l
-                                           : reflection_vector(n_r, l);
-    if (g.reflect_wrong_sign) r = -r;
+    Vec3<T> r(0);
+    switch (g.reflection) {
+        case ReflectionAsWritten::handout: r = reflection_vector(n_r, l); break;
+        case ReflectionAsWritten::builtin: r = T(2) * glm::dot(n_r, l) * n_r - l; break;
+        case ReflectionAsWritten::wrong_sign: r = -reflection_vector(n_r, l); break;
+        case ReflectionAsWritten::from_clamped_dot: r = glsl_normalize(T(2) * std::max(glm::dot(n_r, l), T(0)) * n_r - l); break;
+        case ReflectionAsWritten::swapped: r = glsl_normalize(T(2) * glm::dot(n_r, l) * l - n_r); break;
+    }
     return glm::dot(r, v);
 }
 
@@ -121,10 +124,11 @@ ModelInputs<T> model_inputs(const Scene& scene) {
 template <typename T>
 Vec3<T> light_vector_as_written(const ModelInputs<T>& in, const Geometry& g, const Vec3<T>& p) {
     const bool point = in.light_type == LightType::point;
-    if (!g.light_reversed && g.light_normalised && !(point && g.light_position_as_direction))
-        return light_vector(in.light_type, in.light, p);
-    Vec3<T> l = point && !g.light_position_as_direction ? in.light - p : in.light;
-    if (g.light_reversed) l = -l;
+    const bool reversed = g.light_vector == LightAsWritten::reversed;
+    const bool as_direction = point && g.light_vector == LightAsWritten::position_as_direction;
+    if (!reversed && g.light_normalised && !as_direction) return light_vector(in.light_type, in.light, p);
+    Vec3<T> l = point && !as_direction ? in.light - p : in.light;
+    if (reversed) l = -l;
     return g.light_normalised ? glsl_normalize(l) : l;
 }
 

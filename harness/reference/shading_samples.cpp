@@ -137,7 +137,7 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
             if (glm::dot(n, towards) < T(0)) n = -n;
             // On a visible back face the handout's "orthogonal vector" may as well
             // point outwards, as the mesh's own normals do.
-            if (g_.face_normal_outward && glm::dot(n, smooth) < T(0)) n = -n;
+            if (g_.face_side == FaceSide::outward && glm::dot(n, smooth) < T(0)) n = -n;
             // The same derivatives of another space's position: view space
             // rotates the normal; object space, p = M^-1 p_world, gives
             // cross(M^-1 a, M^-1 b) = det(M^-1) M^T cross(a, b).
@@ -147,7 +147,7 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
             break;
         }
     }
-    return g_.face_normal_flipped ? -n : n;
+    return g_.face_side == FaceSide::flipped ? -n : n;
 }
 
 // |cross(dFdx(p), dFdy(p))|: the surface area one pixel covers, taken per
@@ -173,7 +173,7 @@ SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
     const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world, T(1))) : p;
     Vec3<T> n;
     if (stage_ == EvaluationStage::per_face) {
-        const bool needs_smooth = g_.face_normal == FaceNormal::interpolated || g_.face_normal_outward;
+        const bool needs_smooth = g_.face_normal == FaceNormal::interpolated || g_.face_side == FaceSide::outward;
         n = face_normal(c.triangle, world, needs_smooth ? interpolate(vertices_->normal, c.triangle, w) : Vec3<T>(0));
     } else {
         n = interpolate(vertices_->normal, c.triangle, w);
