@@ -11,6 +11,9 @@ add_executable(glint_unit_tests
   png_io_test.cpp
   conditioning_compare_test.cpp
   reference_properties_test.cpp
+  explains_test.cpp
+  combined_diagnosis_test.cpp
+  parameter_fit_test.cpp
   parallel_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
