@@ -6,9 +6,8 @@
 # case must be flagged "implementation-dependent", with the same exit code as
 # without the cross-check (a warning never changes the verdict), and the HTML
 # report must show the browser's image beside glint's.
-find_program(CHROMIUM NAMES chromium chromium-browser)
-if(NOT CHROMIUM)
-  message("GLINT_SKIP: no chromium on PATH (scripts/install-deps.sh installs it)")
+include("${CMAKE_CURRENT_LIST_DIR}/require_chromium.cmake")
+if(chromium_missing)
   return()
 endif()
 file(REMOVE_RECURSE "${WORK}")

@@ -4,9 +4,8 @@
 # (60 s) plus --timeout per case, not 120 + 20 x cases seconds. Two cases and
 # --timeout 5: the browser run is cut at 70 s (it was 160 s) and the check's
 # own verdict (a pass: llvmpipe's image is right) stands.
-find_program(CHROMIUM NAMES chromium chromium-browser)
-if(NOT CHROMIUM)
-  message("GLINT_SKIP: no chromium on PATH (scripts/install-deps.sh installs it)")
+include("${CMAKE_CURRENT_LIST_DIR}/require_chromium.cmake")
+if(chromium_missing)
   return()
 endif()
 file(REMOVE_RECURSE "${WORK}")

@@ -17,3 +17,21 @@ macro(require_tools)
     endif()
   endforeach()
 endmacro()
+
+# dpkg records the path a package shipped; with merged /usr the loader may name
+# it through /lib or /usr/lib, or through a symlink. spellings_dpkg_may_know(out
+# PATH) sets out to PATH, its real path, and each with /usr added or removed.
+function(spellings_dpkg_may_know out path)
+  file(REAL_PATH "${path}" real)
+  set(spellings)
+  foreach(p "${path}" "${real}")
+    list(APPEND spellings "${p}")
+    if(p MATCHES "^/usr(/.*)$")
+      list(APPEND spellings "${CMAKE_MATCH_1}")
+    else()
+      list(APPEND spellings "/usr${p}")
+    endif()
+  endforeach()
+  list(REMOVE_DUPLICATES spellings)
+  set(${out} "${spellings}" PARENT_SCOPE)
+endfunction()

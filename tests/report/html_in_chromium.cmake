@@ -6,9 +6,8 @@
 # them decoded and the expected text; a screenshot goes to WORK/<name>.png.
 # Chromium reads both copies from WORK/<name>-alone, a folder holding that one
 # file: the images are in the page (data: URIs), not beside it.
-find_program(CHROMIUM NAMES chromium chromium-browser)
-if(NOT CHROMIUM)
-  message("GLINT_SKIP: no chromium on PATH (scripts/install-deps.sh installs it)")
+include("${CMAKE_CURRENT_LIST_DIR}/../crosscheck/require_chromium.cmake")
+if(chromium_missing)
   return()
 endif()
 set(mesh_args)
