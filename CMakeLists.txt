@@ -105,6 +105,10 @@ include(CPack)
 include(CTest)
 if(BUILD_TESTING)
   add_subdirectory(tests)
+  # scripts/lint.sh's clang-format check (.clang-format-files) and its baseline logic's self-test; the
+  # clang-tidy half runs in scripts/test.sh, too slow for a test. ctest -L lint.
+  add_test(NAME lint COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/scripts/lint.sh" --format-only --self-test)
+  set_tests_properties(lint PROPERTIES LABELS lint)
 endif()
 if(GLINT_FUZZ)
   add_subdirectory(fuzz)

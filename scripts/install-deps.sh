@@ -6,6 +6,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config ccache
   clang-14 clang libclang-rt-14-dev  # the sanitize preset: ASan/UBSan runtimes, libFuzzer (-fsanitize=fuzzer)
+  clang-format-14 clang-tidy-14 python3  # scripts/lint.sh (.clang-format, .clang-tidy; scripts/lint_tidy.py)
   libegl-dev libegl-mesa0 libgl1-mesa-dri libgles-dev libepoxy-dev
   glslang-dev glslang-tools  # glslang-tools: the CMake package config insists on glslangValidator
   libglm-dev libtomlplusplus-dev nlohmann-json3-dev libcli11-dev libfmt-dev
