@@ -26,12 +26,14 @@
 #   --all analyses every unit. --update-baseline writes the findings as the
 #   baseline (with --all: the whole file; otherwise only the analysed files'
 #   entries are replaced). --jobs N runs N clang-tidy processes (default 2).
+#   --max-units N analyses at most N of the units a change selects, naming the
+#   rest (scripts/test.sh: 12, to bound CI's time).
 # --self-test also checks scripts/lint_tidy.py's keying and comparison (the
 # ctest test lint runs --format-only --self-test: a few seconds).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
-do_format=1 do_tidy=1 format_all=0 tidy_all=0 since="" update=0 jobs=2 self_test=0
+do_format=1 do_tidy=1 format_all=0 tidy_all=0 since="" update=0 jobs=2 self_test=0 max_units=0
 while [ $# -gt 0 ]; do
   case "$1" in
     --format-only) do_tidy=0 ;;
@@ -41,6 +43,7 @@ while [ $# -gt 0 ]; do
     --since) since="${2:?--since needs a git revision}"; shift ;;
     --since=*) since="${1#--since=}" ;;
     --update-baseline) update=1 ;;
+    --max-units) max_units="${2:?--max-units needs a number}"; shift ;;
     --self-test) self_test=1 ;;
     --jobs) jobs="${2:?--jobs needs a number}"; shift ;;
     --jobs=*|-j*) jobs="${1#--jobs=}"; jobs="${jobs#-j}" ;;
@@ -103,7 +106,7 @@ if [ "$do_tidy" = 1 ]; then
     echo "lint: configuring build/release for its compile database"
     cmake --preset release -DBUILD_TESTING=ON -DGLINT_DATA_TESTS_ONLY=OFF >/dev/null
   fi
-  args=(--jobs "$jobs")
+  args=(--jobs "$jobs" --max-units "$max_units")
   [ "$update" = 1 ] && args+=(--update-baseline)
   if [ "$tidy_all" = 1 ]; then
     args+=(--all)

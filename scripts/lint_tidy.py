@@ -452,14 +452,18 @@ def main():
                                                             "" if a.all else " (" + ", ".join(chosen) + ")"),
           flush=True)
     t0 = time.monotonic()
-    findings, errors = set(), []
+    findings, errors, times = set(), [], []
     with concurrent.futures.ThreadPoolExecutor(max(1, a.jobs)) as ex:
         for unit, rc, out, err, secs in ex.map(lambda u: run_one(tidy, build_dir, u), chosen):
+            times.append((secs, unit))
             got = parse(out, root)
             findings.update(got)
             if rc != 0 and not any(f[3] == "clang-diagnostic-error" for f in got):
                 errors.append("%s: clang-tidy exited %d\n%s" % (unit, rc, err.strip()[-2000:]))
     elapsed = time.monotonic() - t0
+    times.sort(reverse=True)
+    print("lint: clang-tidy: %.0f s, %.0f s of it in units (slowest: %s)" % (
+        elapsed, sum(t for t, _ in times), ", ".join("%s %.0f s" % (os.path.basename(u), t) for t, u in times[:3])))
     keyed = key_findings(sorted(findings), root)
     counts = Counter({k: len(v) for k, v in keyed.items()})
     baseline = read_baseline(baseline_path)
