@@ -50,9 +50,10 @@ exit 0
                        fmt::arg("task", spec.task), fmt::arg("version", spec.glint_version), fmt::arg("args", args),
                        fmt::arg("course", spec.course ? " --config \"$COURSE\"" : ""),
                        fmt::arg("course_line",
-                                spec.course ? "# The course file (points, weights, visibility), bundled beside this script.\n"
-                                              "COURSE=\"${GLINT_COURSE:-$(dirname \"$0\")/course.toml}\"\n"
-                                            : ""));
+                                spec.course
+                                    ? "# The course file (points, weights, visibility), bundled beside this script.\n"
+                                      "COURSE=\"${GLINT_COURSE:-$(dirname \"$0\")/course.toml}\"\n"
+                                    : ""));
 }
 
 std::string setup_script(const AutograderSpec& spec) {
@@ -107,7 +108,9 @@ echo "setup.sh: the bundled glint runs on this image (glibc $have); nothing was 
 )sh",
                        fmt::arg("version", spec.glint_version), fmt::arg("glibc", spec.c_library_version),
                        fmt::arg("arch", spec.architecture), fmt::arg("loader", spec.loader),
-                       fmt::arg("course", spec.course ? "cp \"$source_dir/course.toml\" \"$AUTOGRADER_ROOT/course.toml\"\n" : ""));
+                       fmt::arg("course", spec.course
+                                              ? "cp \"$source_dir/course.toml\" \"$AUTOGRADER_ROOT/course.toml\"\n"
+                                              : ""));
 }
 
 }  // namespace glint

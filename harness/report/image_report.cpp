@@ -5,11 +5,11 @@
 #include <sstream>
 
 #include "compare/shown_image.hpp"
-#include "report/html_report.hpp"
 #include "outcome/outcome_json.hpp"
-#include "util/png_io.hpp"
+#include "report/html_report.hpp"
 #include "report/text_report.hpp"
 #include "util/atomic_file.hpp"
+#include "util/png_io.hpp"
 
 namespace glint {
 

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <string>
 
-#include "util/png_io.hpp"
 #include "util/image.hpp"
+#include "util/png_io.hpp"
 
 namespace glint {
 

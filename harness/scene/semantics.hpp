@@ -9,8 +9,8 @@
 #include <string_view>
 
 #include "scene/scene.hpp"
-#include "shader/glsl_value.hpp"
 #include "shader/convention.hpp"
+#include "shader/glsl_value.hpp"
 
 namespace glint {
 
