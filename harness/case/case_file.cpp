@@ -51,8 +51,11 @@ public:
     std::optional<int> integer(std::string_view key, int min, int max) {
         const toml::node* n = get(key);
         if (!n) return std::nullopt;
+        // Ask for the integer only of an integer node: toml++ converts a float
+        // node (rings = 2.3e65) to int64 without a range check, which is undefined.
+        if (!n->is_integer()) fail(n, fmt::format("{} must be an integer", key_name(key)));
         auto v = n->value<int64_t>();
-        if (!v || !n->is_integer()) fail(n, fmt::format("{} must be an integer", key_name(key)));
+        if (!v) fail(n, fmt::format("{} must be an integer", key_name(key)));
         if (*v < min || *v > max) fail(n, fmt::format("{} = {} is out of range [{}, {}]", key_name(key), *v, min, max));
         return int(*v);
     }

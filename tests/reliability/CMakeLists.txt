@@ -155,7 +155,8 @@ glint_hostile(export-macro-bomb 2 "glint: glslang (did not finish within --timeo
               export --piglit --task lambert "${shaders}/lambert.vert" "${data}/shaders/macro-bomb.frag"
               --out "${out}/macro-bomb" --timeout 5 --memory-limit 2048 ${glint_root_args})
 set_tests_properties(reliability/export-macro-bomb PROPERTIES TIMEOUT 60)
-glint_hostile(export-deep-expression 2 "glint: glslang crashed \\(signal 11, SIGSEGV\\).*nothing to export"
+# glslang's stack overflows: SIGSEGV, or SIGABRT where AddressSanitizer catches it (the sanitize preset).
+glint_hostile(export-deep-expression 2 "glint: glslang crashed \\(signal (11, SIGSEGV|6, SIGABRT)\\).*nothing to export"
               export --piglit --task lambert "${shaders}/lambert.vert" "${data}/shaders/macro-deep-expression.frag"
               --out "${out}/deep-expression" ${glint_root_args})
 glint_hostile(check-macro-bomb 1 "TIMEOUT|CRASH"

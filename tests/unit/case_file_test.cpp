@@ -174,6 +174,17 @@ TEST(CaseFileTest, WrongType) {
                     5, "camera.fov");
 }
 
+// fuzz_case_file found it: toml++ turns a float far beyond int64 into an
+// integer without a range check (undefined behaviour, caught by UBSan).
+TEST(CaseFileTest, AHugeFloatWhereAnIntegerGoesIsAnErrorNotAConversion) {
+    expect_error_at("task = \"lambert\"\n"
+                    "[light]\n"
+                    "position = [1.0, 2.0, 3.0]\n"
+                    "[mesh]\n"
+                    "rings = 233333333333333333333333333333333333333333333333333333333333333334.0\n",  // line 5
+                    5, "mesh.rings must be an integer");
+}
+
 TEST(CaseFileTest, ParameterTheTaskDoesNotUse) {
     expect_error_at("task = \"lambert\"\n"
                     "[light]\n"
