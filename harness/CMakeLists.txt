@@ -35,6 +35,7 @@ add_library(glint_core STATIC
   shader/precision.cpp
   shader/glsl_tokens.cpp
   shader/source_rewriter.cpp
+  shader/repair_edit.cpp
   gl/egl_context.cpp
   gl/gl_program.cpp
   gl/gl_renderer.cpp

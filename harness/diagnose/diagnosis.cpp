@@ -43,7 +43,8 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
         size_t cases = 0;
         double worst_rmse = 0.0, closest = 0.0;
         double total_rmse = 0.0;
-        std::string description;
+        std::string description, advice;
+        std::vector<RepairEdit> undone_by;
     };
     std::map<std::string, Tally> tally;
     for (const auto& c : cases) {
@@ -52,6 +53,8 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
             Tally& t = tally[m.name];
             ++t.cases;
             t.description = m.description;
+            t.advice = m.advice;
+            t.undone_by = m.undone_by;
             t.total_rmse += m.rmse;
             if (m.rmse >= t.worst_rmse) {
                 t.worst_rmse = m.rmse;
@@ -76,7 +79,14 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
         for (const auto& [name, t] : all) ambiguous.also_possible.push_back(name);
         return ambiguous;  // name stays empty: no diagnosis, only the candidates
     }
-    Diagnosis d{all[0].first, all[0].second.description, all[0].second.worst_rmse, all[0].second.closest, {}, {}, {}};
+    const Tally& best = all[0].second;
+    Diagnosis d;
+    d.name = all[0].first;
+    d.description = best.description;
+    d.advice = best.advice;
+    d.undone_by = best.undone_by;
+    d.rmse = best.worst_rmse;
+    d.closest_variant_rmse = best.closest;
     for (size_t i = 1; i < all.size(); ++i) d.also_possible.push_back(all[i].first);
     return d;
 }
@@ -162,6 +172,12 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cas
             d->name += deviation_name(dev);
         }
         d->description = fit_description(fits);
+        for (const Deviation dev : fits.deviations) {
+            const MistakeWords w = words_of(dev);
+            if (!d->advice.empty()) d->advice += "; ";
+            d->advice += w.change;
+            d->undone_by.insert(d->undone_by.end(), w.undone_by.begin(), w.undone_by.end());
+        }
         d->rmse = fits.worst_rmse;
         d->closest_variant_rmse = fits.closest;
     }

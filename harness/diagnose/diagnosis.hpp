@@ -15,8 +15,10 @@
 namespace glint {
 
 struct Diagnosis {
-    std::string name;
-    std::string description;
+    std::string name;            // kebab-case, `diagnosis.mistake`; not for students
+    std::string description;     // what is wrong, a sentence for the student
+    std::string advice;          // what to change in the code
+    std::vector<RepairEdit> undone_by;  // the repair search tries these first
     double rmse = 0.0;                  // worst case's RMSE against the mistake (or the fit), LSB
     double closest_variant_rmse = 0.0;  // that case's RMSE against the closest accepted variant
     std::vector<std::string> also_possible;  // other mistakes that explain every failing case as well

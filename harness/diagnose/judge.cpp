@@ -308,7 +308,8 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
         shaded.candidate_undefined = refs[0].candidate_undefined;
         // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
         const CompareResult m = compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan);
-        MistakeMatch match{promising[i].name, promising[i].description, m.metrics.rmse, m.metrics.failing_fraction};
+        MistakeMatch match{promising[i].name, promising[i].description, m.metrics.rmse, m.metrics.failing_fraction,
+                           promising[i].advice, promising[i].undone_by};
         if (!explains(match, j.closest_variant)) return;
         auto it = best.find(match.name);
         if (it == best.end() || match.rmse < it->second.rmse) best[match.name] = match;

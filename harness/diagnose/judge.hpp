@@ -18,9 +18,11 @@ namespace glint {
 
 struct MistakeMatch {
     std::string name;
-    std::string description;
+    std::string description;          // the formulation's words (reference/formulation.hpp)
     double rmse = 0.0;              // LSB, student vs this mistake
     double failing_fraction = 0.0;  // at the case's tolerance
+    std::string advice;
+    std::vector<RepairEdit> undone_by;
 };
 
 struct Judgement {

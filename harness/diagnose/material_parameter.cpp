@@ -60,3 +60,40 @@ Deviation deviation_of(Parameter p, double ratio) {
 }
 
 }  // namespace glint
+
+namespace glint {
+
+MistakeWords words_of(Deviation d) {
+    using E = RepairEdit;
+    switch (d) {
+        case Deviation::ambient_missing:
+            return {"the ambient term is missing", "add the ambient term ka * lightColor * objectColor to the colour",
+                    {E::add_ambient}};
+        case Deviation::ambient_scaled:
+            return {"the ambient term has the wrong strength", "multiply the ambient term by ka, and by nothing else",
+                    {E::swap_uniform, E::add_factor, E::remove_factor}};
+        case Deviation::diffuse_missing:
+            return {"the diffuse term is missing",
+                    "add the diffuse term kd * max(dot(n, l), 0.0) * lightColor * objectColor to the colour",
+                    {E::add_factor}};
+        case Deviation::diffuse_scaled:
+            return {"the diffuse term has the wrong strength", "multiply the diffuse term by kd, and by nothing else",
+                    {E::swap_uniform, E::add_factor, E::remove_factor}};
+        case Deviation::shininess_off:
+            return {"the highlight has the wrong size: the exponent is not the case's shininess",
+                    "use the shininess uniform as the exponent of pow, not a number written in the shader",
+                    {E::literal_to_uniform, E::swap_uniform}};
+        case Deviation::specular_missing:
+            return {"the specular term is missing", "add the specular term ks * pow(max(dot(r, v), 0.0), shininess) * lightColor",
+                    {E::add_factor}};
+        case Deviation::specular_scaled:
+            return {"the specular term has the wrong strength", "multiply the specular term by ks, and by nothing else",
+                    {E::swap_uniform, E::add_factor, E::remove_factor}};
+        case Deviation::specular_tinted:
+            return {"the highlight has the wrong colour", "colour the specular term by lightColor only",
+                    {E::remove_factor}};
+    }
+    return {"?", "?", {}};
+}
+
+}  // namespace glint

@@ -5,6 +5,9 @@
 // ("ambient-missing+shininess-off") all read them.
 #include <optional>
 #include <string_view>
+#include <vector>
+
+#include "shader/repair_edit.hpp"
 
 namespace glint {
 
@@ -30,6 +33,15 @@ enum class Deviation {
 // "ambient-missing", ..., "specular-tinted".
 std::string_view deviation_name(Deviation d);
 std::optional<Deviation> parse_deviation(std::string_view name);
+
+// A fit outcome's words for a student, as a catalogue mistake has them
+// (Formulation::description, advice, undone_by).
+struct MistakeWords {
+    std::string_view what;     // "the specular term is missing"
+    std::string_view change;   // "add ks * pow(max(dot(r, v), 0.0), shininess) * lightColor to the colour"
+    std::vector<RepairEdit> undone_by;
+};
+MistakeWords words_of(Deviation d);
 
 // How a coefficient fitted at `ratio` times the case's is off: missing below a
 // tenth of it, else scaled. An exponent has no "missing": it is only off.

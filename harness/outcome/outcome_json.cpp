@@ -12,6 +12,19 @@
 namespace glint {
 namespace {
 
+std::vector<std::string> edit_names(const std::vector<RepairEdit>& edits) {
+    std::vector<std::string> out;
+    for (const RepairEdit e : edits) out.emplace_back(repair_edit_name(e));
+    return out;
+}
+
+std::vector<RepairEdit> edits_from_names(const std::vector<std::string>& names) {
+    std::vector<RepairEdit> out;
+    for (const auto& n : names)
+        if (const auto e = parse_repair_edit(n)) out.push_back(*e);
+    return out;
+}
+
 static_assert(sizeof(Rgba8) == 4, "the shown image crosses the pipe as packed RGBA8");
 
 nlohmann::json fit_json(const ParameterFit& f) {
@@ -82,7 +95,8 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
         if (c.fit) j["fit"] = fit_json(*c.fit);
         nlohmann::json explaining = nlohmann::json::array();
         for (const auto& m : c.explaining)
-            explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"rmse_lsb", m.rmse},
+            explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"advice", m.advice},
+                                  {"undone_by", edit_names(m.undone_by)}, {"rmse_lsb", m.rmse},
                                   {"failing_fraction", m.failing_fraction}});
         j["explained_by"] = explaining;
         j["tolerance"] = {{"lsb", c.tolerance.lsb}, {"max_failing_pixels", c.tolerance.max_failing_pixels},
@@ -212,7 +226,8 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
     }
     for (const auto& e : j.value("explained_by", nlohmann::json::array()))
         c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
-                                e.value("failing_fraction", 0.0)});
+                                e.value("failing_fraction", 0.0), e.value("advice", ""),
+                                edits_from_names(e.value("undone_by", std::vector<std::string>{}))});
     if (const auto it = j.find("shown_rgba8"); it != j.end() && it->is_object()) {
         const int w = it->value("width", 0), h = it->value("height", 0);
         const std::vector<uint8_t> bytes = decode_base64(it->value("base64", ""));
@@ -268,6 +283,8 @@ nlohmann::json to_json(const RunReport& r) {
     if (r.diagnosis)
         diagnosis = {{"mistake", r.diagnosis->name.empty() ? nlohmann::json() : nlohmann::json(r.diagnosis->name)},
                      {"description", r.diagnosis->description},
+                     {"advice", r.diagnosis->advice},
+                     {"undone_by", edit_names(r.diagnosis->undone_by)},
                      {"rmse_lsb", r.diagnosis->rmse},
                      {"closest_variant_rmse_lsb", r.diagnosis->closest_variant_rmse},
                      {"also_possible", r.diagnosis->also_possible},

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "scene/task.hpp"
+#include "shader/repair_edit.hpp"
 
 namespace glint {
 
@@ -127,8 +128,17 @@ struct Composition {
 };
 
 struct Formulation {
-    std::string name = "reference";
-    std::string description;   // for reports: "specular times objectColor", "normal left in object space"
+    std::string name = "reference";  // kebab-case, what `diagnosis.mistake` says; never shown to a student
+    // A mistake's words for a student, both sentences: what is wrong ("the
+    // normal is not normalised again after interpolation") and the change to
+    // make in the code ("normalise the interpolated normal in the fragment
+    // shader before using it"). Two mistakes that draw the same image share a
+    // sentence joined by "or".
+    std::string description;
+    std::string advice;
+    // The repair edits that undo the mistake, likeliest first: the repair
+    // search tries them before any other.
+    std::vector<RepairEdit> undone_by;
     Geometry geometry;
     Composition composition;
 

@@ -42,7 +42,7 @@ inline RunReport checked_report() {
     failed.verdict = Verdict::failed;
     failed.variant = "reference";
     failed.closest_variant_rmse = 31.2;
-    failed.explaining = {{"light-reversed", "light vector reversed", 0.4, 0.0}};
+    failed.explaining = {{"light-reversed", "light vector reversed", 0.4, 0.0, "", {}}};
     failed.metrics.pixels = 16384;
     failed.metrics.max_error = 97.0;
     failed.metrics.rmse = 31.2;

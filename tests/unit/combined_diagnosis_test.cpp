@@ -24,7 +24,7 @@ CaseEvidence failing_case(std::vector<MistakeMatch> explaining = {}, double clos
     return c;
 }
 
-MistakeMatch match(const char* name, double rmse = 1.0) { return {name, std::string("described: ") + name, rmse, 0.0}; }
+MistakeMatch match(const char* name, double rmse = 1.0) { return {name, std::string("described: ") + name, rmse, 0.0, "", {}}; }
 
 // A fit that explains its case, with kd fitted at `kd_ratio` of the case's.
 ParameterFit kd_fit(double kd_ratio) {

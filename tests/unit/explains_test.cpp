@@ -9,7 +9,7 @@
 namespace glint {
 namespace {
 
-MistakeMatch mistake(double rmse, double failing_fraction) { return {"m", "", rmse, failing_fraction}; }
+MistakeMatch mistake(double rmse, double failing_fraction) { return {"m", "", rmse, failing_fraction, "", {}}; }
 
 CompareMetrics closest(double rmse, double failing_fraction, size_t failing) {
     CompareMetrics m;
