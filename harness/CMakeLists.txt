@@ -31,6 +31,7 @@ add_library(glint_core STATIC
   mesh/mesh_spec.cpp
   shader/shader_source.cpp
   shader/glslang_validator.cpp
+  shader/shader_facts.cpp
   shader/convention.cpp
   shader/precision.cpp
   shader/glsl_tokens.cpp

@@ -100,6 +100,10 @@ ValidationResult validate_with_glslang(const ShaderPair& shaders) {
         if (a.name.rfind("gl_", 0) == 0) continue;  // built-ins need no binding
         result.reflection.attributes.push_back({a.name, glsl_type_from_gl_enum(a.glDefineType), a.glDefineType, 1});
     }
+    if (const glslang::TIntermediate* v = program.getIntermediate(EShLangVertex),
+        *f = program.getIntermediate(EShLangFragment);
+        v && f)
+        result.facts = analyse_shader_facts(*v, *f, shaders.vertex);
     result.ok = true;
     return result;
 }

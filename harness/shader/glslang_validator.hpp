@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "shader/glsl_value.hpp"
+#include "shader/shader_facts.hpp"
 #include "shader/shader_source.hpp"
 
 namespace glint {
@@ -28,6 +29,7 @@ struct ValidationResult {
     GlslVersion version;
     std::vector<Diagnostic> diagnostics;  // errors and warnings, in the user's file names
     Reflection reflection;                // filled when ok
+    ShaderFacts facts;                    // from the linked AST, when ok (facts.analysed says whether it ran)
 };
 
 ValidationResult validate_with_glslang(const ShaderPair& shaders);
