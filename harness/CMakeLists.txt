@@ -32,6 +32,7 @@ add_library(glint_core STATIC
   shader/shader_source.cpp
   shader/glslang_validator.cpp
   shader/shader_facts.cpp
+  shader/compile_hints.cpp
   shader/convention.cpp
   shader/precision.cpp
   shader/glsl_tokens.cpp
@@ -54,6 +55,7 @@ add_library(glint_core STATIC
   diagnose/parameter_fit.cpp
   diagnose/judge.cpp
   diagnose/diagnosis.cpp
+  diagnose/shader_fact_diagnosis.cpp
   compare/shown_image.cpp
   compare/student_image.cpp
   compare/image_compare.cpp
@@ -61,6 +63,7 @@ add_library(glint_core STATIC
   outcome/verdict.cpp
   outcome/case_outcome.cpp
   outcome/run_report.cpp
+  outcome/run_diagnosis.cpp
   outcome/outcome_json.cpp
   report/text_report.cpp
   report/image_report.cpp

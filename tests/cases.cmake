@@ -56,7 +56,9 @@ endforeach()
 #    unambiguous); fails.txt: cases (one per line) that must fail, e.g. the stiff
 #    cases that exercise a mistake only extreme regimes show; fit.txt: lines
 #    "PARAM MIN MAX" (ka, kd, ks, shininess): the diagnosis's fitted value over
-#    the case's must lie in [MIN, MAX].
+#    the case's must lie in [MIN, MAX]. match.txt: a regex (its first line) the
+#    check's text output must match, e.g. a compile hint of a broken shader
+#    (write '.' for ';', which CMake would split the argument at).
 #    All of a task's shaders are entries of one `glint batch` (corpus-batch/<task>).
 function(json_string out value)
   string(REPLACE "\\" "\\\\" value "${value}")
@@ -114,6 +116,13 @@ foreach(dir IN LISTS glint_corpus_dirs)
     endforeach()
     string(REPLACE ";" "," fit "${fit}")
     list(APPEND expect_args "-DFIT=${fit}")
+  endif()
+  if(EXISTS "${dir}/match.txt")
+    file(STRINGS "${dir}/match.txt" must_match LIMIT_COUNT 1)
+    if(must_match MATCHES ";")
+      message(FATAL_ERROR "${dir}/match.txt: write '.' for ';' (CMake splits arguments at ';')")
+    endif()
+    list(APPEND expect_args "-DMATCH=${must_match}")
   endif()
   if(category STREQUAL "unbound")
     list(APPEND expect_args "-DMATCH=cannot check: .*--bind [A-Za-z_]+=1,1,1.*verdict: CANNOT CHECK")

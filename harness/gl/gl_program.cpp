@@ -43,7 +43,7 @@ GlProgram::GlProgram(const ShaderPair& shaders) {
         auto diags = parse_info_log(shader_log(shader), &file, "driver");
         if (status != GL_TRUE) {
             compiled = false;
-            if (diags.empty()) diags.push_back({"driver", file.name, 0, "error", "the driver rejects this shader", ""});
+            if (diags.empty()) diags.push_back({"driver", file.name, 0, "error", "the driver rejects this shader", "", ""});
         }
         diagnostics_.insert(diagnostics_.end(), diags.begin(), diags.end());
         stages[stage == Stage::vertex ? 0 : 1] = shader;
@@ -57,7 +57,7 @@ GlProgram::GlProgram(const ShaderPair& shaders) {
         glGetProgramiv(program_, GL_LINK_STATUS, &status);
         linked_ = status == GL_TRUE;
         auto diags = parse_info_log(program_log(program_), nullptr, "driver link");
-        if (!linked_ && diags.empty()) diags.push_back({"driver link", "", 0, "error", "the driver does not link this program", ""});
+        if (!linked_ && diags.empty()) diags.push_back({"driver link", "", 0, "error", "the driver does not link this program", "", ""});
         for (auto& d : diags) {
             if (!linked_ && d.severity != "error") d.severity = "error";
             diagnostics_.push_back(d);

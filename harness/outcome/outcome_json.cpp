@@ -62,7 +62,7 @@ nlohmann::json fit_ratios_json(const std::map<Parameter, double>& ratios) {
 
 nlohmann::json diagnostic_json(const Diagnostic& d) {
     return {{"origin", d.origin}, {"file", d.file}, {"line", d.line}, {"severity", d.severity},
-            {"message", d.message}, {"source", d.quoted}};
+            {"message", d.message}, {"source", d.quoted}, {"hint", d.hint}};
 }
 
 }  // namespace
@@ -146,6 +146,30 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
     return j;
 }
 
+nlohmann::json facts_to_json(const ShaderFacts& f, const LightUniforms& light) {
+    nlohmann::json unwritten = nlohmann::json::array();
+    for (const auto& v : f.unwritten_varyings) unwritten.push_back({{"name", v.name}, {"line", v.line}});
+    return {{"analysed", f.analysed},
+            {"unwritten_varyings", unwritten},
+            {"output_written", f.output_written},
+            {"output_uniforms", f.output_uniforms},
+            {"declared_uniforms", f.declared_uniforms},
+            {"light_placement_uniforms", light.placement},
+            {"light_colour_uniforms", light.colour}};
+}
+
+void facts_from_json(const nlohmann::json& j, ShaderFacts& f, LightUniforms& light) {
+    if (!j.is_object()) return;
+    f.analysed = j.value("analysed", false);
+    for (const auto& v : j.value("unwritten_varyings", nlohmann::json::array()))
+        if (v.is_object()) f.unwritten_varyings.push_back({v.value("name", ""), v.value("line", 0)});
+    f.output_written = j.value("output_written", false);
+    f.output_uniforms = j.value("output_uniforms", std::vector<std::string>{});
+    f.declared_uniforms = j.value("declared_uniforms", std::vector<std::string>{});
+    light.placement = j.value("light_placement_uniforms", std::vector<std::string>{});
+    light.colour = j.value("light_colour_uniforms", std::vector<std::string>{});
+}
+
 nlohmann::json shader_to_json(const ShaderReport& s) {
     nlohmann::json diags = nlohmann::json::array();
     for (const auto& d : s.diagnostics) diags.push_back(diagnostic_json(d));
@@ -153,6 +177,7 @@ nlohmann::json shader_to_json(const ShaderReport& s) {
             {"rejected", s.rejected}, {"diagnostics", diags}, {"warnings", s.warnings},
             {"cannot_check", s.cannot_check}, {"asks_reduced_precision", s.asks_reduced_precision},
             {"rejected_as_written", s.rejected_as_written},
+            {"facts", facts_to_json(s.facts, s.light)},
             {"timings_ms", {{"glslang", s.glslang_ms}, {"driver_compile_link", s.driver_ms}}}};
 }
 
@@ -249,9 +274,10 @@ ShaderReport shader_from_json(const nlohmann::json& j) {
     s.cannot_check = j.value("cannot_check", "");
     s.asks_reduced_precision = j.value("asks_reduced_precision", false);
     s.rejected_as_written = j.value("rejected_as_written", "");
+    if (j.contains("facts")) facts_from_json(j["facts"], s.facts, s.light);
     for (const auto& d : j.value("diagnostics", nlohmann::json::array()))
         s.diagnostics.push_back({d.value("origin", ""), d.value("file", ""), d.value("line", 0), d.value("severity", ""),
-                                 d.value("message", ""), d.value("source", "")});
+                                 d.value("message", ""), d.value("source", ""), d.value("hint", "")});
     if (j.contains("timings_ms")) {
         s.glslang_ms = j["timings_ms"].value("glslang", 0.0);
         s.driver_ms = j["timings_ms"].value("driver_compile_link", 0.0);

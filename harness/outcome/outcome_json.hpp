@@ -20,5 +20,8 @@ nlohmann::json shader_to_json(const ShaderReport& s);
 // The inverse, for what an isolated child reported before it died (no images).
 CaseOutcome case_from_json(const nlohmann::json& j);
 ShaderReport shader_from_json(const nlohmann::json& j);
+// A shader pair's AST facts and the light uniforms they are read against (ShaderReport's "facts").
+nlohmann::json facts_to_json(const ShaderFacts& facts, const LightUniforms& light);
+void facts_from_json(const nlohmann::json& j, ShaderFacts& facts, LightUniforms& light);
 
 }  // namespace glint

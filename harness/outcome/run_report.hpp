@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "diagnose/diagnosis.hpp"
+#include "diagnose/shader_fact_diagnosis.hpp"
 #include "gl/egl_context.hpp"
 #include "outcome/case_outcome.hpp"
 #include "outcome/exit_code.hpp"
@@ -23,6 +24,8 @@ struct ShaderReport {
     std::string cannot_check;
     bool asks_reduced_precision = false;  // mediump or lowp anywhere: the check runs it at 16 bits too
     std::string rejected_as_written;      // the driver's error for the as-written pair, when it rejects only that
+    ShaderFacts facts;                    // from glslang's AST (shader/shader_facts.hpp), when it accepts the pair
+    LightUniforms light;                  // the declared uniforms that carry the light, as bound
 };
 
 // The 16-bit run of every case, summed up (shaders that ask for mediump or lowp).

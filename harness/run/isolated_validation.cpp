@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "outcome/outcome_json.hpp"
 #include "util/json_dump.hpp"
 
 namespace glint {
@@ -34,12 +35,13 @@ nlohmann::json validation_to_json(const ValidationResult& v) {
     nlohmann::json diags = nlohmann::json::array();
     for (const auto& d : v.diagnostics)
         diags.push_back({{"origin", d.origin}, {"file", d.file}, {"line", d.line}, {"severity", d.severity},
-                         {"message", d.message}, {"quoted", d.quoted}});
+                         {"message", d.message}, {"quoted", d.quoted}, {"hint", d.hint}});
     return {{"ok", v.ok},
             {"version", {{"number", v.version.number}, {"es", v.version.es}}},
             {"diagnostics", diags},
             {"uniforms", variables_json(v.reflection.uniforms)},
-            {"attributes", variables_json(v.reflection.attributes)}};
+            {"attributes", variables_json(v.reflection.attributes)},
+            {"facts", facts_to_json(v.facts, {})}};
 }
 
 ValidationResult validation_from_json(const nlohmann::json& j) {
@@ -51,9 +53,11 @@ ValidationResult validation_from_json(const nlohmann::json& j) {
     }
     for (const auto& d : j.value("diagnostics", nlohmann::json::array()))
         v.diagnostics.push_back({d.value("origin", ""), d.value("file", ""), d.value("line", 0), d.value("severity", ""),
-                                 d.value("message", ""), d.value("quoted", "")});
+                                 d.value("message", ""), d.value("quoted", ""), d.value("hint", "")});
     v.reflection.uniforms = variables_from_json(j.value("uniforms", nlohmann::json::array()));
     v.reflection.attributes = variables_from_json(j.value("attributes", nlohmann::json::array()));
+    LightUniforms unused;
+    if (j.contains("facts")) facts_from_json(j["facts"], v.facts, unused);
     return v;
 }
 

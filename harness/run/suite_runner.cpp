@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "outcome/outcome_json.hpp"
+#include "outcome/run_diagnosis.hpp"
 #include "run/shader_under_test.hpp"
 #include "util/error.hpp"
 #include "util/stopwatch.hpp"
@@ -33,12 +34,14 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
                    {"version", report.gl.version}, {"platform", report.gl.platform}});
     ShaderReport sr{g.shaders.vertex.name, g.shaders.fragment.name, shader->validation.version.str(),
                     shader->rejected(), shader->validation.diagnostics, shader->binding.warnings,
-                    shader->glslang_ms, shader->driver_ms, "", false, ""};
+                    shader->glslang_ms, shader->driver_ms, "", false, "", {}, {}};
     sr.diagnostics.insert(sr.diagnostics.end(), shader->driver_diagnostics.begin(), shader->driver_diagnostics.end());
     if (!shader->rejected()) {
         sr.cannot_check = shader->binding.cannot_check_reason();
         sr.asks_reduced_precision = g.options.precision == PrecisionMode::browser && shader->asks_reduced_precision;
         sr.rejected_as_written = shader->rejected_as_written;
+        sr.facts = shader->validation.facts;
+        sr.light = light_uniforms(sr.facts, shader->binding, g.binds, g.options.convention);
     }
     const bool runs_cases = !shader->rejected() && sr.cannot_check.empty();
     emit(options, {{"event", "shader"}, {"shader", shader_to_json(sr)}});
@@ -252,7 +255,7 @@ RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& opt
         run_sixteen_bit_pass(g, options, results);
         merge_sixteen_bit(results, report);
     }
-    report.diagnosis = combined_diagnosis(evidence_of(report.cases));
+    report.diagnosis = run_diagnosis(report);
     report.wall_ms = wall.ms();
     return report;
 }
@@ -295,7 +298,7 @@ void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOp
             }
             if (wants_sixteen_bit_pass(report))
                 for (const SuiteGroup& g : jobs[j].groups) add_sixteen_bit_note(g, jobs[j].options, jobs[j].limits, report);
-            report.diagnosis = combined_diagnosis(evidence_of(report.cases));
+            report.diagnosis = run_diagnosis(report);
             report.wall_ms = 1000.0 * wall_s[j];
         }
         parts[j].clear();

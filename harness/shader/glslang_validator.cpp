@@ -8,6 +8,7 @@
 #include <glslang/Public/ResourceLimits.h>
 #include <glslang/Public/ShaderLang.h>
 
+#include "shader/compile_hints.hpp"
 #include "shader/glsl_tokens.hpp"
 
 namespace glint {
@@ -28,6 +29,19 @@ void ensure_glslang_initialised() {
 
 EShLanguage language_of(Stage s) { return s == Stage::vertex ? EShLangVertex : EShLangFragment; }
 
+// The line of the first error glslang reports for `text` (0: it compiles), for
+// a hint's check: the text as the student's with one edit.
+int first_error_line(EShLanguage language, const std::string& text, const GlslVersion& v, EShMessages messages) {
+    glslang::TShader shader(language);
+    const char* s = text.c_str();
+    const int length = static_cast<int>(text.size());
+    shader.setStringsWithLengths(&s, &length, 1);
+    if (shader.parse(GetDefaultResources(), 100, v.es ? EEsProfile : ECoreProfile, false, false, messages)) return 0;
+    for (const auto& d : parse_info_log(shader.getInfoLog(), nullptr, "glslang"))
+        if (d.severity == "error" && d.line > 0) return d.line;
+    return -1;  // an error with no line: nothing to compare, never a hint
+}
+
 }  // namespace
 
 ValidationResult validate_with_glslang(const ShaderPair& shaders) {
@@ -46,7 +60,7 @@ ValidationResult validate_with_glslang(const ShaderPair& shaders) {
         if (const size_t nul = file.text.find('\0'); nul != std::string::npos) {
             const int line = LineIndex(file.text).line_of(nul);
             result.diagnostics.push_back({"glslang", file.name, line, "error",
-                                          "a NUL byte in the source: GLSL is text, and a driver stops reading there", ""});
+                                          "a NUL byte in the source: GLSL is text, and a driver stops reading there", "", ""});
             compiled_ok = false;
             continue;
         }
@@ -60,21 +74,27 @@ ValidationResult validate_with_glslang(const ShaderPair& shaders) {
         const GlslVersion v = stage == Stage::vertex ? result.version : fragment_version;
         const bool ok = shader->parse(GetDefaultResources(), 100, v.es ? EEsProfile : ECoreProfile, false, false, messages);
         auto diags = parse_info_log(shader->getInfoLog(), &file, "glslang");
+        if (!ok) add_missing_semicolon_hints(diags, file, [&](const std::string& fixed) {
+            return first_error_line(language_of(stage), fixed, v, messages);
+        });
         result.diagnostics.insert(result.diagnostics.end(), diags.begin(), diags.end());
         if (!ok) {
             compiled_ok = false;
             if (diags.empty() || std::none_of(diags.begin(), diags.end(), [](auto& d) { return d.severity == "error"; }))
-                result.diagnostics.push_back({"glslang", file.name, 0, "error", "shader does not compile", ""});
+                result.diagnostics.push_back({"glslang", file.name, 0, "error", "shader does not compile", "", ""});
         }
         compiled[stage == Stage::vertex ? 0 : 1] = std::move(shader);
     }
-    if (!compiled_ok) return result;
+    if (!compiled_ok) {
+        add_swapped_files_hint(result.diagnostics, shaders);
+        return result;
+    }
 
     if (fragment_version.number != result.version.number || fragment_version.es != result.version.es) {
         result.diagnostics.push_back({"glslang", shaders.fragment.name, 0, "error",
                                       fmt::format("fragment shader is GLSL {} but the vertex shader is GLSL {}",
                                                   fragment_version.str(), result.version.str()),
-                                      ""});
+                                      "", ""});
         return result;
     }
 
@@ -83,12 +103,13 @@ ValidationResult validate_with_glslang(const ShaderPair& shaders) {
     program.addShader(compiled[1].get());
     if (!program.link(messages)) {
         auto diags = parse_info_log(program.getInfoLog(), nullptr, "glslang link");
-        if (diags.empty()) diags.push_back({"glslang link", "", 0, "error", "program does not link", ""});
+        if (diags.empty()) diags.push_back({"glslang link", "", 0, "error", "program does not link", "", ""});
         result.diagnostics.insert(result.diagnostics.end(), diags.begin(), diags.end());
+        add_swapped_files_hint(result.diagnostics, shaders);
         return result;
     }
     if (!program.buildReflection(EShReflectionDefault)) {
-        result.diagnostics.push_back({"glslang", "", 0, "error", "reflection failed", ""});
+        result.diagnostics.push_back({"glslang", "", 0, "error", "reflection failed", "", ""});
         return result;
     }
     for (int i = 0; i < program.getNumLiveUniformVariables(); ++i) {

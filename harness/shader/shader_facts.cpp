@@ -56,7 +56,7 @@ public:
             if (f->getSequence().empty()) continue;
             if (TIntermAggregate* params = f->getSequence()[0]->getAsAggregate())
                 for (TIntermNode* p : params->getSequence())
-                    if (TIntermSymbol* s = p ? p->getAsSymbolNode() : nullptr) names.push_back(name_of(s->getName()));
+                    if (TIntermSymbol* s = p ? p->getAsSymbolNode() : nullptr) names.push_back(key_of(s));
         }
         for (TIntermNode* n : top->getSequence()) {
             if (!n) continue;
@@ -114,6 +114,18 @@ private:
 
     static std::string name_of(const glslang::TString& s) { return std::string(s.c_str(), s.size()); }
 
+    // A local or a parameter is its own variable, apart from a global of the
+    // same name it shadows (`vec3 vNormal = ...;` in main() writes no varying).
+    // Same-named locals of different functions still share one key: that
+    // only adds dependences.
+    static std::string key_of(const TIntermSymbol* s) {
+        switch (s->getQualifier().storage) {
+            case EvqTemporary: case EvqIn: case EvqOut: case EvqInOut: case EvqConstReadOnly:
+                return "local:" + name_of(s->getName());
+            default: return name_of(s->getName());
+        }
+    }
+
     void declare(TIntermAggregate* linker_objects) {
         for (TIntermNode* n : linker_objects->getSequence()) {
             TIntermSymbol* s = n ? n->getAsSymbolNode() : nullptr;
@@ -156,8 +168,8 @@ private:
     // l-value is not a chain of indexing, swizzles and member selections.
     std::string lvalue(TIntermNode* n, Names& indices) {
         if (TIntermSymbol* s = n->getAsSymbolNode()) {
-            referenced[function_].insert(name_of(s->getName()));
-            return name_of(s->getName());
+            referenced[function_].insert(key_of(s));
+            return key_of(s);
         }
         if (TIntermBinary* b = n->getAsBinaryNode()) {
             switch (b->getOp()) {
@@ -209,7 +221,7 @@ private:
         if (TIntermSymbol* s = n->getAsSymbolNode()) {
             if (s->getType().getBasicType() == glslang::EbtBlock && s->getType().getQualifier().storage != glslang::EvqBuffer)
                 uncertain = true;
-            const std::string name = name_of(s->getName());
+            const std::string name = key_of(s);
             referenced[function_].insert(name);
             return {name};
         }
@@ -361,15 +373,6 @@ ShaderFacts analyse_shader_facts(const glslang::TIntermediate& vertex, const gls
     f.walk_tree(fragment.getTreeRoot(), EShLangFragment);
     if (v.uncertain || f.uncertain) return facts;
 
-    // Varyings: declared out in the vertex stage, read by the fragment stage's
-    // reachable code, and never the root of any l-value in the vertex stage.
-    const Names fragment_reads = f.read_from_main();
-    const TokenizedSource vertex_tokens = tokenize_glsl(vertex_file.text);
-    for (const std::string& out : v.outputs) {
-        if (!f.inputs.count(out) || !fragment_reads.count(out) || v.sources.count(out)) continue;
-        facts.unwritten_varyings.push_back({out, declaration_line(vertex_tokens, out, vertex_file.prelude_lines)});
-    }
-
     // The fragment output, back through the fragment stage, its inputs, and
     // the vertex stage's writes of them.
     Names outputs = f.outputs;
@@ -385,6 +388,16 @@ ShaderFacts analyse_shader_facts(const glslang::TIntermediate& vertex, const gls
     for (const std::string& n : fragment_side)
         if (f.inputs.count(n) && v.outputs.count(n)) varyings.insert(n);
     const Names vertex_side = v.closure(varyings);
+
+    // Varyings: declared out in the vertex stage, read by the fragment stage's
+    // reachable code on the way to its output, and never the root of any
+    // l-value in the vertex stage.
+    const Names fragment_reads = f.read_from_main();
+    const TokenizedSource vertex_tokens = tokenize_glsl(vertex_file.text);
+    for (const std::string& out : varyings) {
+        if (!fragment_reads.count(out) || v.sources.count(out)) continue;
+        facts.unwritten_varyings.push_back({out, declaration_line(vertex_tokens, out, vertex_file.prelude_lines)});
+    }
     Names uniforms;
     for (const std::string& n : fragment_side)
         if (f.uniforms.count(n)) uniforms.insert(n);

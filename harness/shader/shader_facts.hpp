@@ -25,7 +25,8 @@ struct ShaderFacts {
     // The analysis ran to its end on both stages with nothing it could not follow.
     bool analysed = false;
     // Vertex outputs (user varyings) that a function reachable from the
-    // fragment shader's main() reads and that the vertex shader never uses as
+    // fragment shader's main() reads, that the fragment output may depend on,
+    // and that the vertex shader never uses as
     // an l-value anywhere (no assignment, ++/--, function argument, out
     // parameter of a built-in): the fragment stage reads an undefined value.
     std::vector<UnwrittenVarying> unwritten_varyings;

@@ -62,6 +62,7 @@ std::string Diagnostic::format() const {
     std::string where = file.empty() ? "" : (line > 0 ? fmt::format("{}:{}: ", file, line) : file + ": ");
     std::string out = fmt::format("{}{}: {} ({})", where, severity, message, origin);
     if (!quoted.empty()) out += fmt::format("\n    {} | {}", line, quoted);
+    if (!hint.empty()) out += fmt::format("\n    hint: {}", hint);
     return out;
 }
 

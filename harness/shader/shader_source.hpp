@@ -41,8 +41,9 @@ struct Diagnostic {
     std::string severity;  // "error" or "warning"
     std::string message;
     std::string quoted;    // the offending source line, when known
+    std::string hint;      // what the student may have meant (shader/compile_hints.hpp); "" when nothing is clear
 
-    std::string format() const;  // FILE:LINE: severity: message (origin)\n    | quoted
+    std::string format() const;  // FILE:LINE: severity: message (origin)\n    | quoted\n    hint: ...
 };
 
 // Turns a compiler info log into diagnostics. `file` names the stage's file;

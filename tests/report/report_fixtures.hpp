@@ -105,7 +105,7 @@ inline RunReport rejected_report() {
     s.version = "300 es";
     s.rejected = true;
     s.diagnostics = {{"glslang", "shader.frag", 22, "error", "'" + kHostile + "' : syntax error",
-                      "    fragColor = vec4(<oops> && \"x\");"}};
+                      "    fragColor = vec4(<oops> && \"x\");", ""}};
     r.shaders.push_back(s);
     r.wall_ms = 80.0;
     return r;

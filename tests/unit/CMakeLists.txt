@@ -18,8 +18,12 @@ add_executable(glint_unit_tests
   glsl_tokens_test.cpp
   shader_rewrites_test.cpp
   shader_facts_test.cpp
+  compile_hints_test.cpp
+  fact_diagnosis_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+# The bundled shaders and the corpus, which the hint and fact tests read.
+target_compile_definitions(glint_unit_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 find_package(rapidcheck REQUIRED CONFIG)
 target_link_libraries(glint_unit_tests PRIVATE glint_core GTest::gtest_main rapidcheck)
 gtest_discover_tests(glint_unit_tests

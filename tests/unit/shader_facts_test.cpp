@@ -104,6 +104,27 @@ void main() { fragColor = vec4(vS.n, 1.0); }
                     .unwritten_varyings.empty());
 }
 
+TEST(ShaderFacts, ALocalThatShadowsTheVaryingWritesNoVarying) {
+    // The student's slip: a declaration in main() instead of an assignment.
+    const ShaderFacts f = facts_of(vert_with("out vec3 vNormal;", "    vec3 vNormal = aNormal;"), kFrag);
+    EXPECT_TRUE(unwritten(f, "vNormal"));
+    // A parameter of the same name is not the varying either, but the call writes the varying.
+    const std::string param = "out vec3 vNormal;\nvoid set(out vec3 vNormal) { vNormal = aNormal; }";
+    EXPECT_TRUE(facts_of(vert_with(param, "    set(vNormal);"), kFrag).unwritten_varyings.empty());
+}
+
+TEST(ShaderFacts, AVaryingThatNeverReachesTheOutputIsNoFact) {
+    const std::string frag = R"(#version 300 es
+precision highp float;
+in vec3 vNormal;
+out vec4 fragColor;
+void main() { vec3 unused = normalize(vNormal); fragColor = vec4(1.0); }
+)";
+    const ShaderFacts f = facts_of(vert_with("out vec3 vNormal;", ""), frag);
+    ASSERT_TRUE(f.analysed);
+    EXPECT_TRUE(f.unwritten_varyings.empty());
+}
+
 TEST(ShaderFacts, AVaryingTheFragmentShaderDoesNotReadIsNoFact) {
     // Declared in both stages but read only by a function main() never calls.
     const std::string frag = R"(#version 300 es
