@@ -76,8 +76,15 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
     if (all.size() > 1 && all[0].second.cases == all[1].second.cases &&
         all[0].second.total_rmse > 0.5 * all[1].second.total_rmse) {
         Diagnosis ambiguous;
-        for (const auto& [name, t] : all) ambiguous.also_possible.push_back(name);
-        return ambiguous;  // name stays empty: no diagnosis, only the candidates
+        for (const auto& [name, t] : all) {
+            ambiguous.also_possible.push_back(name);
+            ambiguous.description += (ambiguous.description.empty() ? "" : ", or ") + t.description;
+            ambiguous.advice += (ambiguous.advice.empty() ? "" : ", or ") + t.advice;
+            for (const RepairEdit e : t.undone_by)
+                if (std::find(ambiguous.undone_by.begin(), ambiguous.undone_by.end(), e) == ambiguous.undone_by.end())
+                    ambiguous.undone_by.push_back(e);
+        }
+        return ambiguous;  // name stays empty: no diagnosis, only the candidates, said together
     }
     const Tally& best = all[0].second;
     Diagnosis d;
@@ -99,31 +106,63 @@ struct FitSummary {
     size_t explained = 0;
     double worst_rmse = 0.0, closest = 0.0;
     bool consistent = true;
+    double shininess = 0.0;  // shininess_hard_coded: the exponent every case fits (median)
+    double ambient = 0.0;    // ambient_added: the fitted ambient coefficient (median)
 };
+
+// Within 15 % of the median: the same number from case to case.
+bool agrees(double x, double m) { return std::abs(x - m) <= 0.15 * std::max(std::abs(m), 0.1); }
+
+// A hard-coded exponent: the cases' shininess varies (by half or more) but the
+// fitted exponent is one absolute number in three quarters of them.
+std::optional<double> hard_coded_exponent(const std::vector<double>& fitted, const std::vector<double>& expected) {
+    if (fitted.size() < 2) return std::nullopt;
+    const auto [lo, hi] = std::minmax_element(expected.begin(), expected.end());
+    if (*hi < 1.5 * *lo) return std::nullopt;
+    const double m = median(fitted);
+    const size_t agreeing = size_t(std::count_if(fitted.begin(), fitted.end(), [&](double f) { return agrees(f, m); }));
+    if (agreeing < needed(fitted.size())) return std::nullopt;
+    return m;
+}
 
 FitSummary summarise_fits(const std::vector<CaseEvidence>& cases, const Evidence& counts) {
     FitSummary s;
     std::map<Parameter, std::vector<double>> ratios;
     std::map<Deviation, size_t> deviation_cases;
+    std::vector<double> exponents, shininess, ambients;
     for (const auto& c : cases) {
         if (!counts(c) || !c.fit || !c.fit->explains) continue;
         ++s.explained;
-        for (const auto& p : c.fit->parameters)
+        for (const auto& p : c.fit->parameters) {
             if (p.determined && p.expected != 0.0) ratios[p.parameter].push_back(p.ratio());
+            if (p.determined && p.parameter == Parameter::shininess) {
+                exponents.push_back(p.fitted);
+                shininess.push_back(p.expected);
+            }
+            if (p.determined && p.parameter == Parameter::ka && p.expected == 0.0) ambients.push_back(p.fitted);
+        }
         for (const auto& d : c.fit->deviations) ++deviation_cases[d];
         if (c.fit->rmse >= s.worst_rmse) {
             s.worst_rmse = c.fit->rmse;
             s.closest = c.closest_variant_rmse;
         }
     }
+    // An exponent off by another ratio in each case, but one number throughout: hard-coded.
+    const std::optional<double> hard_coded =
+        deviation_cases.count(Deviation::shininess_off) ? hard_coded_exponent(exponents, shininess) : std::nullopt;
+    if (hard_coded) {
+        s.shininess = *hard_coded;
+        deviation_cases[Deviation::shininess_hard_coded] = deviation_cases[Deviation::shininess_off];
+        deviation_cases.erase(Deviation::shininess_off);
+    }
+    if (!ambients.empty()) s.ambient = median(ambients);
     for (auto& [parameter, v] : ratios) {
         const double m = median(v);
         s.ratios[parameter] = m;
+        if (parameter == Parameter::shininess && hard_coded) continue;  // its ratios vary by design
         // The same wrong number from case to case: three quarters of the cases within 15 % of the median
         // (a case whose highlight or diffuse term clips on screen may fit less well), or near zero together.
-        const size_t agreeing = size_t(std::count_if(v.begin(), v.end(), [&](double r) {
-            return std::abs(r - m) <= 0.15 * std::max(std::abs(m), 0.1);
-        }));
+        const size_t agreeing = size_t(std::count_if(v.begin(), v.end(), [&](double r) { return agrees(r, m); }));
         if (agreeing < needed(v.size()) && deviation_cases.count(deviation_of(parameter, m))) s.consistent = false;
     }
     // A deviation must show in most of the cases where its parameter could be told apart.
@@ -132,26 +171,44 @@ FitSummary summarise_fits(const std::vector<CaseEvidence>& cases, const Evidence
     return s;
 }
 
+// The fit's outcome in words for a student: each deviation's sentence, with
+// the fitted numbers where they help ("it is about 0.50 times kd").
 std::string fit_description(const FitSummary& s) {
     std::vector<std::string> parts;
     const auto ratio = [&](Parameter p) { return s.ratios.count(p) ? s.ratios.at(p) : 0.0; };
+    const auto scaled = [&](Deviation d, Parameter p, const char* term) {
+        return fmt::format("{}: it comes out at about {:.2f} times {}", words_of(d).what, ratio(p), term);
+    };
     for (const Deviation d : s.deviations) {
         switch (d) {
-            case Deviation::ambient_missing: parts.push_back("the ambient term is missing (ka fitted at 0x the case's)"); break;
-            case Deviation::diffuse_missing: parts.push_back("the diffuse term is missing"); break;
-            case Deviation::specular_missing: parts.push_back("the specular term is missing"); break;
-            case Deviation::ambient_scaled: parts.push_back(fmt::format("ka is {:.2f}x the case's", ratio(Parameter::ka))); break;
-            case Deviation::diffuse_scaled: parts.push_back(fmt::format("kd is {:.2f}x the case's", ratio(Parameter::kd))); break;
-            case Deviation::specular_scaled: parts.push_back(fmt::format("ks is {:.2f}x the case's", ratio(Parameter::ks))); break;
-            case Deviation::shininess_off:
-                parts.push_back(fmt::format("the exponent is {:.2f}x the case's shininess", ratio(Parameter::shininess)));
+            case Deviation::ambient_added:
+                parts.push_back(fmt::format("{} (about {:.2f} times the object colour)", words_of(d).what, s.ambient));
                 break;
-            case Deviation::specular_tinted: parts.push_back("the specular colour is tinted (not the light colour)"); break;
+            case Deviation::ambient_scaled: parts.push_back(scaled(d, Parameter::ka, "what ka gives")); break;
+            case Deviation::diffuse_scaled: parts.push_back(scaled(d, Parameter::kd, "what kd gives")); break;
+            case Deviation::specular_scaled: parts.push_back(scaled(d, Parameter::ks, "what ks gives")); break;
+            case Deviation::shininess_off:
+                parts.push_back(fmt::format("{}: it acts like {:.2f} times the shininess", words_of(d).what,
+                                            ratio(Parameter::shininess)));
+                break;
+            case Deviation::shininess_hard_coded:
+                parts.push_back(fmt::format("{}: the exponent is about {:.3g} in every case", words_of(d).what, s.shininess));
+                break;
+            default: parts.push_back(std::string(words_of(d).what)); break;
         }
     }
-    std::string out = "the material parameters are off: ";
-    for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; " : "") + parts[i];
+    std::string out;
+    for (size_t i = 0; i < parts.size(); ++i) out += (i ? "; and " : "") + parts[i];
     return out;
+}
+
+// Alpha != 1 on most of the object in three quarters of the failing cases:
+// the canvas darkens what the shader computed, whatever else it computed.
+bool alpha_not_one(const std::vector<CaseEvidence>& cases, const Evidence& counts, size_t failing) {
+    const size_t with_alpha = size_t(std::count_if(cases.begin(), cases.end(), [&](const CaseEvidence& c) {
+        return counts(c) && c.alpha_not_one_fraction > 0.5;
+    }));
+    return with_alpha >= needed(failing);
 }
 
 }  // namespace
@@ -162,6 +219,16 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cas
     if (failing == 0) return std::nullopt;
     const FitSummary fits = summarise_fits(cases, counts);
     std::optional<Diagnosis> d = structural(cases, counts, failing);
+    // A mistake from the catalogue explains the image as it is; failing that,
+    // an alpha below 1 is a known cause before any fit of darker terms.
+    if (!d && alpha_not_one(cases, counts, failing)) {
+        d = Diagnosis{};
+        d->name = "alpha-not-one";
+        d->description = "the output's alpha is not 1, and ShaderLabWeb's canvas multiplies the colour by it, darkening it";
+        d->advice = "write 1.0 as the output's alpha: fragColor = vec4(colour, 1.0)";
+        d->undone_by = {RepairEdit::alpha_one};
+        return d;
+    }
     // A structural mistake from the catalogue is more specific than a fit with
     // free parameters: it wins when it explains the cases.
     const bool fit_diagnoses = fits.explained >= needed(failing) && fits.consistent && !fits.deviations.empty();

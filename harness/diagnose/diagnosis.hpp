@@ -37,6 +37,9 @@ struct CaseEvidence {
     double closest_variant_rmse = 0.0;            // LSB
     std::vector<MistakeMatch> explaining;         // mistakes that explain the image (judge.hpp)
     std::optional<ParameterFit> fit;
+    // Of the covered pixels, the fraction whose raw output has alpha != 1
+    // (ShaderLabWeb's canvas multiplies the colour by it three times).
+    double alpha_not_one_fraction = 0.0;
 };
 
 std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cases);

@@ -6,8 +6,9 @@ namespace glint {
 namespace {
 
 constexpr std::array kParameters{Parameter::ka, Parameter::kd, Parameter::ks, Parameter::shininess};
-constexpr std::array kDeviations{Deviation::ambient_missing,  Deviation::ambient_scaled,  Deviation::diffuse_missing,
-                                 Deviation::diffuse_scaled,   Deviation::shininess_off,   Deviation::specular_missing,
+constexpr std::array kDeviations{Deviation::ambient_added,    Deviation::ambient_missing,      Deviation::ambient_scaled,
+                                 Deviation::diffuse_missing,  Deviation::diffuse_scaled,       Deviation::kd_ks_swapped,
+                                 Deviation::shininess_hard_coded, Deviation::shininess_off,    Deviation::specular_missing,
                                  Deviation::specular_scaled,  Deviation::specular_tinted};
 
 }  // namespace
@@ -30,10 +31,13 @@ std::optional<Parameter> parse_parameter(std::string_view name) {
 
 std::string_view deviation_name(Deviation d) {
     switch (d) {
+        case Deviation::ambient_added: return "ambient-added";
         case Deviation::ambient_missing: return "ambient-missing";
         case Deviation::ambient_scaled: return "ambient-scaled";
         case Deviation::diffuse_missing: return "diffuse-missing";
         case Deviation::diffuse_scaled: return "diffuse-scaled";
+        case Deviation::kd_ks_swapped: return "kd-ks-swapped";
+        case Deviation::shininess_hard_coded: return "shininess-hard-coded";
         case Deviation::shininess_off: return "shininess-off";
         case Deviation::specular_missing: return "specular-missing";
         case Deviation::specular_scaled: return "specular-scaled";
@@ -66,6 +70,9 @@ namespace glint {
 MistakeWords words_of(Deviation d) {
     using E = RepairEdit;
     switch (d) {
+        case Deviation::ambient_added:
+            return {"an ambient term is added, which Lambert's model does not have: the unlit side is not black",
+                    "drop the ambient term: the colour is objectColor * max(dot(n, l), 0.0)", {E::remove_ambient}};
         case Deviation::ambient_missing:
             return {"the ambient term is missing", "add the ambient term ka * lightColor * objectColor to the colour",
                     {E::add_ambient}};
@@ -79,6 +86,13 @@ MistakeWords words_of(Deviation d) {
         case Deviation::diffuse_scaled:
             return {"the diffuse term has the wrong strength", "multiply the diffuse term by kd, and by nothing else",
                     {E::swap_uniform, E::add_factor, E::remove_factor}};
+        case Deviation::kd_ks_swapped:
+            return {"kd and ks are swapped: the diffuse term is weighted by ks and the specular term by kd",
+                    "multiply the diffuse term by kd and the specular term by ks", {E::swap_uniform}};
+        case Deviation::shininess_hard_coded:
+            return {"the shininess is hard-coded: the highlight has the same size whatever the case's shininess",
+                    "use the shininess uniform as the exponent of pow, not a number written in the shader",
+                    {E::literal_to_uniform}};
         case Deviation::shininess_off:
             return {"the highlight has the wrong size: the exponent is not the case's shininess",
                     "use the shininess uniform as the exponent of pow, not a number written in the shader",

@@ -20,10 +20,13 @@ std::optional<Parameter> parse_parameter(std::string_view name);
 // Declared in the order of their names: a diagnosis joins several deviations
 // in this order, and it has always been the names' order.
 enum class Deviation {
+    ambient_added,         // Lambert: an ambient term the model has not
     ambient_missing,
     ambient_scaled,
     diffuse_missing,
     diffuse_scaled,
+    kd_ks_swapped,         // the diffuse term weighted by ks, the specular by kd
+    shininess_hard_coded,  // the same exponent in every case (the check's cases together, not one case)
     shininess_off,
     specular_missing,
     specular_scaled,

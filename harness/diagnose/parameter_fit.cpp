@@ -17,6 +17,9 @@ constexpr size_t kSearchPixels = 2048;   // the exponent search runs on a subsam
 constexpr double kRatioTolerance = 0.05; // a parameter within 5 % of the case's is the case's
 constexpr double kExplainFailing = 0.01;
 constexpr double kExplainRatio = 0.5;    // the fit must halve the closest accepted formulation's RMSE
+constexpr double kAmbientAdded = 0.02;   // Lambert: an ambient coefficient above ~5 LSB is one the shader adds
+constexpr double kSwapContrast = 0.25;   // kd and ks must differ by a quarter for a swap to show
+constexpr double kSwapTolerance = 0.1;   // each fitted within 10 % of the other's case value
 
 struct FitPixel {
     size_t candidate;
@@ -212,6 +215,11 @@ std::string ParameterFit::text() const {
         else what = fmt::format(" ({:.2f}x)", p.ratio());
         parts.push_back(fmt::format("{} fitted {:.3f}, case {:.3f}{}", parameter_name(p.parameter), p.fitted, p.expected, what));
     }
+    const auto has = [&](Deviation d) { return std::find(deviations.begin(), deviations.end(), d) != deviations.end(); };
+    if (has(Deviation::ambient_added))
+        if (const FittedParameter* ka = find(Parameter::ka))
+            parts.push_back(fmt::format("an ambient term of {:.3f} times the object colour is added", ka->fitted));
+    if (has(Deviation::kd_ks_swapped)) parts.push_back("kd and ks are swapped");
     if (std::find(deviations.begin(), deviations.end(), Deviation::specular_tinted) != deviations.end())
         parts.push_back(fmt::format("the specular colour is tinted (it departs from the light colour by {:.1f}°)",
                                     std::acos(std::clamp(1.0 - specular_tint, -1.0, 1.0)) * 180.0 / M_PI));
@@ -255,6 +263,8 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
     const auto determined = [&](int j) { return independent_rms(best.ata, j, fitter.terms(), n) * lsb_per_unit > 2.0; };
     if (scene.task == Task::lambert) {
         fit.parameters.push_back({Parameter::kd, project(d, in.object_color).first, 1.0, determined(1)});
+        // Lambert has no ambient term (expected 0): a shader that adds one shows it here.
+        fit.parameters.push_back({Parameter::ka, project(a, in.object_color).first, 0.0, determined(0)});
     } else {
         fit.parameters.push_back({Parameter::ka, project(a, surface).first, in.ka, determined(0)});
         fit.parameters.push_back({Parameter::kd, project(d, surface).first, in.kd, determined(1)});
@@ -294,12 +304,28 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
         if (p.parameter == Parameter::shininess && uses_half_vector(scene.task)) accepted = accepted || std::abs(r / 4.0 - 1.0) <= kRatioTolerance;
         if (!accepted) fit.deviations.push_back(deviation_of(p.parameter, r));
     }
+    // Lambert with an ambient term: a constant of more than a few LSB everywhere on the object.
+    if (const FittedParameter* ka = fit.find(Parameter::ka); scene.task == Task::lambert && ka && ka->determined &&
+                                                             ka->fitted > kAmbientAdded)
+        fit.deviations.push_back(Deviation::ambient_added);
     // A tint of a few degrees is a different colour; noise on a faint highlight is not.
     const FittedParameter* ks = fit.find(Parameter::ks);
     if (ks && ks->determined && ks->fitted > 0.05 && fit.specular_tint > 0.002) {
         // A tinted highlight has no one scale: its projection on the light colour is part of the tint.
         std::erase(fit.deviations, Deviation::specular_scaled);
         fit.deviations.push_back(Deviation::specular_tinted);
+    }
+    // kd and ks swapped: the diffuse term fitted at the case's ks and the
+    // specular at its kd. Only where the case's two differ enough to tell.
+    const FittedParameter* kd = fit.find(Parameter::kd);
+    if (kd && ks && kd->determined && ks->determined && in.kd > 0.0 && in.ks > 0.0 &&
+        std::abs(in.kd - in.ks) > kSwapContrast * std::max(in.kd, in.ks) &&
+        std::abs(kd->fitted - in.ks) <= kSwapTolerance * in.ks && std::abs(ks->fitted - in.kd) <= kSwapTolerance * in.kd) {
+        std::erase_if(fit.deviations, [](Deviation d) {
+            return d == Deviation::diffuse_scaled || d == Deviation::diffuse_missing || d == Deviation::specular_scaled ||
+                   d == Deviation::specular_missing;
+        });
+        fit.deviations.push_back(Deviation::kd_ks_swapped);
     }
     return fit;
 }

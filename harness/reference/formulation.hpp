@@ -22,13 +22,17 @@ namespace glint {
 enum class EvaluationStage { per_vertex, per_fragment, per_face };
 EvaluationStage evaluation_stage(Task task);
 
-enum class NormalTransform { inverse_transpose, model_matrix, none };
+// How the vertex stage transforms the normal. inverse(M) and inverse(V M)
+// are the inverse-transpose with the transpose forgotten: the first in a
+// shader lighting in world space, the second in one lighting in view space.
+enum class NormalTransform { inverse_transpose, model_matrix, none, inverse_model, inverse_model_view };
 
 // Where the flat task's face normal comes from.
 enum class FaceNormal {
     derivative,        // cross(dFdx(p), dFdy(p)): the reference
     interpolated,      // the smooth vertex normal, as Phong would use it
     provoking_vertex,  // the last vertex's normal through a `flat` varying
+    window_derivative, // cross(dFdx(gl_FragCoord.xyz), dFdy(...)): the window-space plane's normal, used as a world one
 };
 
 // Which way the flat task's face normal points; one of these, as a shader
@@ -44,6 +48,15 @@ enum class LightAsWritten {
     to_light,               // L - p for a point light, L for a directional one: the reference
     reversed,               // p - L (or -L): from the light to the surface
     position_as_direction,  // L for a point light too: l = normalize(lightPosition)
+    direction_as_position,  // L - p for a directional light too: its direction taken as a point
+};
+
+// Which position a shader measures l and v from, when not the world position.
+enum class PositionAsWritten {
+    world,   // the reference
+    object,  // the object-space vertex position (no model matrix)
+    clip,    // gl_Position's xyz (P V M p), passed on as the position
+    ndc,     // gl_Position.xyz / gl_Position.w, per vertex
 };
 
 // How a shader writes Phong's reflection vector r: one expression of these.
@@ -84,10 +97,11 @@ struct Geometry {
     FaceNormal face_normal = FaceNormal::derivative;
     FaceSide face_side = FaceSide::towards_viewer;
     // --- the surface point, the light and the camera ---
-    bool position_object_space = false;        // the object-space vertex position used for l and v
+    PositionAsWritten position = PositionAsWritten::world;
     LightAsWritten light_vector = LightAsWritten::to_light;
     bool light_normalised = true;
     bool light_left_in_world = false;          // lighting in view space, the light not transformed to it
+    bool light_in_view_space = false;          // lighting in world space, the light alone transformed by V
     bool normal_in_view_space = false;         // the normal (or face normal) in view space, l and v in world space
     bool face_normal_object_space = false;     // flat: the derivatives of the object-space position
     bool face_normal_unnormalised = false;     // flat: cross(dFdx(p), dFdy(p)) as it is, about a pixel's footprint long
@@ -99,8 +113,10 @@ struct Geometry {
     bool phong_blinn_swapped = false;
     ReflectionAsWritten reflection = ReflectionAsWritten::handout;
     bool half_not_normalised = false;          // h = l + v
+    bool diffuse_from_half = false;            // I_d's cosine is <n,h>, not <n,l>
     // --- interpolation ---
     bool colour_flat = false;                  // per-vertex colour through a `flat` varying (the provoking vertex's)
+    bool specular_per_fragment = false;        // per-vertex task: I_a + I_d per vertex, I_s per fragment
 
     bool operator==(const Geometry&) const = default;
 };
@@ -116,6 +132,7 @@ struct Composition {
     DiffuseCosine diffuse_cosine = DiffuseCosine::clamped;
     bool unclamped_pow_base = false;           // pow(<r,v>, s) with a negative base: NaN
     bool ks_inside_pow = false;                // pow(ks <r,v>, s)
+    bool specular_times_diffuse = false;       // I_s multiplied by the clamped <n,l>
     bool ambient_without_object_color = false;
     bool ambient_without_light_color = false;
     bool light_color_twice = false;            // (I_a + I_d) objectColor lightColor^2

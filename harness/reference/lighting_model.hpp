@@ -55,8 +55,12 @@ TermSample<T> term_sample(const ModelInputs<T>& in, const Geometry& g, const Sur
 
 // The colour of one sample under a composition: Lambert's objectColor * I_d, or
 // (I_a + I_d) * objectColor * lightColor + I_s * lightColor for tasks 2-5.
+// Which of the terms `compose` adds up: all of them, or the two halves a
+// shader computing I_s in another stage than I_a + I_d adds up itself.
+enum class Terms { all, without_specular, specular_only };
+
 template <typename T>
-Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample<T>& s);
+Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample<T>& s, Terms terms = Terms::all);
 
 // Both steps at once, at world position p with normal n seen from `camera`.
 glm::dvec3 shade(const Scene& scene, const Formulation& f, const glm::dvec3& p, const glm::dvec3& n,
@@ -126,8 +130,9 @@ Vec3<T> light_vector_as_written(const ModelInputs<T>& in, const Geometry& g, con
     const bool point = in.light_type == LightType::point;
     const bool reversed = g.light_vector == LightAsWritten::reversed;
     const bool as_direction = point && g.light_vector == LightAsWritten::position_as_direction;
-    if (!reversed && g.light_normalised && !as_direction) return light_vector(in.light_type, in.light, p);
-    Vec3<T> l = point && !as_direction ? in.light - p : in.light;
+    const bool as_point = !point && g.light_vector == LightAsWritten::direction_as_position;
+    if (!reversed && g.light_normalised && !as_direction && !as_point) return light_vector(in.light_type, in.light, p);
+    Vec3<T> l = (point && !as_direction) || as_point ? in.light - p : in.light;
     if (reversed) l = -l;
     return g.light_normalised ? glsl_normalize(l) : l;
 }
@@ -148,6 +153,7 @@ TermSample<T> term_sample(const ModelInputs<T>& in, const Geometry& g, const Sur
     if (in.task == Task::lambert) return s;
     const Vec3<T> v = view_vector_as_written(g, at.camera, at.view_from);
     s.specular_dot = model_detail::specular_cosine(in, g, at.normal, l, v);
+    if (g.diffuse_from_half) s.n_dot_l = glm::dot(at.normal, half_vector(l, v));
     return s;
 }
 
@@ -168,7 +174,7 @@ T diffuse_cosine(const Composition& c, T n_dot_l) {
 }  // namespace model_detail
 
 template <typename T>
-Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample<T>& s) {
+Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample<T>& s, Terms terms) {
     const T n_dot_l = model_detail::diffuse_cosine(c, s.n_dot_l);
     Vec3<T> colour;
     if (in.task == Task::lambert) {
@@ -184,14 +190,17 @@ Vec3<T> compose(const ModelInputs<T>& in, const Composition& c, const TermSample
         const T I_a = ambient_term(in.ka);
         const T I_d = diffuse_term(c.kd_omitted ? T(1) : in.kd, n_dot_l);
         const T specular_k = c.ks_inside_pow ? T(1) : ks;
-        const T I_s = c.gate_specular_by_diffuse && s.n_dot_l <= T(0) ? T(0)
-                      : blinn ? blinn_specular_term(specular_k, base, shininess)
-                              : phong_specular_term(specular_k, base, shininess);
+        T I_s = terms == Terms::without_specular                     ? T(0)
+                : c.gate_specular_by_diffuse && s.n_dot_l <= T(0) ? T(0)
+                : blinn                                           ? blinn_specular_term(specular_k, base, shininess)
+                                                                  : phong_specular_term(specular_k, base, shininess);
+        if (c.specular_times_diffuse) I_s *= model_detail::clamp_as_written(c.dot_clamp, s.n_dot_l);
         const Vec3<T> surface = in.object_color * light_color * (c.light_color_twice ? light_color : Vec3<T>(1));
         const Vec3<T> ambient = c.ambient_without_object_color  ? I_a * light_color
                                 : c.ambient_without_light_color ? I_a * in.object_color
                                                                 : I_a * surface;
         const Vec3<T> specular_color = c.specular_times_object_color ? surface : light_color;
+        if (terms == Terms::specular_only) return I_s * specular_color;
         colour = ambient + I_d * surface + I_s * specular_color;
     }
     if (c.colour_clamped) colour = glm::clamp(colour, Vec3<T>(0), Vec3<T>(1));

@@ -23,6 +23,12 @@ ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster
     // world space: in world terms, the uniform's value taken back through the view matrix.
     const glm::dmat4 view = scene.view_matrix();
     const glm::dmat4 world_from_view = glm::inverse(view);
+    if (g_.light_in_view_space) {
+        // A world-space shader that moved the light alone to view space: V L.
+        const glm::dvec3 light(in_.light);
+        in_.light = Vec3<T>(scene.light.type == LightType::point ? glm::dvec3(view * glm::dvec4(light, 1.0))
+                                                                 : glm::dvec3(view * glm::dvec4(light, 0.0)));
+    }
     if (g_.light_left_in_world) {
         const glm::dvec3 light(in_.light);
         in_.light = Vec3<T>(scene.light.type == LightType::point ? glm::dvec3(world_from_view * glm::dvec4(light, 1.0))
@@ -50,7 +56,19 @@ ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster
     view_ = glm::mat<4, 4, T>(scene.view_matrix());
     colour_flat_ = stage_ == EvaluationStage::per_vertex && g_.colour_flat;
     evaluate_vertices(scene, cache);
-    if (stage_ != EvaluationStage::per_vertex) evaluate_candidates(only);
+    if (stage_ != EvaluationStage::per_vertex) evaluate_candidates(only, samples_, undefined_);
+    else if (g_.specular_per_fragment) evaluate_candidates(only, fragment_samples_, fragment_undefined_);
+}
+
+template <typename T>
+const std::vector<Vec3<T>>& ShadingSamples<T>::lighting_positions() const {
+    switch (g_.position) {
+        case PositionAsWritten::world: break;
+        case PositionAsWritten::object: return vertices_->object;
+        case PositionAsWritten::clip: return vertices_->clip;
+        case PositionAsWritten::ndc: return vertices_->ndc;
+    }
+    return vertices_->world;
 }
 
 template <typename T>
@@ -59,22 +77,33 @@ VertexData<T> ShadingSamples<T>::transform_vertices(const Scene& scene) const {
     const glm::mat<4, 4, T> model(scene.model_matrix());
     const Mat3<T> model3(model);
     const Mat3<T> normal_matrix = glm::transpose(glm::inverse(model3));
+    const glm::mat<4, 4, T> clip_from_object = clip_from_world_ * model;
+    // inverse(mat3(V M)) in a view-space shader; in world terms its normal goes back through V's rotation.
+    const Mat3<T> inverse_model = glm::inverse(model3);
+    const Mat3<T> inverse_model_view = glm::transpose(view_rotation_) * glm::inverse(view_rotation_ * model3);
     const size_t n = mesh_.vertex_count();
     VertexData<T> v;
     v.world.resize(n);
     v.object.resize(n);
+    v.clip.resize(n);
+    v.ndc.resize(n);
     v.normal.assign(n, Vec3<T>(0));
     v.undefined.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
         UndefinedScope scope;
         v.object[i] = jitter_(Vec3<T>(mesh_.positions[i]), 100 + 2 * i);
         v.world[i] = Vec3<T>(model * glm::vec<4, T>(v.object[i], T(1)));
+        const glm::vec<4, T> clip = clip_from_object * glm::vec<4, T>(v.object[i], T(1));
+        v.clip[i] = Vec3<T>(clip);
+        v.ndc[i] = Vec3<T>(clip) / clip.w;
         if (mesh_.has_normals()) {
             const Vec3<T> on = jitter_(Vec3<T>(mesh_.normals[i]), 101 + 2 * i);
             switch (g_.normal_transform) {
                 case NormalTransform::inverse_transpose: v.normal[i] = world_normal(normal_matrix, on); break;
                 case NormalTransform::model_matrix: v.normal[i] = model3 * on; break;
                 case NormalTransform::none: v.normal[i] = on; break;
+                case NormalTransform::inverse_model: v.normal[i] = inverse_model * on; break;
+                case NormalTransform::inverse_model_view: v.normal[i] = inverse_model_view * on; break;
             }
         }
         if (g_.normal_in_view_space) v.normal[i] = view_rotation_ * v.normal[i];
@@ -98,7 +127,7 @@ void ShadingSamples<T>::evaluate_vertices(const Scene& scene, VertexCache<T>* ca
     undefined_.assign(n, 0);
     for (size_t i = 0; i < n; ++i) {
         UndefinedScope scope;
-        const Vec3<T> p = g_.position_object_space ? vertices_->object[i] : vertices_->world[i];
+        const Vec3<T> p = lighting_positions()[i];
         const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(vertices_->world[i], T(1))) : p;
         const Vec3<T> nn = g_.renormalise_normal ? glsl_normalize(vertices_->normal[i]) : vertices_->normal[i];
         TermSample<T> s = term_sample(in_, g_, SurfacePoint<T>{p, pv, nn, camera_});
@@ -130,6 +159,7 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
     switch (g_.face_normal) {
         case FaceNormal::interpolated: n = glsl_normalize(smooth); break;
         case FaceNormal::provoking_vertex: n = glsl_normalize(vertices_->normal[tri[2]]); break;
+        case FaceNormal::window_derivative: n = window_face_normal(tri); break;
         case FaceNormal::derivative: {
             n = glsl_normalize(glm::cross(vertices_->world[tri[1]] - vertices_->world[tri[0]], vertices_->world[tri[2]] - vertices_->world[tri[0]]));
             // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
@@ -165,11 +195,27 @@ T ShadingSamples<T>::derivative_cross_length(const uint32_t* tri) const {
     return pixels > T(0) ? world / pixels : T(0);
 }
 
+// cross(dFdx(gl_FragCoord.xyz), dFdy(gl_FragCoord.xyz)) = (-dz/dx, -dz/dy, 1):
+// the normal of the triangle's plane in window coordinates (pixels, depth in
+// [0, 1]), which a shader then dots with world-space vectors.
+template <typename T>
+Vec3<T> ShadingSamples<T>::window_face_normal(const uint32_t* tri) const {
+    Vec3<T> window[3];
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec<4, T> clip = clip_from_world_ * glm::vec<4, T>(vertices_->world[tri[k]], T(1));
+        window[k] = Vec3<T>(clip.x / clip.w * T(0.5) * viewport_.x, clip.y / clip.w * T(0.5) * viewport_.y,
+                            clip.z / clip.w * T(0.5) + T(0.5));
+    }
+    Vec3<T> n = glm::cross(window[1] - window[0], window[2] - window[0]);
+    if (n.z < T(0)) n = -n;
+    return glsl_normalize(n);
+}
+
 template <typename T>
 SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
     const Vec3<T> w = weights(c);
     const Vec3<T> world = interpolate(vertices_->world, c.triangle, w);
-    const Vec3<T> p = g_.position_object_space ? interpolate(vertices_->object, c.triangle, w) : world;
+    const Vec3<T> p = g_.position == PositionAsWritten::world ? world : interpolate(lighting_positions(), c.triangle, w);
     const Vec3<T> pv = g_.view_mixed_spaces ? Vec3<T>(view_ * glm::vec<4, T>(world, T(1))) : p;
     Vec3<T> n;
     if (stage_ == EvaluationStage::per_face) {
@@ -183,10 +229,11 @@ SurfacePoint<T> ShadingSamples<T>::fragment_point(const Candidate& c) const {
 }
 
 template <typename T>
-void ShadingSamples<T>::evaluate_candidates(const std::vector<uint8_t>* only) {
+void ShadingSamples<T>::evaluate_candidates(const std::vector<uint8_t>* only, std::vector<TermSample<T>>& samples,
+                                            std::vector<uint8_t>& undefined) const {
     const size_t count = raster_.candidates.size();
-    samples_.assign(count, TermSample<T>{});
-    undefined_.assign(count, 0);
+    samples.assign(count, TermSample<T>{});
+    undefined.assign(count, 0);
     parallel_for(count, kGrain, [&](size_t, size_t begin, size_t end) {
         for (size_t i = begin; i < end; ++i) {
             if (only && !only->empty() && !(*only)[i]) continue;
@@ -194,8 +241,8 @@ void ShadingSamples<T>::evaluate_candidates(const std::vector<uint8_t>* only) {
             TermSample<T> s = term_sample(in_, g_, fragment_point(raster_.candidates[i]));
             s.n_dot_l = jitter_(s.n_dot_l, 7 * i + 1, kCosineUlps);
             s.specular_dot = jitter_(s.specular_dot, 7 * i + 2, kCosineUlps);
-            samples_[i] = s;
-            undefined_[i] = scope.ops();
+            samples[i] = s;
+            undefined[i] = scope.ops();
         }
     });
 }
@@ -209,11 +256,12 @@ typename ShadingSamples<T>::Shaded ShadingSamples<T>::shade(const Composition& c
     out.undefined.assign(count, 0);
     if (stage_ == EvaluationStage::per_vertex) {
         // The vertex stage composes the colour; the rasteriser interpolates it.
+        const bool specular_per_fragment = !fragment_samples_.empty();
         std::vector<Vec3<T>> vertex_colour(samples_.size());
         std::vector<uint8_t> vertex_undefined(samples_.size());
         for (size_t v = 0; v < samples_.size(); ++v) {
             UndefinedScope scope;
-            vertex_colour[v] = compose(in_, c, samples_[v]);
+            vertex_colour[v] = compose(in_, c, samples_[v], specular_per_fragment ? Terms::without_specular : Terms::all);
             vertex_undefined[v] = uint8_t(scope.ops() | undefined_[v]);
         }
         parallel_for(count, kGrain, [&](size_t, size_t begin, size_t end) {
@@ -227,6 +275,11 @@ typename ShadingSamples<T>::Shaded ShadingSamples<T>::shade(const Composition& c
                 } else {
                     out.colour[i] = interpolate(vertex_colour, cand.triangle, weights(cand));
                     out.undefined[i] = uint8_t(vertex_undefined[tri[0]] | vertex_undefined[tri[1]] | vertex_undefined[tri[2]]);
+                }
+                if (specular_per_fragment) {
+                    UndefinedScope scope;
+                    out.colour[i] += compose(in_, c, fragment_samples_[i], Terms::specular_only);
+                    out.undefined[i] = uint8_t(out.undefined[i] | scope.ops() | fragment_undefined_[i]);
                 }
             }
         });

@@ -51,6 +51,7 @@ inline constexpr int kCosineUlps = 3;
 template <typename T>
 struct VertexData {
     std::vector<Vec3<T>> world, object, normal;
+    std::vector<Vec3<T>> clip, ndc;  // gl_Position's xyz, and divided by its w: positions some mistakes light from
     std::vector<uint8_t> undefined;  // UndefinedOp bits met transforming each vertex
 };
 
@@ -108,7 +109,10 @@ public:
 private:
     VertexData<T> transform_vertices(const Scene& scene) const;
     void evaluate_vertices(const Scene& scene, VertexCache<T>* cache);
-    void evaluate_candidates(const std::vector<uint8_t>* only);
+    void evaluate_candidates(const std::vector<uint8_t>* only, std::vector<TermSample<T>>& samples,
+                             std::vector<uint8_t>& undefined) const;
+    const std::vector<Vec3<T>>& lighting_positions() const;  // the vertex positions l and v are measured from
+    Vec3<T> window_face_normal(const uint32_t* tri) const;
     SurfacePoint<T> fragment_point(const Candidate& c) const;
     Vec3<T> face_normal(uint32_t triangle, const Vec3<T>& p, const Vec3<T>& smooth) const;
     T derivative_cross_length(const uint32_t* tri) const;
@@ -132,6 +136,9 @@ private:
     std::shared_ptr<const VertexData<T>> vertices_;
     std::vector<TermSample<T>> samples_;   // per candidate, or per vertex
     std::vector<uint8_t> undefined_;      // parallel to samples_
+    // Per-vertex stage with the specular term per fragment (a Gouraud mistake): that term's samples per candidate.
+    std::vector<TermSample<T>> fragment_samples_;
+    std::vector<uint8_t> fragment_undefined_;
 };
 
 extern template class ShadingSamples<float>;

@@ -6,7 +6,7 @@
 namespace glint {
 namespace {
 
-constexpr std::array<std::pair<RepairEdit, std::string_view>, 14> kNames{{
+constexpr std::array<std::pair<RepairEdit, std::string_view>, 19> kNames{{
     {RepairEdit::normalize_read, "normalize-read"},
     {RepairEdit::swap_reflect_arguments, "swap-reflect-arguments"},
     {RepairEdit::negate_reflect_incident, "negate-reflect-incident"},
@@ -21,6 +21,11 @@ constexpr std::array<std::pair<RepairEdit, std::string_view>, 14> kNames{{
     {RepairEdit::inverse_transpose_normal, "inverse-transpose-normal"},
     {RepairEdit::alpha_one, "alpha-one"},
     {RepairEdit::drop_gamma_pow, "drop-gamma-pow"},
+    {RepairEdit::change_space, "change-space"},
+    {RepairEdit::swap_variable, "swap-variable"},
+    {RepairEdit::negate_vector, "negate-vector"},
+    {RepairEdit::drop_flat_qualifier, "drop-flat-qualifier"},
+    {RepairEdit::move_between_stages, "move-between-stages"},
 }};
 
 }  // namespace

@@ -26,6 +26,11 @@ enum class RepairEdit {
     inverse_transpose_normal,  // a normal transformed by the inverse-transpose instead
     alpha_one,                 // the output's alpha set to 1.0
     drop_gamma_pow,            // pow(colour, vec3(1.0/2.2)) -> colour
+    change_space,              // a position or direction multiplied by a matrix uniform (model, view), or that product dropped
+    swap_variable,             // a variable replaced by another of its type (h -> l, the normal -> the position in dFdx)
+    negate_vector,             // a vector negated, or its negation dropped (-lightDirection, a flipped face normal)
+    drop_flat_qualifier,       // `flat` dropped from a varying, so it interpolates
+    move_between_stages,       // a term computed in the other shader stage (per vertex <-> per fragment)
 };
 
 // "normalize-read", "swap-reflect-arguments", ...: JSON and the bench's tables.
