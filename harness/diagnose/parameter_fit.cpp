@@ -18,8 +18,8 @@ constexpr double kRatioTolerance = 0.05; // a parameter within 5 % of the case's
 constexpr double kExplainFailing = 0.01;
 constexpr double kExplainRatio = 0.5;    // the fit must halve the closest accepted formulation's RMSE
 constexpr double kAmbientAdded = 0.02;   // Lambert: an ambient coefficient above ~5 LSB is one the shader adds
-constexpr double kSwapContrast = 0.25;   // kd and ks must differ by a quarter for a swap to show
-constexpr double kSwapTolerance = 0.1;   // each fitted within 10 % of the other's case value
+constexpr double kSwapContrast = 0.1;    // kd and ks must differ by a tenth for a swap to show
+constexpr double kSwapTolerance = 0.05;  // each fitted within 5 % of the other's case value (kRatioTolerance)
 
 struct FitPixel {
     size_t candidate;
@@ -150,6 +150,16 @@ double best_exponent(const Fitter& fitter, double shininess, size_t stride) {
     for (double r = -4.0; r <= 4.0001; r += 0.25) {
         const double c = cost(r);
         if (c < best_cost) best_cost = c, best = r;
+    }
+    // Best at the grid's edge: the exponent lies further out (a number written in
+    // the shader, 16 where the case says 1000). Walk on while it keeps improving.
+    if (std::abs(best) >= 4.0) {
+        const double step = best > 0 ? 0.25 : -0.25;
+        for (double r = best + step; std::abs(r) <= 16.0001; r += step) {
+            const double c = cost(r);
+            if (!(c < best_cost)) break;
+            best_cost = c, best = r;
+        }
     }
     double lo = best - 0.25, hi = best + 0.25;
     const double g = (std::sqrt(5.0) - 1.0) / 2.0;

@@ -13,6 +13,7 @@ add_executable(glint_unit_tests
   reference_properties_test.cpp
   explains_test.cpp
   combined_diagnosis_test.cpp
+  catalogue_words_test.cpp
   parameter_fit_test.cpp
   parallel_test.cpp
   glsl_tokens_test.cpp

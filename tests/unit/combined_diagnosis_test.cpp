@@ -115,7 +115,7 @@ TEST(CombinedDiagnosis, TheFitNamesAConsistentDeviation) {
     const auto d = combined_diagnosis(fitted_cases({0.5, 0.5, 0.5, 1.5}));  // three of four within 15 % of the median
     ASSERT_TRUE(d);
     EXPECT_EQ(d->name, "diffuse-scaled");
-    EXPECT_EQ(d->description, "the material parameters are off: kd is 0.50x the case's");
+    EXPECT_EQ(d->description, "the diffuse term has the wrong strength: it comes out at about 0.50 times what kd gives");
     EXPECT_EQ(d->fit_text, d->description);
     ASSERT_EQ(d->fit_ratios.count(Parameter::kd), 1u);
     EXPECT_DOUBLE_EQ(d->fit_ratios.at(Parameter::kd), 0.5);
@@ -157,7 +157,7 @@ TEST(CombinedDiagnosis, AStructuralMistakeBeatsTheFit) {
     EXPECT_DOUBLE_EQ(d->rmse, 0.7);
     // The fit's figures still come along, as what it saw.
     EXPECT_DOUBLE_EQ(d->fit_ratios.at(Parameter::kd), 0.5);
-    EXPECT_EQ(d->fit_text, "the material parameters are off: kd is 0.50x the case's");
+    EXPECT_EQ(d->fit_text, "the diffuse term has the wrong strength: it comes out at about 0.50 times what kd gives");
 }
 
 }  // namespace

@@ -1,0 +1,16 @@
+#version 300 es
+// Task 5 (flat shading), vertex stage: only the world-space position is needed;
+// the fragment stage derives the face normal from its screen-space derivatives.
+in vec3 vertexPosition;
+
+uniform mat4 mMatrix;
+uniform mat4 vMatrix;
+uniform mat4 pMatrix;
+
+out vec3 fragmentPositionWorld;
+
+void main() {
+    vec4 positionWorld = mMatrix * vec4(vertexPosition, 1.0);
+    fragmentPositionWorld = positionWorld.xyz;
+    gl_Position = pMatrix * vMatrix * positionWorld;
+}

@@ -1,0 +1,33 @@
+#version 300 es
+// Task 5 (flat shading): Blinn-Phong with the face normal
+// normalize(cross(dFdx(p), dFdy(p))): both derivatives are tangents of the triangle.
+precision highp float;
+
+in vec3 fragmentPositionWorld;
+
+uniform vec3 cameraPosition;
+uniform vec3 lightPosition;
+uniform vec3 lightDirection;
+uniform bool directionalLight;
+uniform vec3 lightColor;
+uniform vec3 objectColor;
+uniform float ka;
+uniform float kd;
+uniform float ks;
+uniform float shininess;
+
+out vec4 fragColor;
+
+void main() {
+    vec3 p = fragmentPositionWorld;
+    vec3 n = normalize(cross(dFdx(p), dFdy(p)));
+    vec3 lp = directionalLight ? lightDirection : lightPosition;
+    vec3 l = normalize(lp - p);  // BUG: a directional light taken as a point
+    vec3 v = normalize(cameraPosition - p);
+
+    float I_a = ka;
+    float I_d = kd * clamp(dot(n, l), 0.0, 1.0);
+    vec3 h = normalize(l + v);
+    float I_s = ks * pow(clamp(dot(n, h), 0.0, 1.0), shininess);
+    fragColor = vec4((I_a + I_d) * objectColor * lightColor + I_s * lightColor, 1.0);
+}
