@@ -156,10 +156,14 @@ FitSummary summarise_fits(const std::vector<CaseEvidence>& cases, const Evidence
         deviation_cases.erase(Deviation::shininess_off);
     }
     if (!ambients.empty()) s.ambient = median(ambients);
+    // kd and ks swapped in most cases: their ratios are ks/kd and kd/ks, which vary with the case by design.
+    const auto swapped_in = deviation_cases.find(Deviation::kd_ks_swapped);
+    const bool swapped = swapped_in != deviation_cases.end() && swapped_in->second * 2 > s.explained;
     for (auto& [parameter, v] : ratios) {
         const double m = median(v);
         s.ratios[parameter] = m;
         if (parameter == Parameter::shininess && hard_coded) continue;  // its ratios vary by design
+        if ((parameter == Parameter::kd || parameter == Parameter::ks) && swapped) continue;
         // The same wrong number from case to case: three quarters of the cases within 15 % of the median
         // (a case whose highlight or diffuse term clips on screen may fit less well), or near zero together.
         const size_t agreeing = size_t(std::count_if(v.begin(), v.end(), [&](double r) { return agrees(r, m); }));

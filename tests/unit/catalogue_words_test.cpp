@@ -183,3 +183,31 @@ TEST(CatalogueWords, TheFitSaysSentencesNotRatios) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// A case whose fit finds kd at the case's ks and ks at its kd (as parameter_fit does for a swap).
+CaseEvidence swapped_case(double kd, double ks, bool swap_found = true) {
+    CaseEvidence c = failing();
+    ParameterFit f;
+    f.parameters = {{Parameter::ka, 0.1, 0.1, true}, {Parameter::kd, ks, kd, true}, {Parameter::ks, kd, ks, true},
+                    {Parameter::shininess, 32, 32, true}};
+    f.explains = true;
+    f.deviations = swap_found ? std::vector{Deviation::kd_ks_swapped}
+                              : std::vector{Deviation::diffuse_scaled, Deviation::specular_scaled};
+    c.fit = f;
+    return c;
+}
+
+TEST(CatalogueWords, KdAndKsSwappedInMostCasesIsNamedThoughTheirRatiosVary) {
+    const auto d = combined_diagnosis({swapped_case(0.7, 0.6), swapped_case(0.5, 0.8), swapped_case(0.9, 0.6)});
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->name, "kd-ks-swapped");
+    EXPECT_EQ(d->undone_by, std::vector<RepairEdit>{RepairEdit::swap_uniform});
+    // Scaled terms whose ratios vary from case to case are no one wrong number: silence.
+    EXPECT_FALSE(combined_diagnosis({swapped_case(0.7, 0.6, false), swapped_case(0.5, 0.8, false), swapped_case(0.9, 0.6, false)}));
+}
+
+}  // namespace
+}  // namespace glint
