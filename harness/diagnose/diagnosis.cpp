@@ -196,7 +196,7 @@ std::string fit_description(const FitSummary& s) {
                                             ratio(Parameter::shininess)));
                 break;
             case Deviation::shininess_hard_coded:
-                parts.push_back(fmt::format("{}: the exponent is about {:.3g} in every case", words_of(d).what, s.shininess));
+                parts.push_back(fmt::format("{} (the exponent is about {:.3g} in every case)", words_of(d).what, s.shininess));
                 break;
             default: parts.push_back(std::string(words_of(d).what)); break;
         }
