@@ -62,6 +62,7 @@ add_library(glint_core STATIC
   outcome/run_report.cpp
   outcome/outcome_json.cpp
   report/text_report.cpp
+  report/student_answer.cpp
   report/image_report.cpp
   report/outcome_text.cpp
   report/html_report.cpp

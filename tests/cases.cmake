@@ -116,7 +116,7 @@ foreach(dir IN LISTS glint_corpus_dirs)
     list(APPEND expect_args "-DFIT=${fit}")
   endif()
   if(category STREQUAL "unbound")
-    list(APPEND expect_args "-DMATCH=cannot check: .*--bind [A-Za-z_]+=1,1,1.*verdict: CANNOT CHECK")
+    list(APPEND expect_args "-DMATCH=verdict: CANNOT CHECK.*cannot check: .*--bind [A-Za-z_]+=1,1,1")
   endif()
   if(category STREQUAL "hostile")
     # The verdict must name what happened, and the harness must come back on its own.
@@ -197,6 +197,13 @@ glint_cli_test(driver-link-error 2 "fragmentTint' has no matching output"
 glint_cli_test(accounting-table 0 "case +verdict +max LSB +RMSE LSB +failing +GL ms +ref ms +total ms"
                check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert ${PROJECT_SOURCE_DIR}/shaders/lambert.frag
                --repeat 3 ${glint_root_args})
+# --verbose keeps every figure the default text leaves out (issue 19): per case
+# stability, the mistakes that explain it, the accounting table, the diagnosis's figures.
+glint_cli_test(verbose-keeps-detail 1
+               "stability: .*explained by: .*case +verdict +max LSB.*diagnosis: .*diagnosis figures: normal-not-renormalised"
+               check --task phong "${CMAKE_CURRENT_SOURCE_DIR}/corpus/phong/buggy/normal-not-renormalised/shader.vert"
+               "${CMAKE_CURRENT_SOURCE_DIR}/corpus/phong/buggy/normal-not-renormalised/shader.frag" --verbose
+               --timeout 60 ${glint_root_args} ${glint_mesh_args})
 glint_cli_test(repeat-rejects-zero 3 "repeat" check --task lambert ${PROJECT_SOURCE_DIR}/shaders/lambert.vert
                ${PROJECT_SOURCE_DIR}/shaders/lambert.frag --repeat 0 ${glint_root_args})
 glint_cli_test(stability-table 0 "phong/stiff/shininess-0 +pass +0 +[0-9]+ .*pow\\(x, y\\)"

@@ -33,6 +33,10 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs) {
                     "(glob patterns on case names), which cases count, how n/a cases score; the total is then the "
                     "same for every submission (docs/grading-at-scale.md)");
     add_limit_options(app, o.timeout_s, o.memory_limit_mib, "each shader pair's child process");
+    app->add_flag("--verbose", o.verbose,
+                  "print every figure per case (metrics, stability, fits, failing pixels, timings, the accounting "
+                  "table, the mistakes that explain each case); by default the text says what was checked, the "
+                  "verdict, the diagnosis and a line per case (--json and --report always hold everything)");
     app->add_flag("--no-isolation", o.no_isolation, "run the GL work in this process (no time or memory limit; for debugging)");
     app->add_option("--images", o.images,
                     "which cases get result/reference/error PNGs in --report: all (default) or failing (the ones a "

@@ -23,6 +23,7 @@ struct CommonOptions {
     double timeout_s = 10.0;
     double memory_limit_mib = 8192;
     bool no_isolation = false;
+    bool verbose = false;  // --verbose: the text report's every figure (today's detail), not only the student's answer
     int repeat = 1;
     bool estimate_spread = false;  // glint stability: the fp32 spread everywhere, not only where the plain tolerance fails
     std::string images = "all";  // --images: which cases get PNGs in --report

@@ -98,7 +98,8 @@ void write_outputs(const RunReport& report, const CommonOptions& o, std::ostream
 ExitCode finish(const RunReport& report, const CommonOptions& o) { return finish(report, o, std::cout, colour_wanted(1)); }
 
 ExitCode finish(const RunReport& report, const CommonOptions& o, std::ostream& out, bool colour) {
-    write_text_report(out, report, colour);
+    // --repeat asks for render times: they are the verbose text's.
+    write_text_report(out, report, colour, o.verbose || o.repeat > 1);
     write_outputs(report, o, out);
     return report.exit_code();
 }

@@ -180,10 +180,11 @@ std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cas
         }
         d->rmse = fits.worst_rmse;
         d->closest_variant_rmse = fits.closest;
-    }
-    if (d && fits.explained > 0) {
+        // The fit's numbers belong to the fit's diagnosis only: beside a structural
+        // mistake they are symptoms of it (a reversed light "fits" as kd near 0),
+        // and JSON's `diagnosis.fit` would read as a second cause.
         d->fit_ratios = fits.ratios;
-        if (fit_diagnoses) d->fit_text = fit_description(fits);
+        d->fit_text = d->description;
     }
     return d;
 }

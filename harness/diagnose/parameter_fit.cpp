@@ -285,7 +285,16 @@ std::optional<ParameterFit> fit_parameters(const Scene& scene, const ReferenceIm
     }
     fit.rmse = std::sqrt(sum_sq / double(std::max<size_t>(1, channels)));
     fit.failing_fraction = double(failing) / double(fit.pixels);
-    fit.explains = fit.failing_fraction <= kExplainFailing && fit.rmse <= kExplainRatio * closest_accepted_rmse;
+    // It explains the image only where it had something to fit: a black image
+    // (alpha 0, or nothing lit) leaves no channel off the clamp, every
+    // coefficient undetermined and a residual of 0, which says nothing.
+    const bool fitted_something = best.count >= kMinPixels &&
+                                  std::any_of(fit.parameters.begin(), fit.parameters.end(),
+                                              [](const FittedParameter& p) { return p.determined; });
+    // Within tolerance means at 99 % of the fitted pixels (a few stray ones may
+    // lift the RMSE past it: ParameterFitTest pins that they do not count).
+    fit.explains = fitted_something && fit.failing_fraction <= kExplainFailing &&
+                   fit.rmse <= kExplainRatio * closest_accepted_rmse;
 
     for (const auto& p : fit.parameters) {
         if (!p.determined || p.expected == 0.0) continue;

@@ -33,7 +33,9 @@ struct ParameterFit {
     double rmse = 0.0;            // LSB, the fit's residual over the fitted pixels
     double failing_fraction = 0.0;  // fitted pixels beyond tolerance
     size_t pixels = 0;
-    bool explains = false;        // residual within tolerance and measurably closer than every accepted formulation
+    // Enough unclamped pixels fitted, a parameter told apart, the residual within
+    // tolerance at 99 % of the pixels and measurably closer than every accepted formulation.
+    bool explains = false;
     std::vector<Deviation> deviations;  // empty: the parameters are the case's
 
     const FittedParameter* find(Parameter p) const;

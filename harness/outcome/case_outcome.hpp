@@ -52,6 +52,10 @@ struct CaseOutcome {
     RawAnomalies raw;
     StageTimes times;
     std::vector<std::string> warnings;
+    // What a correct shader gets too (a raw channel above 1 or below 0, which the
+    // canvas clamps; pixels the reference leaves without a verdict): for --verbose,
+    // JSON and HTML, not for the student's default text.
+    std::vector<std::string> notes;
     std::optional<size_t> reference_drift;  // pixels where the CPU reference no longer reproduces references/
     std::optional<BrowserAgreement> cross_check;  // --cross-check browser: Chromium's WebGL 2 against llvmpipe
     std::optional<SixteenBitRun> at_16_bits;      // mediump/lowp shaders: the verdict as written, at 16 bits

@@ -74,6 +74,7 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
                      {"verdict", std::string(verdict_name(c.verdict))},
                      {"reason", c.reason},
                      {"warnings", c.warnings},
+                     {"notes", c.notes},
                      {"timings_ms",
                       {{"glslang", c.times.glslang_ms},
                        {"driver_compile_link", c.times.driver_ms},
@@ -164,6 +165,7 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
     c.verdict = parse_verdict(j.value("verdict", "error")).value_or(Verdict::error);
     c.reason = j.value("reason", "");
     c.warnings = j.value("warnings", std::vector<std::string>{});
+    c.notes = j.value("notes", std::vector<std::string>{});
     c.variant = j.value("variant", "");
     c.closest_variant_rmse = j.value("closest_variant_rmse_lsb", 0.0);
     c.closest_variant_failing_fraction = j.value("closest_variant_failing_fraction", 0.0);

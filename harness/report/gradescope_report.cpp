@@ -132,6 +132,7 @@ nlohmann::json to_gradescope_json(const RunReport& r, const CourseFile* course) 
                                   ? " (the points of cases that do not apply are shared among the others)"
                                   : "");
     if (const std::string d = run_diagnosis_text(r); !d.empty()) output += markdown_text(d) + "\n\n";
+    if (const std::string a = run_advice_text(r); !a.empty()) output += markdown_text("change: " + a) + "\n\n";
     if (const std::string c = cannot_check_text(r); !c.empty()) output += markdown_text(c) + "\n\n";
     if (const std::string note = sixteen_bit_text(r); !note.empty()) output += markdown_text(note) + "\n\n";
     if (r.any_rejected()) {

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "report/outcome_text.hpp"
+#include "report/student_answer.hpp"
 #include "util/atomic_file.hpp"
 #include "util/base64.hpp"
 
@@ -82,6 +83,7 @@ code, pre, .mono { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; 
 .verdict { font-size: 16px; padding: 2px 14px; margin-left: 8px; }
 .diagnosis { font-size: 15px; margin: 8px 0; padding: 8px 12px; background: #fff8c5; border: 1px solid #e4c461;
              border-radius: 6px; }
+.advice { font-size: 15px; margin: 8px 0; padding: 8px 12px; background: #eef6ff; border: 1px solid #9cc3ee; border-radius: 6px; }
 .diagnosis.none { background: #f6f8fa; border-color: var(--line); }
 .meta { color: var(--muted); margin: 4px 0 0; }
 .box { background: #fff; border: 1px solid var(--line); border-radius: 8px; padding: 12px 16px; margin: 12px 0; }
@@ -211,7 +213,8 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         if (c.verdict == Verdict::passed) {
             row(h, "matched", esc(c.variant.empty() ? "reference" : c.variant));
         } else {
-            row(h, "closest accepted", fmt::format("{} <span class=\"meta\">(RMSE {:.2f} LSB, {:.2f}% failing; the "
+            if (names_closest_variant(c))
+                row(h, "closest accepted", fmt::format("{} <span class=\"meta\">(RMSE {:.2f} LSB, {:.2f}% failing; the "
                                                    "figures below are against the reference)</span>",
                                                    esc(c.variant), c.closest_variant_rmse,
                                                    100.0 * c.closest_variant_failing_fraction));
@@ -239,6 +242,7 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         row(h, "timings (ms)", timing);
     }
     for (const auto& w : c.warnings) row(h, "warning", "<span class=\"warn\">" + esc(w) + "</span>");
+    for (const auto& n : c.notes) row(h, "note", "<span class=\"meta\">" + esc(n) + "</span>");
     h += "</dl>\n</div>\n";
     if (c.verdict == Verdict::failed && !c.metrics.first_failures.empty()) {
         const auto& pixels = c.metrics.first_failures;
@@ -279,9 +283,16 @@ std::string html_report(const RunReport& r, const fs::path& dir) {
              esc(first_shader_error(r)) + "</p>\n";
     else if (r.any_cannot_check())
         h += "<p class=\"diagnosis\" id=\"diagnosis\">No case ran: " + esc(cannot_check_text(r)) + "</p>\n";
-    else if (!diagnosis.empty())
-        h += fmt::format("<p class=\"diagnosis{}\" id=\"diagnosis\">{}</p>\n", r.diagnosis ? "" : " none",
-                         esc(diagnosis));
+    else if (!diagnosis.empty()) {
+        // The student's answer first: what is wrong, what to change, where it shows (student_answer.hpp).
+        const StudentAnswer answer = student_answer(r);
+        const bool named = r.diagnosis && !r.diagnosis->name.empty();
+        h += fmt::format("<p class=\"diagnosis{}\" id=\"diagnosis\">{}</p>\n", named ? "" : " none", esc(diagnosis));
+        if (!answer.change.empty()) h += "<p class=\"advice\" id=\"advice\">" + esc(answer.change) + "</p>\n";
+        if (!answer.seen_in.empty()) h += "<p class=\"meta\" id=\"seen-in\">" + esc(answer.seen_in) + "</p>\n";
+        if (const std::string figures = diagnosis_figures_text(r); !figures.empty())
+            h += "<p class=\"meta\" id=\"diagnosis-figures\">" + esc(figures) + "</p>\n";
+    }
     h += fmt::format("<p class=\"meta\">{} · {:.0f} ms · {}</p>\n", esc(run_counts_text(r)), r.wall_ms,
                      esc(r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version));
     if (const std::string note = sixteen_bit_text(r); !note.empty())

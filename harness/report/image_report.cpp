@@ -56,7 +56,7 @@ void write_case_images(const std::filesystem::path& dir, const CaseOutcome& c) {
 void write_report_dir(const std::filesystem::path& dir, const RunReport& report) {
     write_file_atomically(dir / "report.json", dump_json(to_json(report), 2) + "\n");
     std::ostringstream text;
-    write_text_report(text, report, false);
+    write_text_report(text, report, false, true);  // the report directory keeps every figure
     write_file_atomically(dir / "summary.txt", text.str());
     write_html_report(dir, report);
 }

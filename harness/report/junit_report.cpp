@@ -105,7 +105,7 @@ std::string to_junit_xml(const RunReport& r) {
         x += "    </testcase>\n";
     }
     std::ostringstream text;
-    write_text_report(text, r, false);
+    write_text_report(text, r, false, true);  // CI logs keep every figure
     x += "    <system-out>" + escape_markup(text.str()) + "</system-out>\n";
     x += "  </testsuite>\n</testsuites>\n";
     return x;

@@ -3,24 +3,33 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "report/student_answer.hpp"
 #include "util/utf8.hpp"
 
 namespace glint {
 
 std::string run_diagnosis_text(const RunReport& r) {
-    if (r.diagnosis) {
-        const Diagnosis& d = *r.diagnosis;
-        if (!d.name.empty())
-            return fmt::format("diagnosis: {} (RMSE {:.2f} LSB against this mistake, {:.2f} LSB against the closest "
-                               "accepted formulation)",
-                               d.description, d.rmse, d.closest_variant_rmse) +
-                   (!d.fit_text.empty() && d.fit_text != d.description ? "; the fit: " + d.fit_text : "");
-        return fmt::format("no single diagnosis; each of these mistakes explains the failing cases: {}",
-                           fmt::join(d.also_possible, ", "));
-    }
-    if (r.count(Verdict::failed)) return "no known mistake explains the failing images clearly";
-    return "";
+    const StudentAnswer a = student_answer(r);
+    std::string out = a.diagnosis;
+    for (size_t i = 0; i < a.candidates.size(); ++i) out += (i ? "; " : " ") + a.candidates[i];
+    return out;
 }
+
+std::string run_advice_text(const RunReport& r) {
+    return r.ran_cases() && r.diagnosis && !r.diagnosis->name.empty() ? r.diagnosis->advice : "";
+}
+
+std::string diagnosis_figures_text(const RunReport& r) {
+    if (!r.ran_cases() || !r.diagnosis || r.diagnosis->name.empty()) return "";
+    const Diagnosis& d = *r.diagnosis;
+    std::string out = fmt::format("diagnosis figures: {}: RMSE {:.2f} LSB against this mistake, {:.2f} LSB against "
+                                  "the closest accepted formulation",
+                                  d.name, d.rmse, d.closest_variant_rmse);
+    if (!d.also_possible.empty()) out += fmt::format("; also explained by: {}", fmt::join(d.also_possible, ", "));
+    return out;
+}
+
+bool names_closest_variant(const CaseOutcome& c) { return !c.variant.empty() && c.variant != "reference"; }
 
 std::string run_counts_text(const RunReport& r) {
     size_t failing = 0;
@@ -42,7 +51,9 @@ std::string fit_line(const ParameterFit& fit) {
     out += fmt::format("; residual {:.2f} LSB", fit.rmse);
     if (!fit.explains) return out + "; does not explain the image";
     const std::string what = fit.text();
-    return out + (what.empty() ? "; explains the image with the case's parameters" : "; explains the image: " + what);
+    // Explained with no parameter off: the fitted pixels are the case's own
+    // shading, so whatever fails lies where the fit does not look.
+    return out + (what.empty() ? "; the fitted pixels show the case's own parameters" : "; explains the image: " + what);
 }
 
 std::string closest_variant_text(const CaseOutcome& c) {
@@ -69,7 +80,7 @@ std::string case_headline(const CaseOutcome& c) {
         if (c.verdict == Verdict::passed && !c.variant.empty() && c.variant != "reference")
             out += "; matched accepted variant: " + c.variant;
         if (c.verdict == Verdict::failed) {
-            if (!c.variant.empty()) out += "; closest accepted: " + c.variant;
+            if (names_closest_variant(c)) out += "; closest accepted: " + c.variant;
             if (!c.explaining.empty()) {
                 out += "; explained by: ";
                 for (size_t i = 0; i < c.explaining.size(); ++i)
@@ -89,7 +100,7 @@ std::string case_details(const CaseOutcome& c) {
         const auto& m = c.metrics;
         if (c.verdict == Verdict::passed)
             out += "matched: " + (c.variant.empty() ? std::string("reference") : c.variant) + "\n";
-        else
+        else if (names_closest_variant(c))
             out += closest_variant_text(c) + "\n";
         for (const auto& e : c.explaining)
             out += fmt::format("explained by: {} (RMSE {:.2f} LSB)\n", e.description, e.rmse);
@@ -114,6 +125,7 @@ std::string case_details(const CaseOutcome& c) {
                            t.render_ms, t.reference_ms, t.compare_ms, t.diagnose_ms);
     }
     for (const auto& w : c.warnings) out += "warning: " + w + "\n";
+    for (const auto& n : c.notes) out += "note: " + n + "\n";
     return out;
 }
 

@@ -9,15 +9,27 @@
 
 namespace glint {
 
-// The check's diagnosis as the text report words it; "" when no case failed
-// a comparison (nothing to diagnose).
+// The check's diagnosis in one line of words, as the student's answer has it
+// ("diagnosis: <what is wrong>", or that no mistake is named, with the
+// candidates in words); "" when no case failed a comparison (nothing to diagnose).
 std::string run_diagnosis_text(const RunReport& r);
+
+// What in the code to change, "" when the diagnosis does not say.
+std::string run_advice_text(const RunReport& r);
+
+// The diagnosis's figures, for --verbose: "diagnosis figures: RMSE 1.07 LSB against
+// this mistake, 1.76 LSB against the closest accepted formulation; also explained by: ...".
+std::string diagnosis_figures_text(const RunReport& r);
+
+// Whether a failing case's closest accepted formulation tells anything: not
+// when it is the reference itself (the figures are already against it).
+bool names_closest_variant(const CaseOutcome& c);
 
 // "3 passed, 2 failed, 1 not applicable".
 std::string run_counts_text(const RunReport& r);
 
 // One line: why a case did not pass, e.g. "FAIL: max 97.00 rmse 31.21 p99 80.00 LSB,
-// 3021 failing pixels (7.38%); closest accepted: reference; explained by: light reversed".
+// 3021 failing pixels (7.38%); closest accepted: <variant, not the reference>; explained by: light reversed".
 std::string case_headline(const CaseOutcome& c);
 
 // Everything known about a case, one fact a line: verdict, variant, explaining

@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include "report/outcome_text.hpp"
+#include "report/student_answer.hpp"
 
 namespace glint {
 
@@ -50,7 +51,10 @@ void write_accounting_table(std::ostream& out, const RunReport& r) {
     out << "\n";
 }
 
-void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
+namespace {
+
+// Today's whole account, for --verbose, summary.txt and JUnit's system-out.
+void write_verbose_report(std::ostream& out, const RunReport& r, bool colour) {
     out << fmt::format("glint {}{}  [{}]\n", r.command, r.task.empty() ? "" : " --task " + r.task,
                        r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version);
     for (const auto& s : r.shaders) {
@@ -82,13 +86,15 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
         if (c.verdict == Verdict::passed && c.variant != "reference")
             out << "        matched accepted variant: " << c.variant << "\n";
         if (c.verdict == Verdict::failed) {
-            out << "        figures against the reference; " << closest_variant_text(c) << "\n";
+            out << "        figures against the reference" << (names_closest_variant(c) ? "; " + closest_variant_text(c) : "")
+                << "\n";
             for (const auto& m : c.explaining)
                 out << fmt::format("        explained by: {} (RMSE {:.2f} LSB)\n", m.description, m.rmse);
             if (c.fit) out << "        parameter fit: " << fit_line(*c.fit) << "\n";
         }
         if (!c.reason.empty()) out << "        " << c.reason << "\n";
         for (const auto& w : c.warnings) out << "        " << paint(colour, "33", "warning: ") << w << "\n";
+        for (const auto& n : c.notes) out << "        note: " << n << "\n";
         if (c.verdict == Verdict::failed) {
             for (const auto& p : c.metrics.first_failures)
                 out << fmt::format("        pixel ({}, {}) {}: expected ({:.1f}, {:.1f}, {:.1f}) got ({:.0f}, {:.0f}, {:.0f}), "
@@ -98,12 +104,15 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
         }
     }
     write_accounting_table(out, r);
-    if (const std::string diagnosis = run_diagnosis_text(r); !diagnosis.empty()) {
-        const bool named = r.diagnosis && !r.diagnosis->name.empty();
-        const std::string prefix = "diagnosis: ";
-        if (named) out << paint(colour, "33;1", prefix) << diagnosis.substr(prefix.size()) << "\n";
-        else out << diagnosis << "\n";
+    const StudentAnswer answer = student_answer(r);
+    for (const auto& line : answer.lines()) {
+        if (line == answer.verdict) continue;  // the closing line says it
+        if (line == answer.diagnosis && r.diagnosis && !r.diagnosis->name.empty())
+            out << paint(colour, "33;1", "diagnosis: ") << line.substr(std::string_view("diagnosis: ").size()) << "\n";
+        else
+            out << line << "\n";
     }
+    if (const std::string figures = diagnosis_figures_text(r); !figures.empty()) out << figures << "\n";
     if (const std::string note = sixteen_bit_text(r); !note.empty()) out << note << "\n";
     size_t failing = 0;
     for (const auto& c : r.cases) failing += is_failure(c.verdict);
@@ -113,6 +122,122 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
     out << fmt::format("{} passed, {} failed", passed, failing);
     if (na) out << fmt::format(", {} not applicable", na);
     out << fmt::format("  ({:.0f} ms)  verdict: {}\n", r.wall_ms, paint(colour, code == ExitCode::pass ? "32;1" : code == ExitCode::cannot_check ? "35;1" : "31;1", word));
+}
+
+constexpr size_t kWarningLines = 3;  // the default text's warnings; the rest under --verbose
+
+// A failing case in one short figure; another verdict by its reason.
+std::string case_figure(const CaseOutcome& c) {
+    if (!c.reason.empty()) return c.reason;
+    if (c.verdict != Verdict::failed) return "";
+    const auto& m = c.metrics;
+    if (m.nan_inf) return fmt::format("{} px NaN or Inf", m.nan_inf);
+    return fmt::format("{} px off ({:.1f}%), up to {:.0f} LSB", m.failing, 100.0 * m.failing_fraction, m.max_error);
+}
+
+// A warning's kind: its text with the numbers left out ("raw fragColor: # px with alpha != 1").
+std::string warning_kind(std::string_view w) {
+    std::string out;
+    for (size_t i = 0; i < w.size(); ++i) {
+        const bool digit = w[i] >= '0' && w[i] <= '9';
+        if (!digit) out += w[i];
+        else if (out.empty() || out.back() != '#') out += '#';
+    }
+    return out;
+}
+
+// Each kind of warning once, with the cases it came from: a hard-coded light
+// or alpha 0 warns on every case, with a different count of pixels in each.
+std::vector<std::string> distinct_warnings(const RunReport& r) {
+    std::vector<std::string> out;
+    for (const auto& s : r.shaders)
+        for (const auto& w : s.warnings) out.push_back(w);
+    struct Kind {
+        std::string key, first_text, first_case;
+        size_t cases = 0;
+    };
+    std::vector<Kind> kinds;
+    for (const auto& c : r.cases)
+        for (const auto& w : c.warnings) {
+            const std::string key = warning_kind(w);
+            auto it = std::find_if(kinds.begin(), kinds.end(), [&](const Kind& k) { return k.key == key; });
+            if (it == kinds.end()) kinds.push_back({key, w, c.name, 1});
+            else ++it->cases;
+        }
+    for (const auto& k : kinds)
+        out.push_back(k.cases == 1 ? k.first_case + ": " + k.first_text
+                                   : fmt::format("{} and {} more cases: {}", k.first_case, k.cases - 1, k.first_text));
+    return out;
+}
+
+std::string checked_line(const RunReport& r) {
+    std::string what;
+    for (const auto& s : r.shaders) what += (what.empty() ? "" : "; ") + s.vertex + " + " + s.fragment;
+    const std::string task = r.task.empty() ? "" : " --task " + r.task;
+    if (what.empty()) return fmt::format("glint {}{}: {} cases", r.command, task, r.cases.size());
+    return fmt::format("glint {}{}: {} against {} case{}", r.command, task, what, r.cases.size(),
+                       r.cases.size() == 1 ? "" : "s");
+}
+
+// What a student reads: what was checked, the answer, a line per case when a
+// case did not pass (a passing check stays within about ten lines).
+void write_student_report(std::ostream& out, const RunReport& r, bool colour) {
+    out << checked_line(r) << "\n";
+    const StudentAnswer answer = student_answer(r);
+    const ExitCode code = r.exit_code();
+    const char* verdict_paint = code == ExitCode::pass ? "32;1" : code == ExitCode::cannot_check ? "35;1" : "31;1";
+    for (const auto& line : answer.lines()) {
+        if (line == answer.verdict)
+            out << paint(colour, verdict_paint, line) << "\n";
+        else if (line == answer.diagnosis && r.diagnosis && !r.diagnosis->name.empty())
+            out << paint(colour, "33;1", "diagnosis: ") << line.substr(std::string_view("diagnosis: ").size()) << "\n";
+        else
+            out << line << "\n";
+    }
+    // A rejected shader's messages are the answer: every one of them, as the compiler gave them.
+    for (const auto& s : r.shaders) {
+        if (!s.rejected && s.cannot_check.empty()) continue;
+        for (const auto& d : s.diagnostics) out << "  " << d.format() << "\n";
+        if (!s.cannot_check.empty()) out << paint(colour, "35;1", "cannot check: ") << s.cannot_check << "\n";
+    }
+    if (const std::string note = sixteen_bit_text(r); !note.empty()) out << note << "\n";
+    const std::vector<std::string> warnings = distinct_warnings(r);
+    for (size_t i = 0; i < std::min(warnings.size(), kWarningLines); ++i)
+        out << paint(colour, "33", "warning: ") << warnings[i] << "\n";
+    if (warnings.size() > kWarningLines)
+        out << fmt::format("and {} more warnings (--verbose)\n", warnings.size() - kWarningLines);
+    if (!r.ran_cases()) return;
+
+    const bool all_passed = std::all_of(r.cases.begin(), r.cases.end(), [](const CaseOutcome& c) {
+        return c.verdict == Verdict::passed || c.verdict == Verdict::not_applicable;
+    });
+    if (all_passed) {
+        // Only the not-applicable cases need a word: why they did not count.
+        std::vector<std::string> reasons;
+        for (const auto& c : r.cases)
+            if (c.verdict == Verdict::not_applicable &&
+                std::find(reasons.begin(), reasons.end(), c.reason) == reasons.end())
+                reasons.push_back(c.reason);
+        for (size_t i = 0; i < std::min<size_t>(reasons.size(), 2); ++i) out << "not applicable: " << reasons[i] << "\n";
+        return;
+    }
+    size_t width = 4;
+    for (const auto& c : r.cases) width = std::max(width, c.name.size());
+    out << "\n";
+    for (const auto& c : r.cases) {
+        const std::string verdict = fmt::format("{:<7}", verdict_name(c.verdict));
+        const std::string figure = case_figure(c);
+        out << "  " << paint(colour, verdict_colour(c.verdict), verdict) << " "
+            << (figure.empty() ? c.name : fmt::format("{:<{}}  {}", c.name, width, figure)) << "\n";
+    }
+    out << "every figure per case: --verbose (or --json FILE, --report DIR)\n";
+}
+
+}  // namespace
+
+void write_text_report(std::ostream& out, const RunReport& r, bool colour, bool verbose) {
+    if (verbose) write_verbose_report(out, r, colour);
+    else write_student_report(out, r, colour);
 }
 
 }  // namespace glint

@@ -37,17 +37,24 @@ size_t undrawn_pixels(const RasterResult& raster, const Image<uint8_t>& drawn) {
     return n;
 }
 
-std::string raw_warning(const RawAnomalies& a) {
+// The raw image's anomalies, `risky` ones (NaN, Inf, alpha != 1: the canvas
+// shows them in ways the student did not mean) or the others (a channel above 1
+// or below 0, which the canvas clamps: a correct Phong shader's highlight
+// goes above 1 wherever ka + kd + ks does).
+std::string raw_text(const RawAnomalies& a, bool risky) {
     std::string w;
     const auto add = [&](size_t n, const char* what) {
         if (n) w += fmt::format("{}{} px {}", w.empty() ? "" : ", ", n, what);
     };
-    add(a.negative, "with a negative channel");
-    add(a.above_one, "with a channel above 1");
-    add(a.nan, "NaN");
-    add(a.inf, "Inf");
-    add(a.alpha_not_one, "with alpha != 1");
-    return w.empty() ? w : "raw fragColor: " + w;
+    if (risky) {
+        add(a.nan, "NaN");
+        add(a.inf, "Inf");
+        add(a.alpha_not_one, "with alpha != 1");
+    } else {
+        add(a.negative, "with a negative channel");
+        add(a.above_one, "with a channel above 1");
+    }
+    return w.empty() ? w : "raw fragColor: " + w + (risky ? "" : " (the canvas clamps it to 0..1)");
 }
 
 }  // namespace
@@ -162,12 +169,15 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
             else out.warnings.push_back(why);
             out.verdict = Verdict::failed;
         }
-        if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
+        if (std::string w = raw_text(out.raw, true); !w.empty()) out.warnings.push_back(std::move(w));
+        if (std::string w = raw_text(out.raw, false); !w.empty()) out.notes.push_back(std::move(w));
+        // The reference's own undefined or ill-conditioned pixels are the case's
+        // matter, not the student's: a note.
         if (cmp.metrics.undefined)
-            out.warnings.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",
+            out.notes.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",
                                                cmp.metrics.undefined, undefined_ops_text(cmp.metrics.undefined_ops)));
         if (cmp.metrics.ill_conditioned)
-            out.warnings.push_back(fmt::format("{} px left without a verdict: ill-conditioned (a correct fp32 evaluation "
+            out.notes.push_back(fmt::format("{} px left without a verdict: ill-conditioned (a correct fp32 evaluation "
                                                "may land more than half the range away)", cmp.metrics.ill_conditioned));
         if (!options.references_dir.empty()) {
             out.reference_drift = reference_drift(exact_image(ref), options.references_dir, c.name);

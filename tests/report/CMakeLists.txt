@@ -26,3 +26,31 @@ add_test(NAME report/html-in-chromium
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/html_in_chromium.cmake)
 set_tests_properties(report/html-in-chromium PROPERTIES
   SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 600 LABELS report)
+
+# Issue 19: the default text of a failing check (a buggy corpus shader with a
+# pinned diagnosis) and of a passing one (the bundled solution), per task:
+# line counts, the diagnosis's place, no internal mistake name.
+set(glint_output_limit_shaders
+  "lambert:gamma-applied" "gouraud:camera-from-view-translation" "phong:normal-not-renormalised"
+  "blinn-phong:camera-from-view-translation" "flat:ambient-without-object-color")
+foreach(entry IN LISTS glint_output_limit_shaders)
+  string(REPLACE ":" ";" parts "${entry}")
+  list(GET parts 0 task)
+  list(GET parts 1 shader)
+  set(buggy "${PROJECT_SOURCE_DIR}/tests/corpus/${task}/buggy/${shader}")
+  if(NOT EXISTS "${buggy}/diagnosis.txt")
+    message(FATAL_ERROR "${buggy}: output-limits needs a buggy shader with a pinned diagnosis.txt")
+  endif()
+  add_test(NAME report/output-limits/${task}/failing
+           COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DTASK=${task} -DKIND=failing
+                   -DVERT=${buggy}/shader.vert -DFRAG=${buggy}/shader.frag -DSOURCE=${PROJECT_SOURCE_DIR}
+                   -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output-limits/${task}/failing -DMESHES=${GLINT_TEST_MESHES}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/output_limits.cmake)
+  add_test(NAME report/output-limits/${task}/passing
+           COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DTASK=${task} -DKIND=passing
+                   -DVERT=${PROJECT_SOURCE_DIR}/shaders/${task}.vert -DFRAG=${PROJECT_SOURCE_DIR}/shaders/${task}.frag
+                   -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/output-limits/${task}/passing
+                   -DMESHES=${GLINT_TEST_MESHES} -P ${CMAKE_CURRENT_SOURCE_DIR}/output_limits.cmake)
+  set_tests_properties(report/output-limits/${task}/failing report/output-limits/${task}/passing
+                       PROPERTIES LABELS report TIMEOUT 600)
+endforeach()

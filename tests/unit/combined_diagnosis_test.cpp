@@ -2,7 +2,8 @@
 // from each case's evidence, written by hand (no image, no GL). It pins the
 // rules: three quarters of the failing cases, decisive cases only when there
 // are any, silence with the candidates when two mistakes tie, the fit's
-// consistency from case to case, a structural mistake before the fit.
+// consistency from case to case, a structural mistake before the fit (and
+// without the fit's figures).
 #include <optional>
 #include <vector>
 
@@ -155,9 +156,10 @@ TEST(CombinedDiagnosis, AStructuralMistakeBeatsTheFit) {
     ASSERT_TRUE(d);
     EXPECT_EQ(d->name, "kd-omitted");
     EXPECT_DOUBLE_EQ(d->rmse, 0.7);
-    // The fit's figures still come along, as what it saw.
-    EXPECT_DOUBLE_EQ(d->fit_ratios.at(Parameter::kd), 0.5);
-    EXPECT_EQ(d->fit_text, "the material parameters are off: kd is 0.50x the case's");
+    // The fit's figures are symptoms of the structural mistake, not a second
+    // cause: neither JSON's diagnosis.fit nor the text carries them (issue 19).
+    EXPECT_TRUE(d->fit_ratios.empty());
+    EXPECT_EQ(d->fit_text, "");
 }
 
 }  // namespace

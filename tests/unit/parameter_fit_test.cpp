@@ -151,5 +151,18 @@ TEST(ParameterFit, ExplainsOnlyWithAtMostOnePercentOfItsPixelsFailing) {
     EXPECT_FALSE(many.explains);
 }
 
+// Issue 19: a shader writing alpha 0 shows a black image; with no channel off
+// the clamp the fit has nothing to fit (residual 0, every term undetermined)
+// and must not "explain" the image with the case's parameters.
+TEST(ParameterFit, ABlackImageExplainsNothing) {
+    const Scene case_scene = phong_sphere();
+    Rgba8Image black = shown_of(case_scene);
+    for (auto& p : black.pixels) p = {0, 0, 0, 255};
+    const ParameterFit f = fit(case_scene, black);
+    EXPECT_FALSE(f.explains);
+    EXPECT_TRUE(std::none_of(f.parameters.begin(), f.parameters.end(),
+                             [](const FittedParameter& p) { return p.determined; }));
+}
+
 }  // namespace
 }  // namespace glint

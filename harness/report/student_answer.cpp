@@ -1,0 +1,83 @@
+#include "report/student_answer.hpp"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+namespace glint {
+namespace {
+
+constexpr size_t kNamedCases = 3;  // "seen in" names this many cases, then counts the rest
+
+bool shows(const CaseOutcome& c, const Diagnosis& d) {
+    if (c.verdict != Verdict::failed) return false;
+    for (const auto& m : c.explaining)
+        if (m.name == d.name) return true;
+    // A fit diagnosis (no catalogue mistake of that name): the cases the fit explains.
+    // (only a fit diagnosis carries the fit's ratios).
+    return !d.fit_ratios.empty() && c.fit && c.fit->explains;
+}
+
+std::string verdict_line(const RunReport& r) {
+    std::string counts = fmt::format("{} passed", r.count(Verdict::passed));
+    size_t failing = 0;
+    for (const auto& c : r.cases) failing += is_failure(c.verdict);
+    if (failing) counts += fmt::format(", {} failed", failing);
+    if (const size_t na = r.count(Verdict::not_applicable)) counts += fmt::format(", {} not applicable", na);
+    return fmt::format("verdict: {} ({})", run_verdict_word(r), counts);
+}
+
+}  // namespace
+
+std::string mistake_words(const RunReport& r, const std::string& name) {
+    if (r.diagnosis && r.diagnosis->name == name && !r.diagnosis->description.empty()) return r.diagnosis->description;
+    for (const auto& c : r.cases)
+        for (const auto& m : c.explaining)
+            if (m.name == name && !m.description.empty()) return m.description;
+    std::string words = name;
+    std::replace(words.begin(), words.end(), '-', ' ');
+    std::replace(words.begin(), words.end(), '+', ',');
+    return words;
+}
+
+std::vector<std::string> StudentAnswer::lines() const {
+    std::vector<std::string> out{verdict};
+    if (!diagnosis.empty()) out.push_back(diagnosis);
+    for (const auto& c : candidates) out.push_back("  - " + c);
+    if (!change.empty()) out.push_back(change);
+    // A verified repair ("fix: ...") goes here, right after the change to make.
+    if (!seen_in.empty()) out.push_back(seen_in);
+    return out;
+}
+
+StudentAnswer student_answer(const RunReport& r) {
+    StudentAnswer a;
+    a.verdict = verdict_line(r);
+    if (!r.ran_cases()) return a;
+    const size_t compared_failures = r.count(Verdict::failed);
+    if (!r.diagnosis) {
+        if (compared_failures) a.diagnosis = "diagnosis: none; no known mistake explains the failing images clearly";
+        return a;
+    }
+    const Diagnosis& d = *r.diagnosis;
+    if (d.name.empty()) {
+        a.diagnosis = "diagnosis: none; glint cannot tell which of these mistakes it is, each explains the failing "
+                      "cases as well:";
+        for (const auto& name : d.also_possible) a.candidates.push_back(mistake_words(r, name));
+        return a;
+    }
+    a.diagnosis = "diagnosis: " + mistake_words(r, d.name);
+    if (!d.advice.empty()) a.change = "change: " + d.advice;
+    std::vector<std::string> names;
+    for (const auto& c : r.cases)
+        if (shows(c, d)) names.push_back(c.name);
+    if (!names.empty()) {
+        std::string listed;
+        for (size_t i = 0; i < std::min(names.size(), kNamedCases); ++i) listed += (i ? ", " : "") + names[i];
+        if (names.size() > kNamedCases) listed += fmt::format(" and {} more", names.size() - kNamedCases);
+        a.seen_in = fmt::format("seen in: {} of the {} failing cases: {}", names.size(), compared_failures, listed);
+    }
+    return a;
+}
+
+}  // namespace glint
