@@ -19,6 +19,7 @@ bool shows(const CaseOutcome& c, const Diagnosis& d) {
 }
 
 std::string verdict_line(const RunReport& r) {
+    if (r.cases.empty()) return fmt::format("verdict: {}", run_verdict_word(r));  // rejected, or nothing to check
     std::string counts = fmt::format("{} passed", r.count(Verdict::passed));
     size_t failing = 0;
     for (const auto& c : r.cases) failing += is_failure(c.verdict);

@@ -175,6 +175,7 @@ std::string checked_line(const RunReport& r) {
     for (const auto& s : r.shaders) what += (what.empty() ? "" : "; ") + s.vertex + " + " + s.fragment;
     const std::string task = r.task.empty() ? "" : " --task " + r.task;
     if (what.empty()) return fmt::format("glint {}{}: {} cases", r.command, task, r.cases.size());
+    if (r.cases.empty()) return fmt::format("glint {}{}: {}", r.command, task, what);  // rejected before any case
     return fmt::format("glint {}{}: {} against {} case{}", r.command, task, what, r.cases.size(),
                        r.cases.size() == 1 ? "" : "s");
 }
