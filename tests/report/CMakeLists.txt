@@ -6,6 +6,7 @@ if(NOT GLINT_DATA_TESTS_ONLY)
     gradescope_report_test.cpp
     html_report_test.cpp
     cannot_check_report_test.cpp
+    student_answer_test.cpp
   )
   target_include_directories(glint_report_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(glint_report_tests PRIVATE glint_core GTest::gtest_main)
