@@ -30,12 +30,15 @@ endif()
 function(glint_project_test name code)
   cmake_parse_arguments(PARSE_ARGV 2 t "" "MATCH" "")
   set(match_args)
+  set(detail)
   if(DEFINED t_MATCH)
     set(match_args "-DMATCH=${t_MATCH}")
+    # The regexes read per-case lines and the closing verdict line: the verbose text's (issue 19).
+    set(detail --verbose)
   endif()
   add_test(NAME "project/${name}"
            COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} ${match_args} -P "${expect_exit_script}" --
-                   $<TARGET_FILE:glint> check ${t_UNPARSED_ARGUMENTS} ${glint_root_args} ${glint_mesh_args})
+                   $<TARGET_FILE:glint> check ${t_UNPARSED_ARGUMENTS} ${detail} ${glint_root_args} ${glint_mesh_args})
   set_tests_properties("project/${name}" PROPERTIES FIXTURES_REQUIRED glint_projects LABELS project)
 endfunction()
 
