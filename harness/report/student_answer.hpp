@@ -12,11 +12,12 @@
 namespace glint {
 
 struct StudentAnswer {
-    std::string verdict;              // "verdict: FAIL (9 passed, 18 failed)"
-    std::string diagnosis;            // "diagnosis: <what is wrong>", or a sentence that no mistake is named; "" when nothing failed a comparison
+    std::string verdict;    // "verdict: FAIL (9 passed, 18 failed)"
+    std::string diagnosis;  // "diagnosis: <what is wrong>", or a sentence that no mistake is named; "" when nothing
+                            // failed a comparison
     std::vector<std::string> candidates;  // the mistakes that explain it equally, in words (no diagnosis named)
-    std::string change;               // "change: <what in the code to change>"; "" when unknown
-    std::string seen_in;              // "seen in: 14 of the 18 failing cases: a, b, c and 11 more"
+    std::string change;                   // "change: <what in the code to change>"; "" when unknown
+    std::string seen_in;                  // "seen in: 14 of the 18 failing cases: a, b, c and 11 more"
 
     // The lines in their order (empty ones left out).
     std::vector<std::string> lines() const;

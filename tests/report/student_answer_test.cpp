@@ -2,13 +2,14 @@
 // (issue 19): the answer says what is wrong, what to change and where, in
 // words; without a named mistake it says so, with the candidates in words;
 // the default text leaves the detail (and every internal name) to --verbose.
+#include "report/student_answer.hpp"
+
 #include <algorithm>
 #include <sstream>
 
 #include <gtest/gtest.h>
 
 #include "report/outcome_text.hpp"
-#include "report/student_answer.hpp"
 #include "report/text_report.hpp"
 #include "report_fixtures.hpp"
 
