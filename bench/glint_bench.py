@@ -32,6 +32,8 @@ def main():
     ap.add_argument("--submissions", type=int, default=20)
     ap.add_argument("--task", default="phong")
     ap.add_argument("--buggy", default="light-reversed", help="tests/corpus/TASK/buggy/NAME for the failing check")
+    ap.add_argument("--repair-sample", type=int, default=12,
+                    help="buggy corpus shaders of TASK (evenly spaced) for the repair search's extra time (0: skip)")
     a = ap.parse_args()
     root = a.root
     glint = a.glint or os.path.join(root, "build/release/harness/glint")
@@ -157,6 +159,31 @@ def main():
     t_fail = median_wall([glint, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag"] + common, R, ok=(1,))
     say(f"glint check, buggy {a.buggy}, wall", t_fail, "s")
     say("failing check / passing check", t_fail / t_check, "x")
+
+    # 4b. The repair search: a failing check's extra wall time over the same
+    #     check with --no-fix, and the search's own time from its JSON, over a
+    #     sample of the task's buggy corpus (each check once, the two back to back).
+    if a.repair_sample > 0:
+        buggy_dir = f"{root}/tests/corpus/{task}/buggy"
+        names = sorted(os.listdir(buggy_dir))
+        step = max(1, len(names) // a.repair_sample)
+        extra, search, fixed = [], [], 0
+        for name in names[::step][:a.repair_sample]:
+            d = f"{buggy_dir}/{name}"
+            args = [l.strip() for l in open(f"{d}/args.txt")] if os.path.exists(f"{d}/args.txt") else []
+            cmd = [glint, "check", "--task", task, f"{d}/shader.vert", f"{d}/shader.frag"] + args + common + ["--timeout", "60"]
+            out = os.path.join(work, "repair.json")
+            t_with = run(cmd + ["--json", out], ok=(0, 1, 2, 5))[0]
+            t_without = run(cmd + ["--no-fix"], ok=(0, 1, 2, 5))[0]
+            extra.append(t_with - t_without)
+            r = json.load(open(out))
+            if r.get("repair_search"):
+                search.append(r["repair_search"]["ms"] / 1000.0)
+            fixed += r.get("fix") is not None
+        q = lambda xs, f: sorted(xs)[min(len(xs) - 1, int(f * len(xs)))] if xs else float("nan")
+        say(f"repair search, {len(extra)} buggy {task}, extra wall median", statistics.median(extra), "s",
+            f"p90 {q(extra, 0.9):.2f} s; search's own median {statistics.median(search) if search else float('nan'):.2f} s, "
+            f"p90 {q(search, 0.9):.2f} s; {fixed} of {len(extra)} fixed")
 
     # 5. grade throughput.
     subs = os.path.join(work, "subs")

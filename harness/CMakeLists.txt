@@ -62,6 +62,7 @@ add_library(glint_core STATIC
   outcome/run_report.cpp
   outcome/outcome_json.cpp
   report/text_report.cpp
+  report/fix_text.cpp
   report/image_report.cpp
   report/outcome_text.cpp
   report/html_report.cpp
@@ -74,6 +75,8 @@ add_library(glint_core STATIC
   run/reference_images.cpp
   run/suite_runner.cpp
   run/isolated_validation.cpp
+  repair/repair_candidates.cpp
+  repair/repair_search.cpp
   check/data_paths.cpp
   check/check_args.cpp
   check/check_run.cpp

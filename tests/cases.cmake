@@ -66,6 +66,7 @@ endfunction()
 set(corpus_results "${CMAKE_CURRENT_BINARY_DIR}/corpus-results")
 file(GLOB glint_corpus_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*/*/*")
 set(corpus_tasks)
+set(corpus_fix_tasks)
 foreach(dir IN LISTS glint_corpus_dirs)
   if(NOT IS_DIRECTORY "${dir}")
     continue()
@@ -115,6 +116,33 @@ foreach(dir IN LISTS glint_corpus_dirs)
     string(REPLACE ";" "," fit "${fit}")
     list(APPEND expect_args "-DFIT=${fit}")
   endif()
+  # fix.txt (buggy): the repair search's pinned outcome, `FILE:LINE: BEFORE → AFTER`
+  # per change or `none`; the repaired pair is written beside the entry's
+  # result and checked again by corpus-fix/<task>/... (exit 0 expected).
+  set(fixed_dir "${corpus_results}/${rel}.fixed")
+  if(category STREQUAL "buggy" AND EXISTS "${dir}/fix.txt")
+    list(APPEND expect_args "-DFIX_FILE=${dir}/fix.txt")
+    set(fix_args --task ${task} "${fixed_dir}/shader.vert" "${fixed_dir}/shader.frag" ${extra} --timeout 60 --no-fix
+                 ${glint_root_args} ${glint_mesh_args})
+    list(APPEND extra --fix-out "${fixed_dir}")
+    file(STRINGS "${dir}/fix.txt" fix_first LIMIT_COUNT 1)
+    if(NOT fix_first STREQUAL "none")
+      set(fix_json_args)
+      foreach(a IN LISTS fix_args)
+        json_string(quoted "${a}")
+        list(APPEND fix_json_args "${quoted}")
+      endforeach()
+      string(JOIN ", " fix_json_args ${fix_json_args})
+      json_string(quoted_fix_name "${rel}")
+      string(REPLACE "-" "_" fix_var "${task}")
+      list(APPEND corpus_fix_tasks "${task}")
+      list(APPEND corpus_fix_entries_${fix_var} "{\"name\": ${quoted_fix_name}, \"args\": [${fix_json_args}]}")
+      add_test(NAME "corpus-fix/${rel}"
+               COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DRESULT=${corpus_results}-fixed/${rel}
+                       -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+      set_tests_properties("corpus-fix/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-fix-${task}")
+    endif()
+  endif()
   if(category STREQUAL "unbound")
     list(APPEND expect_args "-DMATCH=cannot check: .*--bind [A-Za-z_]+=1,1,1.*verdict: CANNOT CHECK")
   endif()
@@ -155,6 +183,23 @@ foreach(task IN LISTS corpus_tasks)
                    $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
   # A task's whole corpus, diagnoses included, in one process: past the preset's per-test limit.
   set_tests_properties("corpus-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-${task}" TIMEOUT 3600)
+endforeach()
+# Every pinned fix, its repaired pair (written by corpus-batch/<task> with
+# --fix-out) checked again in one batch per task: each must pass.
+if(corpus_fix_tasks)
+  list(REMOVE_DUPLICATES corpus_fix_tasks)
+endif()
+foreach(task IN LISTS corpus_fix_tasks)
+  string(REPLACE "-" "_" var "${task}")
+  string(JOIN ",\n " entries ${corpus_fix_entries_${var}})
+  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-fixed.json")
+  file(WRITE "${list_file}.new" "[${entries}]\n")
+  file(COPY_FILE "${list_file}.new" "${list_file}" ONLY_IF_DIFFERENT)
+  add_test(NAME "corpus-fix-batch/${task}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+                   $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}-fixed")
+  set_tests_properties("corpus-fix-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-fix-${task}"
+                       FIXTURES_REQUIRED "corpus-${task}" TIMEOUT 3600)
 endforeach()
 
 # 3. The CLI's contract.

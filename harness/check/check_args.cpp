@@ -73,6 +73,12 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
         ->allow_extra_args(false)
         ->take_all();
     add_common_options(cmd, args.common, true);
+    cmd->add_flag("--no-fix", args.no_fix,
+                  "no repair search: by default a failing pair's small edits (normalize a read, swap reflect's "
+                  "arguments, reverse a difference, ...) are rendered and judged again against the same references, "
+                  "and an edit with which every case passes is shown as a fix");
+    cmd->add_option("--fix-out", args.fix_out,
+                    "write the repaired shader pair (a verified fix) to DIR, with the student's file names");
     cmd->add_option("--precision", args.precision,
                     "browser (default): mediump and lowp run at highp, as desktop browsers run them, and a shader "
                     "that asks for them is also run as written and told whether it would pass at 16 bits (as phones "

@@ -41,6 +41,8 @@ struct CheckArgs {
     std::string task, vert, frag, project, assets, submission, cross_check;
     std::string precision = "browser", convention = "shaderlab";
     std::vector<std::string> binds, params;
+    bool no_fix = false;     // --no-fix: no repair search after a failing check
+    std::string fix_out;     // --fix-out DIR: the repaired pair, with the student's file names
 };
 
 // check's options and positional arguments.

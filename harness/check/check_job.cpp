@@ -12,6 +12,7 @@
 #include "check/submission.hpp"
 #include "check/submission_files.hpp"
 #include "project/project_case.hpp"
+#include "repair/repair_search.hpp"
 #include "run/isolated_validation.hpp"
 #include "project/project_file.hpp"
 #include "scene/param_overrides.hpp"
@@ -198,6 +199,15 @@ ExitCode CheckJob::State::finish(RunReport report, std::ostream& out, std::ostre
         warnings.insert(warnings.begin(), ours.begin(), ours.end());
     }
 
+    if (!a.fix_out.empty() && report.repair && report.repair->fix) {
+        const RepairCandidate& fix = *report.repair->fix;
+        const fs::path dir = a.fix_out;
+        std::error_code ec;
+        fs::create_directories(dir, ec);
+        if (ec) throw OutputError(fmt::format("--fix-out {}: {}", dir.string(), ec.message()));
+        write_file_atomically(dir / fs::path(group.shaders.vertex.name).filename(), fix.vertex);
+        write_file_atomically(dir / fs::path(group.shaders.fragment.name).filename(), fix.fragment);
+    }
     const std::optional<CrossCheckSummary> cross = cross_check(report);
     const ExitCode code = glint::finish(report, a.common, out, colour);
     if (cross) {
@@ -279,6 +289,12 @@ SuiteJob CheckJob::suite() const {
         // The cross-check compares llvmpipe's images in memory: the child sends them.
         options.keep_images = true;
         options.send_shown_images = true;
+    }
+    if (!s_->a.no_fix) {
+        RepairOptions repair;
+        // The search shares the child's CPU limit with the cases: it stops before it.
+        repair.cpu_limit_s = s_->a.common.no_isolation ? 0.0 : s_->a.common.timeout_s;
+        options.after_failing_group = [repair](const GroupRun& run) { return repair_search(run, repair); };
     }
     return {{s_->group}, std::move(options), s_->a.common.limits()};
 }

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <span>
 
@@ -145,12 +146,12 @@ bool still_running(const Screened& on_sample, const Tolerance& tolerance, size_t
 // There a correct variant may fail at the plain tolerance as much as a wrong
 // one (a highlight over a whole plane at shininess 10^6), so the grid cannot
 // tell them apart and every variant is judged in full, its spread included.
-bool stiff_where_failing(const Scene& scene, const RasterResult& r, const ReferenceImage& reference,
-                         const Formulation& f, const Sample& sample) {
+bool stiff_where_failing(const RasterResult& r, const Sample& sample,
+                         const std::function<Conditioning(const std::vector<uint8_t>&)>& spread_at) {
     const std::vector<uint32_t>& failing = sample.failing;
     if (failing.empty()) return false;
     const std::vector<uint8_t> mask = candidates_of(failing, r);
-    const Conditioning c = std::move(estimate_conditioning(scene, std::span(&reference, 1), std::span(&f, 1), &mask)[0]);
+    const Conditioning c = spread_at(mask);
     size_t stiff = 0;
     for (uint32_t p : failing)
         for (uint32_t k = r.first[p]; k < r.first[p + 1]; ++k)
@@ -167,41 +168,97 @@ bool worth_a_full_look(const CompareMetrics& m, const CompareMetrics& closest) {
     return m.rmse <= 0.5 * closest.rmse || m.failing_fraction <= 0.5 * closest.failing_fraction;
 }
 
+// The memo's full reference of each accepted formulation in `which` that it
+// lacks, shaded together (formulations sharing a geometry share its evaluation).
+void shade_missing(const Scene& scene, JudgeMemo& m, const std::vector<size_t>& which) {
+    std::vector<Formulation> fs;
+    std::vector<size_t> index;
+    for (size_t i : which)
+        if (!m.refs[i]) {
+            fs.push_back(m.accepted[i]);
+            index.push_back(i);
+        }
+    if (fs.empty()) return;
+    std::vector<ReferenceImage> shaded = shade_references(scene, m.raster, fs, nullptr, m.vertices.get());
+    for (size_t k = 0; k < index.size(); ++k) m.refs[index[k]] = std::move(shaded[k]);
+}
+
+// Formulation i's spread at the candidates `mask` marks (every one when null),
+// zero elsewhere: what a fresh estimate at `mask` returns. Only candidates no
+// earlier call estimated are estimated now.
+Conditioning spread_at(const Scene& scene, JudgeMemo& m, size_t i, const std::vector<uint8_t>* mask) {
+    const size_t n = m.raster->candidates.size();
+    if (m.estimated[i].size() != n) {
+        m.spreads[i].spread.assign(n, 0.0f);
+        m.estimated[i].assign(n, 0);
+    }
+    const auto wanted = [&](size_t k) { return !mask || mask->empty() || (*mask)[k]; };
+    std::vector<uint8_t> missing(n, 0);
+    bool any = false;
+    for (size_t k = 0; k < n; ++k)
+        if (wanted(k) && !m.estimated[i][k]) missing[k] = 1, any = true;
+    if (any) {
+        const Conditioning c = std::move(
+            estimate_conditioning(scene, std::span(&*m.refs[i], 1), std::span(&m.accepted[i], 1), &missing)[0]);
+        for (size_t k = 0; k < n; ++k)
+            if (missing[k]) {
+                m.spreads[i].spread[k] = c.spread[k];
+                m.estimated[i][k] = 1;
+            }
+    }
+    Conditioning out;
+    out.spread.assign(n, 0.0f);
+    for (size_t k = 0; k < n; ++k)
+        if (wanted(k)) out.spread[k] = m.spreads[i].spread[k];
+    return out;
+}
+
 }  // namespace
 
 Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance& tolerance,
-                const JudgeOptions& options) {
+                const JudgeOptions& options, JudgeMemo* memo) {
     Judgement j;
     Stopwatch reference_time;
-    const auto raster = rasterise_scene(scene, tolerance.coverage_margin);
-    VertexCache<double> vertices;
-    const std::vector<Formulation> accepted = accepted_formulations(scene.task);
-    const auto pass = [&](size_t i, CompareResult&& cmp, std::vector<ReferenceImage>& refs) {
+    JudgeMemo local;
+    JudgeMemo& m = memo ? *memo : local;
+    if (!m.raster) {
+        m.raster = rasterise_scene(scene, tolerance.coverage_margin);
+        m.accepted = accepted_formulations(scene.task);
+        m.refs.assign(m.accepted.size(), std::nullopt);
+        m.spreads.assign(m.accepted.size(), Conditioning{});
+        m.estimated.assign(m.accepted.size(), {});
+    }
+    const auto& raster = m.raster;
+    VertexCache<double>& vertices = *m.vertices;
+    const std::vector<Formulation>& accepted = m.accepted;
+    // The image judged against: the memo keeps its own (a later image needs it).
+    const auto reference = [&](size_t i) { return memo ? ReferenceImage(*m.refs[i]) : std::move(*m.refs[i]); };
+    const auto pass = [&](size_t i, CompareResult&& cmp) {
         j.passed = true;
         j.variant = accepted[i].name;
         j.result = std::move(cmp);
-        j.reference = std::move(refs[i]);
+        j.reference = reference(i);
         return std::move(j);
     };
 
     // 1. The reference alone, at the plain tolerance: most images match it,
     //    and then no fp32 spread is needed anywhere.
-    std::vector<ReferenceImage> refs(accepted.size());
-    refs[0] = std::move(shade_references(scene, raster, std::span(accepted.data(), 1), nullptr, &vertices)[0]);
+    shade_missing(scene, m, {0});
+    const ReferenceImage& ref0 = *m.refs[0];
     j.reference_ms += reference_time.ms();
     std::vector<CompareResult> cmp(accepted.size());
     std::vector<Conditioning> spreads(accepted.size());
     if (options.estimate_spread) {
         Stopwatch t;
-        spreads[0] = estimate_conditioning(scene, refs[0], accepted[0]);
+        spreads[0] = spread_at(scene, m, 0, nullptr);
         j.reference_ms += t.ms();
     }
     {
         Stopwatch c;
-        cmp[0] = compare_images(student, refs[0], tolerance, options.estimate_spread ? &spreads[0] : nullptr);
+        cmp[0] = compare_images(student, ref0, tolerance, options.estimate_spread ? &spreads[0] : nullptr);
         j.compare_ms += c.ms();
     }
-    if (cmp[0].metrics.passed) return pass(0, std::move(cmp[0]), refs);
+    if (cmp[0].metrics.passed) return pass(0, std::move(cmp[0]));
 
     // 2. The accepted variants, first on a sample of pixels: where the
     //    reference fails, a student who wrote a variant matches it. Only the
@@ -209,37 +266,51 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
     //    in full (sharing the reference's geometry where they only reweigh its
     //    terms) and compared at the plain tolerance. Each keeps its own
     //    undefined operations: a correct shader written as a variant deserves
-    //    what the reference gets.
+    //    what the reference gets. A variant the memo holds in full is compared
+    //    on the sample as it is (the same candidates, the same values).
     std::vector<bool> full(accepted.size(), false);
     full[0] = true;
     {
         Stopwatch t;
-        const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
         const Sample sample = screening_pixels(cmp[0], tolerance.lsb);
-        const std::vector<Screened> on_sample =
-            screen(scene, raster, variants, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
+        std::vector<Formulation> unshaded;
+        std::vector<size_t> unshaded_index;
+        for (size_t i = 1; i < accepted.size(); ++i)
+            if (!m.refs[i]) {
+                unshaded.push_back(accepted[i]);
+                unshaded_index.push_back(i);
+            }
+        std::vector<Screened> on_sample(accepted.size() - 1);
+        const std::vector<Screened> screened =
+            screen(scene, raster, unshaded, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
+        for (size_t k = 0; k < unshaded_index.size(); ++k) on_sample[unshaded_index[k] - 1] = screened[k];
+        for (size_t i = 1; i < accepted.size(); ++i) {
+            if (!m.refs[i] || on_sample[i - 1].all.pixels) continue;
+            on_sample[i - 1].all = compare_images(student, *m.refs[i], tolerance, nullptr, NanOutput::fails, &sample.all).metrics;
+            on_sample[i - 1].grid = compare_images(student, *m.refs[i], tolerance, nullptr, NanOutput::fails, &sample.grid).metrics;
+        }
         const double scale = double(cmp[0].metrics.pixels) / double(std::max<size_t>(1, sample.grid.size()));
-        const bool stiff = stiff_where_failing(scene, *raster, refs[0], accepted[0], sample);
+        const bool stiff = stiff_where_failing(*raster, sample, [&](const std::vector<uint8_t>& mask) {
+            return spread_at(scene, m, 0, &mask);
+        });
         size_t closest_on_sample = 0;
         for (size_t i = 0; i < on_sample.size(); ++i) {
             if (closer(on_sample[i].all, on_sample[closest_on_sample].all)) closest_on_sample = i;
             full[i + 1] = stiff || still_running(on_sample[i], tolerance, cmp[0].metrics.failing, scale);
         }
         if (!on_sample.empty()) full[closest_on_sample + 1] = true;
-        std::vector<Formulation> running;
+        std::vector<size_t> running;
         for (size_t i = 1; i < accepted.size(); ++i)
-            if (full[i]) running.push_back(accepted[i]);
-        std::vector<ReferenceImage> shaded = shade_references(scene, raster, running, nullptr, &vertices);
-        for (size_t i = 1, k = 0; i < accepted.size(); ++i)
-            if (full[i]) refs[i] = std::move(shaded[k++]);
+            if (full[i]) running.push_back(i);
+        shade_missing(scene, m, running);
         j.reference_ms += t.ms();
         Stopwatch c;
         for (size_t i = 1; i < accepted.size(); ++i) {
             if (!full[i]) continue;
-            cmp[i] = compare_images(student, refs[i], tolerance);
+            cmp[i] = compare_images(student, *m.refs[i], tolerance);
             if (cmp[i].metrics.passed) {
                 j.compare_ms += c.ms();
-                return pass(i, std::move(cmp[i]), refs);
+                return pass(i, std::move(cmp[i]));
             }
         }
         j.compare_ms += c.ms();
@@ -256,21 +327,21 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
     std::vector<size_t> near;
     for (size_t i = 0; i < accepted.size(); ++i) {
         if (!full[i]) continue;
-        const CompareMetrics& m = cmp[i].metrics;
-        const bool few = double(m.failing) <= std::max(64.0, kNearFailingFraction * double(m.judged));
-        if (few && m.failing <= 2 * nearest_failing + 64) near.push_back(i);
+        const CompareMetrics& mm = cmp[i].metrics;
+        const bool few = double(mm.failing) <= std::max(64.0, kNearFailingFraction * double(mm.judged));
+        if (few && mm.failing <= 2 * nearest_failing + 64) near.push_back(i);
     }
     std::sort(near.begin(), near.end(), [&](size_t a, size_t b) { return closer(cmp[a].metrics, cmp[b].metrics); });
     if (near.size() > kMaxNear) near.resize(kMaxNear);
     for (size_t i : near) {
         Stopwatch t;
         const auto mask = failing_candidates(cmp[i], *raster, tolerance.lsb);
-        spreads[i] = std::move(estimate_conditioning(scene, std::span(&refs[i], 1), std::span(&accepted[i], 1), &mask)[0]);
+        spreads[i] = spread_at(scene, m, i, &mask);
         j.reference_ms += t.ms();
         Stopwatch c;
-        cmp[i] = compare_images(student, refs[i], tolerance, &spreads[i]);
+        cmp[i] = compare_images(student, *m.refs[i], tolerance, &spreads[i]);
         j.compare_ms += c.ms();
-        if (cmp[i].metrics.passed) return pass(i, std::move(cmp[i]), refs);
+        if (cmp[i].metrics.passed) return pass(i, std::move(cmp[i]));
     }
 
     size_t closest = 0;
@@ -280,7 +351,7 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
     j.closest_variant = cmp[closest].metrics;
     if (!options.diagnose) {
         j.result = std::move(cmp[0]);
-        j.reference = std::move(refs[0]);
+        j.reference = reference(0);
         return j;
     }
 
@@ -293,22 +364,22 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
     const Conditioning* reference_spread = spreads[0].spread.empty() ? nullptr : &spreads[0];
     const Sample sample = screening_pixels(cmp[closest], tolerance.lsb);
     const CompareMetrics closest_on_sample =
-        compare_images(student, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
+        compare_images(student, *m.refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
                        NanOutput::fails, &sample.all)
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
     const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
-                                                  &refs[0].candidate_undefined);
+                                                  &ref0.candidate_undefined);
     std::vector<Formulation> promising;
     for (size_t i = 0; i < mistakes.size(); ++i)
         if (worth_a_full_look(screened[i].all, closest_on_sample)) promising.push_back(mistakes[i]);
     std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
     for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
-        shaded.candidate_undefined = refs[0].candidate_undefined;
+        shaded.candidate_undefined = ref0.candidate_undefined;
         // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
-        const CompareResult m = compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan);
-        MistakeMatch match{promising[i].name, promising[i].description, m.metrics.rmse, m.metrics.failing_fraction,
+        const CompareResult mc = compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan);
+        MistakeMatch match{promising[i].name, promising[i].description, mc.metrics.rmse, mc.metrics.failing_fraction,
                            promising[i].advice, promising[i].undone_by};
         if (!explains(match, j.closest_variant)) return;
         auto it = best.find(match.name);
@@ -317,7 +388,7 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
     for (auto& [name, match] : best) j.explaining.push_back(std::move(match));
     std::sort(j.explaining.begin(), j.explaining.end(), [](const auto& a, const auto& b) { return a.rmse < b.rmse; });
     j.result = std::move(cmp[0]);
-    j.reference = std::move(refs[0]);
+    j.reference = reference(0);
     j.fit = fit_parameters(scene, j.reference, student.shown, tolerance, j.closest_variant.rmse);
     j.diagnose_ms = diagnose_time.ms();
     return j;

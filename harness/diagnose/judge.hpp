@@ -3,6 +3,7 @@
 // reference or one of the task's accepted variants? If not, which known
 // mistake — a structural one from the catalogue, or wrong parameters found by
 // the fit — explains it much better than every accepted variant?
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -12,6 +13,7 @@
 #include "case/tolerance.hpp"
 #include "diagnose/parameter_fit.hpp"
 #include "reference/reference_renderer.hpp"
+#include "reference/shading_samples.hpp"
 #include "scene/scene.hpp"
 
 namespace glint {
@@ -47,8 +49,28 @@ struct JudgeOptions {
     bool estimate_spread = false; // the reference's fp32 spread at every pixel (glint stability), not only where needed
 };
 
+// What judging one case has computed of the CPU reference: the rasterisation,
+// each accepted formulation shaded in full (as judging first needed it), and
+// each one's fp32 spread at the candidates it was estimated at. A memo makes
+// judging another image of the same scene (the repair search's candidates,
+// harness/repair/) run the same steps, with the same tolerance and the same
+// accepted variants, without evaluating anything twice: what one image needed
+// is looked up for the next, and only what none before needed is computed.
+// Values are per candidate and do not depend on the image, so a memoised
+// judgement is bit for bit the one a fresh judge() gives. Not thread-safe: one
+// memo per case, used by one thread at a time.
+struct JudgeMemo {
+    std::shared_ptr<const RasterResult> raster;
+    std::vector<Formulation> accepted;
+    std::vector<std::optional<ReferenceImage>> refs;  // parallel to accepted
+    std::vector<Conditioning> spreads;                // parallel to accepted; valid where `estimated`
+    std::vector<std::vector<uint8_t>> estimated;      // per candidate
+    std::unique_ptr<VertexCache<double>> vertices = std::make_unique<VertexCache<double>>();
+};
+
+// `memo`: reuse and extend what earlier judgements of the same scene computed.
 Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance& tolerance,
-                const JudgeOptions& options = {});
+                const JudgeOptions& options = {}, JudgeMemo* memo = nullptr);
 
 // A mistake explaining an image by its failing pixels needs at least this many
 // failing against the closest accepted formulation: fewer are noise.

@@ -272,7 +272,64 @@ nlohmann::json accounting_json(const RunReport& r) {
     return out;
 }
 
+nlohmann::json candidate_json(const std::optional<RepairCandidate>& c, bool with_sources) {
+    if (!c || c->changes.empty()) return nullptr;
+    nlohmann::json changes = nlohmann::json::array();
+    for (const RepairChange& ch : c->changes)
+        changes.push_back({{"edit", ch.edit}, {"file", ch.file}, {"line", ch.line}, {"column", ch.column},
+                           {"before", ch.before}, {"after", ch.after}});
+    // The first change at the top level: most repairs are one edit.
+    const RepairChange& first = c->changes.front();
+    nlohmann::json out = {{"file", first.file}, {"line", first.line}, {"column", first.column},
+                          {"before", first.before}, {"after", first.after}, {"edit", first.edit},
+                          {"changes", changes}, {"cases_passing", c->cases_passing}, {"cases_total", c->cases_total}};
+    if (with_sources) {
+        out["vertex"] = c->vertex;
+        out["fragment"] = c->fragment;
+    }
+    return out;
+}
+
+std::optional<RepairCandidate> candidate_from_json(const nlohmann::json& j) {
+    if (!j.is_object()) return std::nullopt;
+    RepairCandidate c;
+    for (const auto& ch : j.value("changes", nlohmann::json::array()))
+        c.changes.push_back({ch.value("edit", ""), ch.value("file", ""), ch.value("line", 0), ch.value("column", 0),
+                             ch.value("before", ""), ch.value("after", "")});
+    c.cases_passing = j.value("cases_passing", size_t(0));
+    c.cases_total = j.value("cases_total", size_t(0));
+    c.vertex = j.value("vertex", "");
+    c.fragment = j.value("fragment", "");
+    if (c.changes.empty()) return std::nullopt;
+    return c;
+}
+
+nlohmann::json search_json(const RepairResult& r) {
+    return {{"candidates", r.candidates}, {"compiled", r.compiled}, {"renders", r.renders}, {"ms", r.ms},
+            {"stopped", r.stopped}};
+}
+
 }  // namespace
+
+nlohmann::json repair_to_json(const RepairResult& r, bool with_sources) {
+    nlohmann::json out = search_json(r);
+    out["fix"] = candidate_json(r.fix, with_sources);
+    out["closer"] = candidate_json(r.closer, with_sources);
+    return out;
+}
+
+RepairResult repair_from_json(const nlohmann::json& j) {
+    RepairResult r;
+    if (!j.is_object()) return r;
+    r.fix = candidate_from_json(j.value("fix", nlohmann::json()));
+    r.closer = candidate_from_json(j.value("closer", nlohmann::json()));
+    r.candidates = j.value("candidates", size_t(0));
+    r.compiled = j.value("compiled", size_t(0));
+    r.renders = j.value("renders", size_t(0));
+    r.ms = j.value("ms", 0.0);
+    r.stopped = j.value("stopped", "");
+    return r;
+}
 
 nlohmann::json to_json(const RunReport& r) {
     nlohmann::json shaders = nlohmann::json::array();
@@ -305,6 +362,9 @@ nlohmann::json to_json(const RunReport& r) {
             {"diagnosis", diagnosis},
             {"cannot_check", cannot_check_text(r)},
             {"at_16_bits", sixteen},
+            {"fix", r.repair ? candidate_json(r.repair->fix, false) : nlohmann::json()},
+            {"closer", r.repair ? candidate_json(r.repair->closer, false) : nlohmann::json()},
+            {"repair_search", r.repair ? search_json(*r.repair) : nlohmann::json()},
             {"summary",
              {{"passed", r.count(Verdict::passed)},
               {"failed", r.count(Verdict::failed)},

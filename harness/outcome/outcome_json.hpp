@@ -20,5 +20,8 @@ nlohmann::json shader_to_json(const ShaderReport& s);
 // The inverse, for what an isolated child reported before it died (no images).
 CaseOutcome case_from_json(const nlohmann::json& j);
 ShaderReport shader_from_json(const nlohmann::json& j);
+// The repair search's result; with_sources: the repaired pair's text too (the child's event).
+nlohmann::json repair_to_json(const RepairResult& r, bool with_sources);
+RepairResult repair_from_json(const nlohmann::json& j);
 
 }  // namespace glint

@@ -8,6 +8,7 @@
 #include "gl/egl_context.hpp"
 #include "outcome/case_outcome.hpp"
 #include "outcome/exit_code.hpp"
+#include "outcome/repair_result.hpp"
 #include "shader/shader_source.hpp"
 
 namespace glint {
@@ -42,6 +43,9 @@ struct RunReport {
     std::vector<ShaderReport> shaders;
     std::vector<CaseOutcome> cases;
     std::optional<Diagnosis> diagnosis;
+    // The repair search on a failing pair (nullopt: it did not run: a passing
+    // pair, --no-fix, or a verdict other than FAIL).
+    std::optional<RepairResult> repair;
     double wall_ms = 0.0;
 
     size_t count(Verdict v) const;

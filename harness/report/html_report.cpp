@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "report/fix_text.hpp"
 #include "report/outcome_text.hpp"
 #include "util/atomic_file.hpp"
 #include "util/base64.hpp"
@@ -83,6 +84,8 @@ code, pre, .mono { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; 
 .diagnosis { font-size: 15px; margin: 8px 0; padding: 8px 12px; background: #fff8c5; border: 1px solid #e4c461;
              border-radius: 6px; }
 .diagnosis.none { background: #f6f8fa; border-color: var(--line); }
+.fix { margin: 8px 0; padding: 8px 12px; background: #fff; border: 1px solid var(--line); border-radius: 6px; }
+.fix pre { margin: 2px 0; font-size: 13px; } .fix .del { background: #ffebe9; } .fix .add { background: #dafbe1; }
 .meta { color: var(--muted); margin: 4px 0 0; }
 .box { background: #fff; border: 1px solid var(--line); border-radius: 8px; padding: 12px 16px; margin: 12px 0; }
 .box.failing { border-left: 4px solid var(--fail); }
@@ -282,6 +285,15 @@ std::string html_report(const RunReport& r, const fs::path& dir) {
     else if (!diagnosis.empty())
         h += fmt::format("<p class=\"diagnosis{}\" id=\"diagnosis\">{}</p>\n", r.diagnosis ? "" : " none",
                          esc(diagnosis));
+    // The repair search's verified fix (or closer edit) as a diff of the student's lines.
+    if (r.repair && (r.repair->fix || r.repair->closer)) {
+        const RepairCandidate& c = r.repair->fix ? *r.repair->fix : *r.repair->closer;
+        h += fmt::format("<div class=\"fix\" id=\"{}\"><p>{}</p>\n", r.repair->fix ? "fix" : "closer", esc(fix_text(r)));
+        for (const RepairChange& ch : c.changes)
+            h += fmt::format("<pre>{}:{}</pre><pre class=\"del\">- {}</pre><pre class=\"add\">+ {}</pre>\n", esc(ch.file),
+                             ch.line, esc(ch.before), esc(ch.after));
+        h += "</div>\n";
+    }
     h += fmt::format("<p class=\"meta\">{} · {:.0f} ms · {}</p>\n", esc(run_counts_text(r)), r.wall_ms,
                      esc(r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version));
     if (const std::string note = sixteen_bit_text(r); !note.empty())

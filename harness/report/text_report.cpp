@@ -8,6 +8,7 @@
 #include <fmt/ranges.h>
 #include <unistd.h>
 
+#include "report/fix_text.hpp"
 #include "report/outcome_text.hpp"
 
 namespace glint {
@@ -104,6 +105,7 @@ void write_text_report(std::ostream& out, const RunReport& r, bool colour) {
         if (named) out << paint(colour, "33;1", prefix) << diagnosis.substr(prefix.size()) << "\n";
         else out << diagnosis << "\n";
     }
+    if (const std::string fix = fix_text(r); !fix.empty()) out << fix << "\n";
     if (const std::string note = sixteen_bit_text(r); !note.empty()) out << note << "\n";
     size_t failing = 0;
     for (const auto& c : r.cases) failing += is_failure(c.verdict);

@@ -123,7 +123,7 @@ RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRen
     return rc;
 }
 
-CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& options) {
+CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& options, JudgeMemo* memo) {
     CaseOutcome out = std::move(rc.outcome);
     if (!rc.scene) return out;
     try {
@@ -133,7 +133,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
 
         out.raw = scan_raw(student.raw);
         const ParallelScope reference_threads(unsigned(options.reference_threads));
-        Judgement j = judge(scene, student, c.tolerance, {options.diagnose, options.estimate_spread});
+        Judgement j = judge(scene, student, c.tolerance, {options.diagnose, options.estimate_spread}, memo);
         out.times.reference_ms = j.reference_ms;
         out.times.compare_ms = j.compare_ms;
         out.times.diagnose_ms = j.diagnose_ms;
@@ -192,8 +192,9 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
     return out;
 }
 
-CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options) {
-    return judge_case(render_case(shader, c, renderer, options), c, options);
+CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options,
+                     JudgeMemo* memo) {
+    return judge_case(render_case(shader, c, renderer, options), c, options, memo);
 }
 
 }  // namespace glint

@@ -8,9 +8,12 @@
 #include "case/case_scene.hpp"
 #include "gl/gl_renderer.hpp"
 #include "outcome/case_outcome.hpp"
+#include "outcome/repair_result.hpp"
 #include "run/shader_under_test.hpp"
 
 namespace glint {
+
+struct GroupRun;
 
 struct RunOptions {
     std::filesystem::path mesh_dir;         // where OBJ meshes are found
@@ -29,9 +32,16 @@ struct RunOptions {
     int progress_fd = -1;                   // isolated child: JSON lines about each shader and case, as they finish
     int judge_threads = 1;                  // cases judged at once, beside the GL thread rendering the next
     int reference_threads = 1;              // threads one case's reference may use (util/parallel.hpp)
+    // After a group's cases are judged and reported, in the process that
+    // judged them (isolated: the child, under the same limits), when a case
+    // FAILED and every other one passed, failed or does not apply: the repair
+    // search (harness/repair/, set by check/), which renders edited pairs
+    // against the judged cases' memoised references. Null: no search.
+    std::function<std::optional<RepairResult>(const GroupRun&)> after_failing_group;
 };
 
-CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
+CaseOutcome run_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options,
+                     JudgeMemo* memo = nullptr);
 
 // run_case in its two halves, so that cases can be judged on other threads
 // while the GL thread renders the next one. The render half does everything
@@ -42,7 +52,10 @@ struct RenderedCase {
     GlRenderer::Output rendered;
 };
 RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
-CaseOutcome judge_case(RenderedCase&& rendered, const CaseFile& c, const RunOptions& options);
+// memo: keep what the reference computed (and reuse what it holds) for judging
+// other images of the same case later (judge.hpp, JudgeMemo).
+CaseOutcome judge_case(RenderedCase&& rendered, const CaseFile& c, const RunOptions& options,
+                       JudgeMemo* memo = nullptr);
 
 // The case once more with the pair as written, for a shader that asks for
 // mediump or lowp (llvmpipe runs them at 16 bits, as phones do): judged against

@@ -50,8 +50,13 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     // case's time). Each judged case is reported as it finishes, so a report
     // line never waits on a later render that hangs; the report keeps case order.
     std::mutex emitting;
-    const auto finish = [&](const CaseFile* c, RenderedCase rendered) {
-        CaseOutcome outcome = judge_case(std::move(rendered), *c, options);
+    // Each case's reference is kept when a repair search may follow (it
+    // re-judges edited pairs against it; judge.hpp, JudgeMemo).
+    std::vector<JudgeMemo> memos(options.after_failing_group ? g.cases.size() : 0);
+    const size_t first_case = report.cases.size();
+    const auto finish = [&](size_t index, RenderedCase rendered) {
+        const CaseFile* c = g.cases[index];
+        CaseOutcome outcome = judge_case(std::move(rendered), *c, options, memos.empty() ? nullptr : &memos[index]);
         if (options.on_case_judged) options.on_case_judged(outcome);
         const std::lock_guard lock(emitting);
         emit(options, {{"event", "case"}, {"case", case_to_json(outcome, options.send_shown_images)}});
@@ -63,7 +68,8 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
         judging.pop_front();
     };
     try {
-        for (const CaseFile* c : g.cases) {
+        for (size_t index = 0; index < g.cases.size(); ++index) {
+            const CaseFile* c = g.cases[index];
             {
                 const std::lock_guard lock(emitting);
                 emit(options, {{"event", "case_start"}, {"name", c->name}});
@@ -74,10 +80,10 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
                 emit(options, {{"event", "case_rendered"}, {"name", c->name}});
             }
             if (options.judge_threads <= 1) {
-                report.cases.push_back(finish(c, std::move(rendered)));
+                report.cases.push_back(finish(index, std::move(rendered)));
                 continue;
             }
-            judging.push_back(std::async(std::launch::async, finish, c, std::move(rendered)));
+            judging.push_back(std::async(std::launch::async, finish, index, std::move(rendered)));
             while (judging.size() >= size_t(options.judge_threads)) collect_oldest();
         }
         while (!judging.empty()) collect_oldest();
@@ -86,6 +92,21 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
             if (f.valid()) f.wait();  // no thread outlives what it reads
         throw;
     }
+    // The verdicts are in: the parent keeps them whatever happens after this
+    // line (a repair search that runs out of the child's time or memory costs
+    // only the search; collect_group).
+    emit(options, {{"event", "cases_done"}});
+    if (!options.after_failing_group) return;
+    const std::vector<CaseOutcome> outcomes(report.cases.begin() + long(first_case), report.cases.end());
+    const auto judged = [](const CaseOutcome& o) {
+        return o.verdict == Verdict::passed || o.verdict == Verdict::failed || o.verdict == Verdict::not_applicable;
+    };
+    const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.verdict == Verdict::failed; });
+    if (!failed || !std::all_of(outcomes.begin(), outcomes.end(), judged) || outcomes.size() != g.cases.size()) return;
+    std::optional<RepairResult> repair = options.after_failing_group(GroupRun{g, *shader, outcomes, memos, renderer, options});
+    if (!repair) return;
+    emit(options, {{"event", "repair"}, {"repair", repair_to_json(*repair, true)}});
+    report.repair = std::move(repair);
 }
 
 using SixteenBitResults = std::vector<std::pair<std::string, SixteenBitRun>>;
@@ -127,6 +148,7 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
     std::string rendering, child_error, input_error, output_error;
     std::vector<std::string> judging;
     std::vector<CaseOutcome> done;
+    bool cases_done = false;
     for (const auto& line : child.lines) {
         const auto j = nlohmann::json::parse(line, nullptr, false);
         if (j.is_discarded()) continue;
@@ -144,13 +166,31 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
             done.push_back(case_from_json(j["case"]));
             std::erase(judging, done.back().name);
         }
+        if (event == "cases_done") cases_done = true;
+        if (event == "repair") report.repair = repair_from_json(j["repair"]);
         if (event == "error") child_error = j.value("message", "");
         if (event == "input_error") input_error = j.value("message", "");
         if (event == "output_error") output_error = j.value("message", "");
     }
     if (!input_error.empty()) throw InputError(input_error);
     if (!output_error.empty()) throw OutputError(output_error);
-    const bool finished = child.kind == ChildOutcome::Kind::exited && child.exit_code == 0;
+    const bool exited = child.kind == ChildOutcome::Kind::exited && child.exit_code == 0;
+    if (cases_done && !exited) {
+        // Every case was judged before the child stopped: what stopped it was
+        // the repair search, which never costs a verdict.
+        for (const CaseFile* c : g.cases)
+            for (CaseOutcome& o : done)
+                if (o.name == c->name) {
+                    report.cases.push_back(std::move(o));
+                    break;
+                }
+        RepairResult stopped = report.repair.value_or(RepairResult{});
+        if (!report.repair || stopped.stopped.empty())
+            stopped.stopped = fmt::format("the search was stopped: {}", child.describe());
+        report.repair = std::move(stopped);
+        return;
+    }
+    const bool finished = exited;
     const Verdict interrupted = child.kind == ChildOutcome::Kind::timed_out ? Verdict::timed_out : Verdict::crashed;
     const std::string why = child.describe() + (child_error.empty() ? "" : ": " + child_error);
     // The case the child was on when it stopped: the one being rendered (a
@@ -292,6 +332,7 @@ void run_suites_in_workers(const std::vector<SuiteJob>& jobs, const WorkerPoolOp
                 if (!part.gl.renderer.empty()) report.gl = part.gl;
                 for (auto& s : part.shaders) report.shaders.push_back(std::move(s));
                 for (auto& c : part.cases) report.cases.push_back(std::move(c));
+                if (part.repair) report.repair = std::move(part.repair);
             }
             if (wants_sixteen_bit_pass(report))
                 for (const SuiteGroup& g : jobs[j].groups) add_sixteen_bit_note(g, jobs[j].options, jobs[j].limits, report);

@@ -21,6 +21,19 @@ struct SuiteGroup {
     std::vector<const CaseFile*> cases;
 };
 
+// A group whose cases were just judged, as RunOptions::after_failing_group
+// sees it: in the process that judged them, with the GL context's renderer and
+// each case's memoised reference, so that edited pairs can be rendered and
+// judged against exactly what the student's pair was judged against.
+struct GroupRun {
+    const SuiteGroup& group;
+    const ShaderUnderTest& shader;
+    const std::vector<CaseOutcome>& outcomes;  // parallel to group.cases
+    std::vector<JudgeMemo>& memos;             // parallel to group.cases
+    GlRenderer& renderer;
+    const RunOptions& options;                 // the options the cases ran with
+};
+
 // In this process. Throws InputError for an unbindable shader input.
 RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& options);
 

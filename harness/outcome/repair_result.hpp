@@ -1,0 +1,38 @@
+#pragma once
+// What the repair search (harness/repair/, issue 20) found for a failing
+// shader pair: an edit of the student's own line with which every case passes
+// (a fix), or the edit that made the most cases pass without all of them
+// (closer: never called a fix). Each one was rendered and judged again, in the
+// child that judged the student's pair, against the same references.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace glint {
+
+// One edit, as the student sees it: their file, line and column, and the line before and after.
+struct RepairChange {
+    std::string edit;  // repair_edit_name, e.g. "normalize-read"
+    std::string file;  // the student's file name
+    int line = 0, column = 0;
+    std::string before, after;  // the whole line, without its terminator, trimmed of its indentation
+};
+
+struct RepairCandidate {
+    std::vector<RepairChange> changes;  // one, or two for a two-edit repair
+    size_t cases_passing = 0, cases_total = 0;
+    std::string vertex, fragment;  // the repaired pair's text (--fix-out writes it)
+};
+
+struct RepairResult {
+    std::optional<RepairCandidate> fix;     // every case passes
+    std::optional<RepairCandidate> closer;  // no fix: the edit that passes the most cases, more than the student's
+    size_t candidates = 0;                  // edits generated (single and two-edit)
+    size_t compiled = 0;                    // those both compilers accepted
+    size_t renders = 0;                     // case renders the search made
+    double ms = 0.0;
+    std::string stopped;  // why the search ended before trying every candidate; "" when it did not
+};
+
+}  // namespace glint

@@ -1,0 +1,405 @@
+#include "repair/repair_candidates.hpp"
+
+#include <algorithm>
+#include <map>
+#include <optional>
+#include <stdexcept>
+
+#include "shader/glsl_tokens.hpp"
+#include "shader/source_rewriter.hpp"
+
+namespace glint {
+namespace {
+
+constexpr size_t npos = size_t(-1);
+
+// One stage's tokens and which of them an edit may touch.
+struct Stream {
+    Stage stage;
+    const TokenizedSource& src;
+    std::vector<bool> editable;
+    std::map<size_t, size_t> match;  // bracket -> its partner, both ways
+
+    size_t size() const { return src.tokens.size(); }
+    const Token& at(size_t i) const { return src.tokens[i]; }
+    bool is(size_t i, std::string_view s) const { return i < size() && at(i).is(s); }
+    bool ident(size_t i) const { return i < size() && at(i).kind == TokenKind::identifier; }
+    bool span_editable(size_t a, size_t b) const {
+        if (a > b || b >= size()) return false;
+        for (size_t k = a; k <= b; ++k)
+            if (!editable[k]) return false;
+        return true;
+    }
+    size_t partner(size_t i) const {
+        const auto it = match.find(i);
+        return it == match.end() ? npos : it->second;
+    }
+    // The tokens [a, b] as one line of text: spellings, a space where the source had whitespace.
+    std::string text(size_t a, size_t b) const {
+        std::string out;
+        for (size_t k = a; k <= b; ++k) {
+            if (k > a && at(k).offset > at(k - 1).end()) out += ' ';
+            out += at(k).spelling;
+        }
+        return out;
+    }
+};
+
+Stream make_stream(Stage stage, const TokenizedSource& src) {
+    Stream s{stage, src, std::vector<bool>(src.tokens.size(), true), {}};
+    // Directives and everything between #if/#ifdef/#ifndef and its #endif
+    // (it may be disabled) stay as they are.
+    int depth = 0;
+    for (const Directive& d : src.directives) (void)d;
+    std::vector<size_t> open;
+    for (size_t i = 0; i < src.tokens.size(); ++i) {
+        const Token& t = src.tokens[i];
+        if (const Directive* d = src.directive_of(t)) {
+            s.editable[i] = false;
+            if (size_t(t.directive) < src.directives.size() && i == d->first_token) {
+                if (d->name == "if" || d->name == "ifdef" || d->name == "ifndef") ++depth;
+                if (d->name == "endif" && depth > 0) --depth;
+            }
+            continue;
+        }
+        if (depth > 0) s.editable[i] = false;
+        if (t.is("(") || t.is("[")) open.push_back(i);
+        if ((t.is(")") || t.is("]")) && !open.empty()) {
+            s.match[open.back()] = i;
+            s.match[i] = open.back();
+            open.pop_back();
+        }
+    }
+    return s;
+}
+
+// The last token of the primary expression (with calls, swizzles, indexing) starting at i.
+size_t primary_end(const Stream& s, size_t i) {
+    if (i >= s.size()) return npos;
+    size_t e;
+    if (s.ident(i)) {
+        e = i;
+        if (s.is(i + 1, "(")) e = s.partner(i + 1);
+    } else if (s.at(i).kind == TokenKind::number) {
+        e = i;
+    } else if (s.is(i, "(")) {
+        e = s.partner(i);
+    } else {
+        return npos;
+    }
+    while (e != npos) {
+        if (s.is(e + 1, ".") && s.ident(e + 2)) e += 2;
+        else if (s.is(e + 1, "[")) e = s.partner(e + 1);
+        else break;
+    }
+    return e;
+}
+
+// The first token of the primary expression ending at i.
+size_t primary_start(const Stream& s, size_t i) {
+    if (i >= s.size()) return npos;
+    size_t b;
+    if (s.ident(i) || s.at(i).kind == TokenKind::number) {
+        b = i;
+    } else if (s.is(i, ")")) {
+        b = s.partner(i);
+        if (b != npos && b > 0 && s.ident(b - 1)) --b;
+    } else if (s.is(i, "]")) {
+        b = s.partner(i);
+        return b == npos || b == 0 ? npos : primary_start(s, b - 1);
+    } else {
+        return npos;
+    }
+    if (b != npos && s.ident(b) && b >= 2 && s.is(b - 1, ".")) return primary_start(s, b - 2);
+    return b;
+}
+
+// The top-level arguments of the call whose '(' is at `open`: [first, last] each.
+std::vector<std::pair<size_t, size_t>> arguments(const Stream& s, size_t open) {
+    std::vector<std::pair<size_t, size_t>> out;
+    const size_t close = s.partner(open);
+    if (close == npos || close == open + 1) return out;
+    size_t start = open + 1;
+    for (size_t k = open + 1; k < close; ++k) {
+        if ((s.is(k, "(") || s.is(k, "[")) && s.partner(k) != npos) {
+            k = s.partner(k);
+            continue;
+        }
+        if (s.is(k, ",")) {
+            out.push_back({start, k - 1});
+            start = k + 1;
+        }
+    }
+    out.push_back({start, close - 1});
+    return out;
+}
+
+bool is_type(std::string_view t) {
+    for (std::string_view n : {"float", "vec2", "vec3", "vec4", "mat3", "mat4", "int", "bool", "void", "highp",
+                                "mediump", "lowp", "in", "out", "uniform", "varying", "attribute", "const"})
+        if (t == n) return true;
+    return false;
+}
+
+// A read of `name` at i: not its declaration, not a member, not assigned to.
+bool is_read(const Stream& s, size_t i) {
+    if (i > 0 && (s.is(i - 1, ".") || is_type(s.at(i - 1).spelling))) return false;
+    if (s.is(i + 1, "=") || s.is(i + 1, "+=") || s.is(i + 1, "-=") || s.is(i + 1, "*=")) return false;
+    return true;
+}
+
+struct Builder {
+    std::vector<CandidateEdit> out;
+    void add(const Stream& s, RepairEdit kind, std::vector<TokenOp> ops) {
+        for (const TokenOp& op : ops)
+            if (!s.span_editable(op.first, op.last)) return;
+        out.push_back({kind, s.stage, std::move(ops)});
+    }
+    static TokenOp wrap(size_t a, size_t b, std::string before, std::string after) {
+        return {a, b, false, "", std::move(before), std::move(after)};
+    }
+    static TokenOp replace(size_t a, size_t b, std::string with) { return {a, b, true, std::move(with), "", ""}; }
+};
+
+// Declared vector inputs of the fragment stage (interpolated values).
+std::vector<std::string> interpolated_vectors(const Stream& s) {
+    std::vector<std::string> out;
+    for (size_t i = 0; i + 2 < s.size(); ++i) {
+        if (!(s.is(i, "in") || s.is(i, "varying"))) continue;
+        size_t k = i + 1;
+        if (s.is(k, "highp") || s.is(k, "mediump") || s.is(k, "lowp")) ++k;
+        if ((s.is(k, "vec3") || s.is(k, "vec4")) && s.ident(k + 1)) out.emplace_back(s.at(k + 1).spelling);
+    }
+    return out;
+}
+
+void normalize_reads(const Stream& s, Builder& b) {
+    // Reads of interpolated vectors (fragment stage).
+    if (s.stage == Stage::fragment) {
+        const auto names = interpolated_vectors(s);
+        for (size_t i = 0; i < s.size(); ++i) {
+            if (!s.ident(i) || std::find(names.begin(), names.end(), s.at(i).spelling) == names.end()) continue;
+            if (!is_read(s, i)) continue;
+            if (i >= 2 && s.is(i - 1, "(") && s.is(i - 2, "normalize") && s.is(i + 1, ")")) continue;
+            b.add(s, RepairEdit::normalize_read, {Builder::wrap(i, i, "normalize(", ")")});
+        }
+    }
+    // The value a local vector is initialised with: `vec3 l = lightPosition - p;`.
+    for (size_t i = 0; i + 3 < s.size(); ++i) {
+        if (!s.is(i, "vec3") || !s.ident(i + 1) || !s.is(i + 2, "=")) continue;
+        size_t e = i + 3;
+        while (e < s.size() && !s.is(e, ";") && !s.is(e, ",")) {
+            if ((s.is(e, "(") || s.is(e, "[")) && s.partner(e) != npos) e = s.partner(e);
+            ++e;
+        }
+        if (e >= s.size() || e == i + 3) continue;
+        const size_t first = i + 3, last = e - 1;
+        if (s.is(first, "normalize") && s.partner(first + 1) == last) continue;
+        b.add(s, RepairEdit::normalize_read, {Builder::wrap(first, last, "normalize(", ")")});
+    }
+}
+
+void reflect_edits(const Stream& s, Builder& b) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "reflect") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 2) continue;
+        const auto [a0, a1] = args[0];
+        const auto [c0, c1] = args[1];
+        b.add(s, RepairEdit::swap_reflect_arguments,
+              {Builder::replace(a0, c1, s.text(c0, c1) + ", " + s.text(a0, a1))});
+        if (s.is(a0, "-") && a1 > a0) b.add(s, RepairEdit::negate_reflect_incident, {Builder::replace(a0, a0, "")});
+        else b.add(s, RepairEdit::negate_reflect_incident, {Builder::wrap(a0, a1, "-(", ")")});
+    }
+}
+
+bool binary_left_context(const Stream& s, size_t start) {
+    return start == 0 || !(s.is(start - 1, "*") || s.is(start - 1, "/") || s.is(start - 1, "-") || s.is(start - 1, "."));
+}
+
+void reverse_differences(const Stream& s, const Reflection& r, Builder& b) {
+    for (size_t i = 1; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "-")) continue;
+        const size_t le = i - 1;
+        const size_t ls = primary_start(s, le);
+        if (ls == npos) continue;  // unary minus
+        const size_t re = primary_end(s, i + 1);
+        if (re == npos || s.is(re + 1, "*") || s.is(re + 1, "/") || s.is(re + 1, ".")) continue;
+        if (!binary_left_context(s, ls)) continue;
+        b.add(s, RepairEdit::reverse_difference, {Builder::replace(ls, re, s.text(i + 1, re) + " - " + s.text(ls, le))});
+    }
+    // A direction read as it is or negated: `normalize(lightDirection)` for `-lightDirection`.
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i)) continue;
+        const std::string name(s.at(i).spelling);
+        const bool vec3 = std::any_of(r.uniforms.begin(), r.uniforms.end(), [&](const ReflectedVariable& u) {
+            return u.name == name && u.type == GlslType::vec3;
+        });
+        if (!vec3 || s.is(i + 1, ".") || s.is(i + 1, "[")) continue;
+        if (i > 0 && s.is(i - 1, "-") && primary_start(s, i - 2 < i ? i - 2 : npos) == npos)
+            b.add(s, RepairEdit::reverse_difference, {Builder::replace(i - 1, i - 1, "")});
+        else if (i == 0 || !s.is(i - 1, "-"))
+            b.add(s, RepairEdit::reverse_difference, {Builder::wrap(i, i, "(-", ")")});
+    }
+}
+
+void clamp_dots(const Stream& s, Builder& b) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "dot") || !s.is(i + 1, "(")) continue;
+        const size_t close = s.partner(i + 1);
+        if (close == npos) continue;
+        if (i >= 2 && s.is(i - 1, "(") && (s.is(i - 2, "max") || s.is(i - 2, "clamp"))) continue;
+        if (i >= 2 && s.is(i - 1, "(") && s.is(i - 2, "abs") && s.partner(i - 1) == close + 1) {
+            b.add(s, RepairEdit::clamp_dot, {Builder::replace(i - 2, i - 2, "max"), Builder::wrap(close + 1, close + 1, ", 0.0", "")});
+            continue;
+        }
+        b.add(s, RepairEdit::clamp_dot, {Builder::wrap(i, close, "max(", ", 0.0)")});
+    }
+}
+
+std::optional<GlslType> uniform_type(const Reflection& r, std::string_view name) {
+    for (const auto& u : r.uniforms)
+        if (u.name == name && u.array_size == 1) return u.type;
+    return std::nullopt;
+}
+
+void swap_uniforms(const Stream& s, const Reflection& r, Builder& b) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const auto type = uniform_type(r, s.at(i).spelling);
+        if (!type || *type == GlslType::bool_ || *type == GlslType::int_) continue;
+        for (const auto& u : r.uniforms)
+            if (u.type == *type && u.array_size == 1 && u.name != s.at(i).spelling && u.name.find('.') == std::string::npos)
+                b.add(s, RepairEdit::swap_uniform, {Builder::replace(i, i, u.name)});
+    }
+}
+
+void literals_to_uniforms(const Stream& s, const Reflection& r, Builder& b) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "pow") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 2 || args[1].first != args[1].second || s.at(args[1].first).kind != TokenKind::number) continue;
+        for (const auto& u : r.uniforms)
+            if (u.type == GlslType::float_ && u.array_size == 1)
+                b.add(s, RepairEdit::literal_to_uniform, {Builder::replace(args[1].first, args[1].first, u.name)});
+    }
+}
+
+void factors(const Stream& s, const Reflection& r, Builder& b) {
+    for (size_t i = 1; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "*")) continue;
+        const size_t ls = primary_start(s, i - 1);
+        const size_t re = primary_end(s, i + 1);
+        if (ls != npos && binary_left_context(s, ls)) b.add(s, RepairEdit::remove_factor, {Builder::replace(ls, i, "")});
+        if (re != npos && !s.is(re + 1, ".")) b.add(s, RepairEdit::remove_factor, {Builder::replace(i, re, "")});
+    }
+    // A colour factor added to a product that has a colour or coefficient uniform in it.
+    std::vector<std::string> colours;
+    for (const auto& u : r.uniforms)
+        if (u.type == GlslType::vec3 && u.array_size == 1 && u.name.find("olor") != std::string::npos) colours.push_back(u.name);
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const auto type = uniform_type(r, s.at(i).spelling);
+        if (!type || !(*type == GlslType::vec3 || *type == GlslType::float_)) continue;
+        if (!(s.is(i + 1, "*") || (i > 0 && s.is(i - 1, "*")))) continue;
+        for (const auto& c : colours)
+            if (c != s.at(i).spelling) b.add(s, RepairEdit::add_factor, {Builder::wrap(i, i, "", " * " + c)});
+    }
+}
+
+void inverse_transposes(const Stream& s, const Reflection& r, Builder& b) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i)) continue;
+        const auto type = uniform_type(r, s.at(i).spelling);
+        if (!type || !(*type == GlslType::mat4 || *type == GlslType::mat3)) continue;
+        b.add(s, RepairEdit::inverse_transpose_normal, {Builder::wrap(i, i, "transpose(inverse(", "))")});
+    }
+}
+
+void alpha_and_gamma(const Stream& s, Builder& b) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (s.is(i, "pow") && s.is(i + 1, "(")) {
+            const auto args = arguments(s, i + 1);
+            const std::string exponent = args.size() == 2 ? s.text(args[1].first, args[1].second) : "";
+            if (exponent.find("2.2") != std::string::npos || exponent.find("0.45") != std::string::npos ||
+                exponent.find(".454") != std::string::npos)
+                b.add(s, RepairEdit::drop_gamma_pow,
+                      {Builder::replace(i, i + 1, "("),
+                       Builder::replace(args[0].second + 1, s.partner(i + 1), ")")});
+        }
+        if (s.stage == Stage::fragment && s.is(i, "vec4") && s.is(i + 1, "(") && i >= 2 && s.is(i - 1, "=")) {
+            const auto args = arguments(s, i + 1);
+            if ((args.size() == 2 || args.size() == 4) && s.text(args.back().first, args.back().second) != "1.0")
+                b.add(s, RepairEdit::alpha_one, {Builder::replace(args.back().first, args.back().second, "1.0")});
+        }
+    }
+}
+
+}  // namespace
+
+std::vector<CandidateEdit> repair_candidates(const ShaderPair& student, const Reflection& reflection) {
+    Builder b;
+    for (const Stage stage : {Stage::fragment, Stage::vertex}) {
+        const TokenizedSource src = tokenize_glsl(student[stage].text);
+        const Stream s = make_stream(stage, src);
+        normalize_reads(s, b);
+        reflect_edits(s, b);
+        reverse_differences(s, reflection, b);
+        clamp_dots(s, b);
+        swap_uniforms(s, reflection, b);
+        literals_to_uniforms(s, reflection, b);
+        factors(s, reflection, b);
+        inverse_transposes(s, reflection, b);
+        alpha_and_gamma(s, b);
+    }
+    return std::move(b.out);
+}
+
+ShaderPair apply_edits(const ShaderPair& student, const std::vector<const CandidateEdit*>& edits) {
+    ShaderPair out = student;
+    for (const Stage stage : {Stage::vertex, Stage::fragment}) {
+        const std::string& text = student[stage].text;
+        const TokenizedSource src = tokenize_glsl(text);
+        SourceRewriter rw(text);
+        for (const CandidateEdit* e : edits) {
+            if (e->stage != stage) continue;
+            for (const TokenOp& op : e->ops) {
+                const Token& a = src.tokens.at(op.first);
+                const Token& z = src.tokens.at(op.last);
+                if (op.replace) {
+                    rw.erase(a.offset, z.end());
+                    if (!op.with.empty()) rw.insert_before(a, op.with);
+                } else {
+                    rw.wrap(a, z, op.before, op.after);
+                }
+            }
+        }
+        if (rw.empty()) continue;
+        (stage == Stage::vertex ? out.vertex : out.fragment).text = rw.result();
+    }
+    return out;
+}
+
+namespace {
+std::string trimmed(std::string_view line) {
+    const size_t a = line.find_first_not_of(" \t");
+    if (a == std::string_view::npos) return "";
+    const size_t z = line.find_last_not_of(" \t");
+    return std::string(line.substr(a, z - a + 1));
+}
+}  // namespace
+
+EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired) {
+    const std::string& before = student[e.stage].text;
+    const std::string& after = repaired[e.stage].text;
+    const TokenizedSource src = tokenize_glsl(before);
+    const Token& first = src.tokens.at(e.ops.front().first);
+    EditPlace p;
+    p.line = first.line;
+    p.column = first.column;
+    p.before = trimmed(LineIndex(before).line(p.line));
+    p.after = trimmed(LineIndex(after).line(p.line));
+    return p;
+}
+
+}  // namespace glint

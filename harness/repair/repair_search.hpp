@@ -1,0 +1,33 @@
+#pragma once
+// The repair search (issue 20): after a pair FAILED, candidate edits of the
+// student's own tokens (repair_candidates.hpp) are compiled, rendered and
+// judged once more, in the child that judged the student's pair, under its
+// limits, against the references that judgement computed and kept
+// (JudgeMemo): no reference is evaluated a second time. A fix is an edit with
+// which every case the student's pair was judged on passes, by the same judge,
+// tolerance and accepted variants; one that passes more cases than the
+// student's but not all is only `closer`.
+//
+// Why in the same child: the references are the expensive part of a check and
+// live in that process; passing them to another would cost more than
+// rendering. The child writes its verdicts ("cases_done") before the search
+// starts, so a candidate that hangs or exhausts the child's time or memory
+// costs the search, never a verdict (run/suite_runner.cpp, collect_group).
+#include <optional>
+
+#include "outcome/repair_result.hpp"
+#include "run/suite_runner.hpp"
+
+namespace glint {
+
+struct RepairOptions {
+    double wall_budget_s = 8.0;  // the search stops trying new candidates after this
+    double cpu_limit_s = 0.0;    // the child's CPU limit (--timeout): the search stops at 80 % of it; 0 = none
+    size_t max_compiled = 200;   // single edits compiled at most
+    size_t max_pairs = 30;       // two-edit repairs tried at most
+    size_t screen_cases = 3;     // failing cases a candidate must pass before it runs on every case
+};
+
+std::optional<RepairResult> repair_search(const GroupRun& run, const RepairOptions& options = {});
+
+}  // namespace glint

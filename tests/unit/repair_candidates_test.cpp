@@ -1,0 +1,149 @@
+// The repair search's candidate edits (harness/repair/repair_candidates.hpp):
+// each family finds its place on the student's tokens, keeps every line on its
+// number, and never edits a comment, a directive or a conditional region.
+#include <algorithm>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "repair/repair_candidates.hpp"
+#include "shader/glsl_tokens.hpp"
+
+namespace glint {
+namespace {
+
+const std::string kVert = "#version 300 es\nin vec3 p;\nvoid main() { gl_Position = vec4(p, 1.0); }\n";
+
+ShaderPair pair(const std::string& frag) { return {{"s.vert", kVert, 0}, {"s.frag", frag, 0}}; }
+
+Reflection uniforms(std::initializer_list<std::pair<const char*, GlslType>> us) {
+    Reflection r;
+    for (const auto& [n, t] : us) r.uniforms.push_back({n, t, 0, 1});
+    return r;
+}
+
+// The fragment texts every candidate of `kind` produces.
+std::vector<std::string> results(const ShaderPair& p, const Reflection& r, RepairEdit kind) {
+    std::vector<std::string> out;
+    for (const CandidateEdit& e : repair_candidates(p, r)) {
+        if (e.kind != kind) continue;
+        const ShaderPair edited = apply_edits(p, {&e});
+        EXPECT_EQ(count_line_ends(edited.fragment.text), count_line_ends(p.fragment.text));
+        EXPECT_EQ(count_line_ends(edited.vertex.text), count_line_ends(p.vertex.text));
+        out.push_back(edited.fragment.text);
+    }
+    return out;
+}
+
+bool has(const std::vector<std::string>& v, const std::string& s) { return std::find(v.begin(), v.end(), s) != v.end(); }
+
+TEST(RepairCandidates, NormalizeWrapsAnInterpolatedRead) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 vn;\nout vec4 c;\n"
+                          "void main() {\n  vec3 n = vn;\n  c = vec4(n, 1.0);\n}\n";
+    const auto out = results(pair(f), {}, RepairEdit::normalize_read);
+    EXPECT_TRUE(has(out, "#version 300 es\nprecision highp float;\nin vec3 vn;\nout vec4 c;\n"
+                         "void main() {\n  vec3 n = normalize(vn);\n  c = vec4(n, 1.0);\n}\n"));
+    // The declaration is not a read.
+    for (const auto& s : out) EXPECT_EQ(s.find("in vec3 normalize"), std::string::npos);
+}
+
+TEST(RepairCandidates, NormalizeLeavesANormalizedReadAlone) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 vn;\nout vec4 c;\n"
+                          "void main() { c = vec4(normalize(vn), 1.0); }\n";
+    for (const auto& s : results(pair(f), {}, RepairEdit::normalize_read))
+        EXPECT_EQ(s.find("normalize(normalize(vn))"), std::string::npos);
+}
+
+TEST(RepairCandidates, ReflectSwappedAndNegated) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 n;\nin vec3 l;\nout vec4 c;\n"
+                          "void main() { vec3 r = reflect(l, n); c = vec4(r, 1.0); }\n";
+    const auto swapped = results(pair(f), {}, RepairEdit::swap_reflect_arguments);
+    ASSERT_EQ(swapped.size(), 1u);
+    EXPECT_NE(swapped[0].find("reflect(n, l)"), std::string::npos);
+    const auto negated = results(pair(f), {}, RepairEdit::negate_reflect_incident);
+    ASSERT_EQ(negated.size(), 1u);
+    EXPECT_NE(negated[0].find("reflect(-(l), n)"), std::string::npos);
+}
+
+TEST(RepairCandidates, ReverseDifferenceOfALightVector) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 p;\nuniform vec3 lightPosition;\n"
+                          "out vec4 c;\nvoid main() { vec3 l = normalize(p - lightPosition); c = vec4(l, 1.0); }\n";
+    const auto out = results(pair(f), uniforms({{"lightPosition", GlslType::vec3}}), RepairEdit::reverse_difference);
+    bool found = false;
+    for (const auto& s : out) found |= s.find("normalize(lightPosition - p)") != std::string::npos;
+    EXPECT_TRUE(found);
+    // A product's factor is not one side of a difference: `2.0 * a - b` is not reversed as `b - a`.
+    const std::string g = "#version 300 es\nprecision highp float;\nin vec3 a;\nin vec3 b;\nout vec4 c;\n"
+                          "void main() { c = vec4(2.0 * a - b, 1.0); }\n";
+    EXPECT_TRUE(results(pair(g), {}, RepairEdit::reverse_difference).empty());
+}
+
+TEST(RepairCandidates, SwapUniformKeepsItsType) {
+    const std::string f = "#version 300 es\nprecision highp float;\nuniform float kd;\nuniform float ks;\n"
+                          "uniform vec3 objectColor;\nout vec4 c;\nvoid main() { c = vec4(ks * objectColor, 1.0); }\n";
+    const auto r = uniforms({{"kd", GlslType::float_}, {"ks", GlslType::float_}, {"objectColor", GlslType::vec3}});
+    const auto out = results(pair(f), r, RepairEdit::swap_uniform);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_NE(out[0].find("vec4(kd * objectColor"), std::string::npos);
+}
+
+TEST(RepairCandidates, ClampDotAndAlpha) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 n;\nin vec3 l;\nout vec4 c;\n"
+                          "void main() { float d = abs(dot(n, l)); c = vec4(vec3(d), 0.5); }\n";
+    const auto clamped = results(pair(f), {}, RepairEdit::clamp_dot);
+    ASSERT_EQ(clamped.size(), 1u);
+    EXPECT_NE(clamped[0].find("max(dot(n, l), 0.0)"), std::string::npos);
+    const auto alpha = results(pair(f), {}, RepairEdit::alpha_one);
+    ASSERT_EQ(alpha.size(), 1u);
+    EXPECT_NE(alpha[0].find("vec4(vec3(d), 1.0)"), std::string::npos);
+}
+
+TEST(RepairCandidates, DropGammaPow) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 k;\nout vec4 c;\n"
+                          "void main() { c = vec4(pow(k, vec3(1.0 / 2.2)), 1.0); }\n";
+    const auto out = results(pair(f), {}, RepairEdit::drop_gamma_pow);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_NE(out[0].find("vec4((k), 1.0)"), std::string::npos);
+}
+
+TEST(RepairCandidates, NothingInCommentsDirectivesOrConditionals) {
+    // The only dot() is in a comment, a macro and a disabled region: no candidate touches them.
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 n;\nout vec4 c;\n"
+                          "#define D dot(n, n)\n// float x = dot(n, n);\n#if 0\nfloat y = dot(n, n);\n#endif\n"
+                          "void main() { c = vec4(n, 1.0); }\n";
+    EXPECT_TRUE(results(pair(f), {}, RepairEdit::clamp_dot).empty());
+}
+
+TEST(RepairCandidates, PlaceIsTheStudentsLine) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 vn;\nout vec4 c;\n"
+                          "void main() {\n    vec3 n = vn;\n  c = vec4(n, 1.0);\n}\n";
+    const ShaderPair p = pair(f);
+    for (const CandidateEdit& e : repair_candidates(p, {})) {
+        if (e.kind != RepairEdit::normalize_read) continue;
+        const ShaderPair edited = apply_edits(p, {&e});
+        const EditPlace place = place_of(e, p, edited);
+        if (place.line != 6) continue;
+        EXPECT_EQ(place.before, "vec3 n = vn;");
+        EXPECT_EQ(place.after, "vec3 n = normalize(vn);");
+        EXPECT_EQ(place.column, 14);
+        return;
+    }
+    FAIL() << "no normalize candidate on line 6";
+}
+
+TEST(RepairCandidates, OverlappingEditsAreRefused) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 n;\nin vec3 l;\nout vec4 c;\n"
+                          "void main() { vec3 r = reflect(l, n); c = vec4(r, 1.0); }\n";
+    const auto all = repair_candidates(pair(f), {});
+    const CandidateEdit* swap = nullptr;
+    const CandidateEdit* negate = nullptr;
+    for (const auto& e : all) {
+        if (e.kind == RepairEdit::swap_reflect_arguments) swap = &e;
+        if (e.kind == RepairEdit::negate_reflect_incident) negate = &e;
+    }
+    ASSERT_TRUE(swap && negate);
+    EXPECT_THROW(apply_edits(pair(f), {swap, negate}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace glint
