@@ -236,10 +236,23 @@ void reverse_differences(const Stream& s, const Reflection& r, Builder& b) {
             return u.name == name && u.type == GlslType::vec3;
         });
         if (!vec3 || s.is(i + 1, ".") || s.is(i + 1, "[")) continue;
-        if (i > 0 && s.is(i - 1, "-") && primary_start(s, i - 2 < i ? i - 2 : npos) == npos)
+        // A unary minus already on the read, on `(read)` or on `normalize(read)` is dropped; else one is added.
+        const auto unary_minus_at = [&](size_t k) {
+            return k < s.size() && s.is(k, "-") && (k == 0 || primary_start(s, k - 1) == npos);
+        };
+        const bool alone = i > 0 && s.is(i - 1, "(") && s.partner(i - 1) == i + 1;
+        if (unary_minus_at(i - 1)) {
             b.add(s, RepairEdit::reverse_difference, {Builder::replace(i - 1, i - 1, "")});
-        else if (i == 0 || !s.is(i - 1, "-"))
-            b.add(s, RepairEdit::reverse_difference, {Builder::wrap(i, i, "(-", ")")});
+        } else if (alone && i >= 2 && unary_minus_at(i - 2)) {
+            b.add(s, RepairEdit::reverse_difference, {Builder::replace(i - 2, i - 2, "")});
+        } else if (alone && i >= 3 && s.ident(i - 2) && unary_minus_at(i - 3)) {
+            b.add(s, RepairEdit::reverse_difference, {Builder::replace(i - 3, i - 3, "")});
+        } else {
+            const bool bare = i > 0 && (s.is(i - 1, "(") || s.is(i - 1, ",") || s.is(i - 1, "=") || s.is(i - 1, "?") ||
+                                        s.is(i - 1, ":")) &&
+                              (s.is(i + 1, ")") || s.is(i + 1, ",") || s.is(i + 1, ";") || s.is(i + 1, ":"));
+            b.add(s, RepairEdit::reverse_difference, {Builder::wrap(i, i, bare ? "-" : "(-", bare ? "" : ")")});
+        }
     }
 }
 
@@ -366,7 +379,15 @@ ShaderPair apply_edits(const ShaderPair& student, const std::vector<const Candid
             for (const TokenOp& op : e->ops) {
                 const Token& a = src.tokens.at(op.first);
                 const Token& z = src.tokens.at(op.last);
-                if (op.replace) {
+                if (op.replace && op.with.empty()) {
+                    // A dropped factor takes the blank between it and its neighbour on the same line.
+                    size_t from = a.offset, to = z.end();
+                    if (a.is("*") && op.first > 0 && src.tokens[op.first - 1].line == a.line)
+                        from = src.tokens[op.first - 1].end();
+                    else if (op.last + 1 < src.tokens.size() && src.tokens[op.last + 1].line == z.line && !z.spliced)
+                        to = src.tokens[op.last + 1].offset;
+                    rw.erase(from, to);
+                } else if (op.replace) {
                     rw.erase(a.offset, z.end());
                     if (!op.with.empty()) rw.insert_before(a, op.with);
                 } else {
