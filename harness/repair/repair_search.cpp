@@ -1,7 +1,5 @@
 #include "repair/repair_search.hpp"
 
-#include <sys/resource.h>
-
 #include <algorithm>
 #include <set>
 #include <tuple>
@@ -17,12 +15,6 @@
 
 namespace glint {
 namespace {
-
-double cpu_seconds() {
-    rusage u{};
-    ::getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
-}
 
 // The kinds to try first: what the diagnosis says undoes its mistake, then
 // what undoes the fit's deviations, then the rest in their declared order.
@@ -94,7 +86,7 @@ public:
     std::optional<std::string> out_of_budget() const {
         if (wall_.ms() > 1000.0 * options_.wall_budget_s)
             return fmt::format("its time budget ({:g} s) ran out", options_.wall_budget_s);
-        if (options_.cpu_limit_s > 0 && cpu_seconds() > 0.8 * options_.cpu_limit_s)
+        if (options_.cpu_limit_s > 0 && process_cpu_now() - run_.cpu_at_start_s > 0.8 * options_.cpu_limit_s)
             return "the check's CPU time limit (--timeout) was near";
         return std::nullopt;
     }

@@ -1,5 +1,7 @@
 #include "run/suite_runner.hpp"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <deque>
 #include <future>
@@ -13,6 +15,13 @@
 #include "util/stopwatch.hpp"
 
 namespace glint {
+
+double process_cpu_now() {
+    rusage u{};
+    ::getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_utime.tv_sec + u.ru_stime.tv_sec) + 1e-6 * double(u.ru_utime.tv_usec + u.ru_stime.tv_usec);
+}
+
 namespace {
 
 // One renderer per context for the life of the process, like the context
@@ -27,6 +36,7 @@ GlRenderer& renderer_for(GlApi api) {
 void emit(const RunOptions& o, const nlohmann::json& event) { send_progress(o.progress_fd, dump_json(event)); }
 
 void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report) {
+    const double cpu_at_start = process_cpu_now();
     auto shader = prepare_shader(g.shaders, g.binds, g.options);
     report.gl = shader->gl;
     emit(options, {{"event", "gl"}, {"vendor", report.gl.vendor}, {"renderer", report.gl.renderer},
@@ -103,7 +113,7 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     };
     const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.verdict == Verdict::failed; });
     if (!failed || !std::all_of(outcomes.begin(), outcomes.end(), judged) || outcomes.size() != g.cases.size()) return;
-    std::optional<RepairResult> repair = options.after_failing_group(GroupRun{g, *shader, outcomes, memos, renderer, options});
+    std::optional<RepairResult> repair = options.after_failing_group(GroupRun{g, *shader, outcomes, memos, renderer, options, cpu_at_start});
     if (!repair) return;
     emit(options, {{"event", "repair"}, {"repair", repair_to_json(*repair, true)}});
     report.repair = std::move(repair);

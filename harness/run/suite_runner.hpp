@@ -32,7 +32,13 @@ struct GroupRun {
     std::vector<JudgeMemo>& memos;             // parallel to group.cases
     GlRenderer& renderer;
     const RunOptions& options;                 // the options the cases ran with
+    // This process's CPU seconds when the group started: a long-lived worker's
+    // CPU limit is counted from there (isolate/worker_pool.cpp).
+    double cpu_at_start_s = 0.0;
 };
+
+// This process's CPU time (all threads), seconds.
+double process_cpu_now();
 
 // In this process. Throws InputError for an unbindable shader input.
 RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& options);
