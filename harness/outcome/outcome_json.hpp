@@ -23,5 +23,8 @@ ShaderReport shader_from_json(const nlohmann::json& j);
 // A shader pair's AST facts and the light uniforms they are read against (ShaderReport's "facts").
 nlohmann::json facts_to_json(const ShaderFacts& facts, const LightUniforms& light);
 void facts_from_json(const nlohmann::json& j, ShaderFacts& facts, LightUniforms& light);
+// The repair search's result; with_sources: the repaired pair's text too (the child's event).
+nlohmann::json repair_to_json(const RepairResult& r, bool with_sources);
+RepairResult repair_from_json(const nlohmann::json& j);
 
 }  // namespace glint

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "report/fix_text.hpp"
 #include "report/outcome_text.hpp"
 #include "report/student_answer.hpp"
 #include "util/atomic_file.hpp"
@@ -85,6 +86,8 @@ code, pre, .mono { font-family: "DejaVu Sans Mono", Menlo, Consolas, monospace; 
              border-radius: 6px; }
 .advice { font-size: 15px; margin: 8px 0; padding: 8px 12px; background: #eef6ff; border: 1px solid #9cc3ee; border-radius: 6px; }
 .diagnosis.none { background: #f6f8fa; border-color: var(--line); }
+.fix { margin: 8px 0; padding: 8px 12px; background: #fff; border: 1px solid var(--line); border-radius: 6px; }
+.fix pre { margin: 2px 0; font-size: 13px; } .fix .del { background: #ffebe9; } .fix .add { background: #dafbe1; }
 .meta { color: var(--muted); margin: 4px 0 0; }
 .box { background: #fff; border: 1px solid var(--line); border-radius: 8px; padding: 12px 16px; margin: 12px 0; }
 .box.failing { border-left: 4px solid var(--fail); }
@@ -292,6 +295,15 @@ std::string html_report(const RunReport& r, const fs::path& dir) {
         if (!answer.seen_in.empty()) h += "<p class=\"meta\" id=\"seen-in\">" + esc(answer.seen_in) + "</p>\n";
         if (const std::string figures = diagnosis_figures_text(r); !figures.empty())
             h += "<p class=\"meta\" id=\"diagnosis-figures\">" + esc(figures) + "</p>\n";
+    }
+    // The repair search's verified fix (or closer edit) as a diff of the student's lines.
+    if (r.repair && (r.repair->fix || r.repair->closer)) {
+        const RepairCandidate& c = r.repair->fix ? *r.repair->fix : *r.repair->closer;
+        h += fmt::format("<div class=\"fix\" id=\"{}\"><p>{}</p>\n", r.repair->fix ? "fix" : "closer", esc(fix_text(r)));
+        for (const RepairChange& ch : c.changes)
+            h += fmt::format("<pre>{}:{}</pre><pre class=\"del\">- {}</pre><pre class=\"add\">+ {}</pre>\n", esc(ch.file),
+                             ch.line, esc(ch.before), esc(ch.after));
+        h += "</div>\n";
     }
     h += fmt::format("<p class=\"meta\">{} · {:.0f} ms · {}</p>\n", esc(run_counts_text(r)), r.wall_ms,
                      esc(r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version));

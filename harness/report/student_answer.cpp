@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "report/fix_text.hpp"
+
 namespace glint {
 namespace {
 
@@ -46,7 +48,8 @@ std::vector<std::string> StudentAnswer::lines() const {
     if (!diagnosis.empty()) out.push_back(diagnosis);
     for (const auto& c : candidates) out.push_back("  - " + c);
     if (!change.empty()) out.push_back(change);
-    // A verified repair ("fix: ...") goes here, right after the change to make.
+    // A verified repair ("fix: ..."), right after the change to make.
+    if (!fix.empty()) out.push_back(fix);
     if (!seen_in.empty()) out.push_back(seen_in);
     return out;
 }
@@ -55,6 +58,7 @@ StudentAnswer student_answer(const RunReport& r) {
     StudentAnswer a;
     a.verdict = verdict_line(r);
     if (!r.ran_cases()) return a;
+    a.fix = fix_text(r);
     const size_t compared_failures = r.count(Verdict::failed);
     if (!r.diagnosis) {
         if (compared_failures) a.diagnosis = "diagnosis: none; no known mistake explains the failing images clearly";

@@ -21,6 +21,25 @@ struct SuiteGroup {
     std::vector<const CaseFile*> cases;
 };
 
+// A group whose cases were just judged, as RunOptions::after_failing_group
+// sees it: in the process that judged them, with the GL context's renderer and
+// each case's memoised reference, so that edited pairs can be rendered and
+// judged against exactly what the student's pair was judged against.
+struct GroupRun {
+    const SuiteGroup& group;
+    const ShaderUnderTest& shader;
+    const std::vector<CaseOutcome>& outcomes;  // parallel to group.cases
+    std::vector<JudgeMemo>& memos;             // parallel to group.cases
+    GlRenderer& renderer;
+    const RunOptions& options;                 // the options the cases ran with
+    // This process's CPU seconds when the group started: a long-lived worker's
+    // CPU limit is counted from there (isolate/worker_pool.cpp).
+    double cpu_at_start_s = 0.0;
+};
+
+// This process's CPU time (all threads), seconds.
+double process_cpu_now();
+
 // In this process. Throws InputError for an unbindable shader input.
 RunReport run_suite(const std::vector<SuiteGroup>& groups, const RunOptions& options);
 

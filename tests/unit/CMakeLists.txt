@@ -21,6 +21,7 @@ add_executable(glint_unit_tests
   shader_facts_test.cpp
   compile_hints_test.cpp
   fact_diagnosis_test.cpp
+  repair_candidates_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The bundled shaders and the corpus, which the hint and fact tests read.
