@@ -51,6 +51,7 @@ add_library(glint_core STATIC
   reference/reference_renderer.cpp
   diagnose/material_parameter.cpp
   diagnose/parameter_fit.cpp
+  diagnose/compact_sample.cpp
   diagnose/judge.cpp
   diagnose/diagnosis.cpp
   compare/shown_image.cpp
@@ -135,3 +136,11 @@ target_compile_definitions(glint PRIVATE
   GLINT_BUILD_EGL_VERSION="${EGL_VERSION}"
   GLINT_BUILD_MESA_VERSION="${GLINT_BUILD_MESA_VERSION}")
 target_link_libraries(glint PRIVATE glint_core)
+# CLI11 (2.1, header-only) is most of a cold build's time in every file that
+# includes it (about 15 s of CPU each, the heaviest units of the build): the
+# verbs compile as one unit, and the library's two files that parse check's
+# arguments as another, so it is parsed and optimised twice, not thirteen times.
+# (A unity file is plain text, so ccache caches it like any other.)
+set_target_properties(glint PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+set_target_properties(glint_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(check/check_args.cpp check/batch_entries.cpp PROPERTIES UNITY_GROUP cli11)

@@ -356,13 +356,25 @@ TEST(SuiteName, CaseName) {
     return 0
 
 
+UNITY_INCLUDE = re.compile(r'^#include "(?P<path>[^"]+)"', re.M)
+
+
+def unity_members(path):
+    """The sources a CMake unity file (UNITY_BUILD: build/.../Unity/unity_*.cxx) compiles: clang-tidy analyses
+    each of them (it infers their flags from the database), so the unity build leaves no unit unlinted."""
+    if not re.search(r"/Unity/unity_[^/]*\.cxx$", path) or not os.path.exists(path):
+        return [path]
+    with open(path, encoding="utf-8") as f:
+        return [os.path.realpath(m.group("path")) for m in UNITY_INCLUDE.finditer(f.read())]
+
+
 def units_of(db, root):
     units = []
     for e in db:
-        path = os.path.realpath(os.path.join(e.get("directory", ""), e["file"]))
-        rel = os.path.relpath(path, root)
-        if rel.startswith(SOURCE_DIRS) and rel.endswith(SOURCE_EXTENSIONS):
-            units.append(rel)
+        for path in unity_members(os.path.realpath(os.path.join(e.get("directory", ""), e["file"]))):
+            rel = os.path.relpath(path, root)
+            if rel.startswith(SOURCE_DIRS) and rel.endswith(SOURCE_EXTENSIONS):
+                units.append(rel)
     return sorted(set(units))
 
 

@@ -55,9 +55,9 @@ int terminal_width(int fd) {
 }
 
 // A one-line progress bar on a terminal's stderr, redrawn in place.
-class ProgressBar {
+class GradeProgressBar {
 public:
-    ProgressBar() : enabled_(::isatty(2)), colour_(colour_wanted(2)) {}
+    GradeProgressBar() : enabled_(::isatty(2)), colour_(colour_wanted(2)) {}
     void draw(const GradeProgress& p) {
         if (!enabled_) return;
         const int width = terminal_width(2);
@@ -193,7 +193,7 @@ ExitCode run_grade(const GradeArgs& a) {
     ::sigaction(SIGTERM, &sa, &old_term);
 
     Stopwatch wall;
-    ProgressBar bar;
+    GradeProgressBar bar;
     const auto draw = [&](const GradeProgress& p) { bar.draw(p); };
     auto results = a.per_process ? grade_submissions(submissions, o, draw, &g_stop)
                                  : grade_in_workers(submissions, o, draw, &g_stop);

@@ -5,6 +5,7 @@
 #include <map>
 #include <span>
 
+#include "diagnose/compact_sample.hpp"
 #include "util/stopwatch.hpp"
 
 namespace glint {
@@ -106,23 +107,29 @@ std::vector<uint8_t> candidates_of(const std::vector<uint32_t>& pixels, const Ra
 }
 
 // Formulations `fs` compared with the image on the sample only, a first,
-// cheap look that shades just the sample's candidates: each one's figures on
-// the whole sample and (`on_grid`) on its grid.
+// cheap look that shades just the sample's candidates (on the sample as an
+// image of its own: diagnose/compact_sample.hpp): each one's figures on the
+// whole sample and (`on_grid`) on its grid.
 struct Screened {
     CompareMetrics all, grid;
 };
 
-std::vector<Screened> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
-                             std::span<const Formulation> fs, const Sample& sample, const StudentImage& student,
-                             const Tolerance& tolerance, const Conditioning* spread,
-                             NanOutput nan_output, bool on_grid, VertexCache<double>& cache,
-                             const std::vector<uint8_t>* undefined_from = nullptr) {
-    const std::vector<uint8_t> candidates = candidates_of(sample.all, *raster);
+std::vector<Screened> screen(const Scene& scene, const RasterResult& raster, std::span<const Formulation> fs,
+                             const Sample& sample, const StudentImage& student, const Tolerance& tolerance,
+                             const Conditioning* spread, NanOutput nan_output, bool on_grid,
+                             VertexCache<double>& cache, const std::vector<uint8_t>* undefined_from = nullptr) {
+    const CompactSample compact = compact_sample(raster, student, sample.all);
+    const std::vector<uint32_t> grid = on_grid ? compact_positions(sample.all, sample.grid) : std::vector<uint32_t>{};
+    Conditioning compact_spread;
+    if (spread) compact_spread.spread = compact.gather(spread->spread);
+    const Conditioning* spread_here = spread ? &compact_spread : nullptr;
+    const std::vector<uint8_t> undefined = undefined_from ? compact.gather(*undefined_from) : std::vector<uint8_t>{};
     std::vector<Screened> out(fs.size());
-    for_each_shaded(scene, raster, fs, &candidates, [&](size_t i, ReferenceImage&& shaded) {
-        if (undefined_from) shaded.candidate_undefined = *undefined_from;
-        out[i].all = compare_images(student, shaded, tolerance, spread, nan_output, &sample.all).metrics;
-        if (on_grid) out[i].grid = compare_images(student, shaded, tolerance, spread, nan_output, &sample.grid).metrics;
+    for_each_shaded(scene, compact.raster, fs, nullptr, [&](size_t i, ReferenceImage&& shaded) {
+        if (undefined_from) shaded.candidate_undefined = undefined;
+        out[i].all = compare_images(compact.student, shaded, tolerance, spread_here, nan_output, &compact.all).metrics;
+        if (on_grid)
+            out[i].grid = compare_images(compact.student, shaded, tolerance, spread_here, nan_output, &grid).metrics;
     }, &cache);
     return out;
 }
@@ -217,7 +224,7 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
         const std::span<const Formulation> variants(accepted.begin() + 1, accepted.end());
         const Sample sample = screening_pixels(cmp[0], tolerance.lsb);
         const std::vector<Screened> on_sample =
-            screen(scene, raster, variants, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
+            screen(scene, *raster, variants, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
         const double scale = double(cmp[0].metrics.pixels) / double(std::max<size_t>(1, sample.grid.size()));
         const bool stiff = stiff_where_failing(scene, *raster, refs[0], accepted[0], sample);
         size_t closest_on_sample = 0;
@@ -297,7 +304,7 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
                        NanOutput::fails, &sample.all)
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
-    const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, student, tolerance,
+    const std::vector<Screened> screened = screen(scene, *raster, mistakes, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
                                                   &refs[0].candidate_undefined);
     std::vector<Formulation> promising;
