@@ -141,7 +141,8 @@ if(GLINT_FUZZ)
 endif()
 # bench/: the reference's stages under Google Benchmark (bench/run.sh runs it
 # beside the whole-process bench). Built when libbenchmark-dev is present.
+# Not in the sanitize build: ASan's timings measure nothing, and nothing runs it there.
 find_package(benchmark CONFIG QUIET)
-if(benchmark_FOUND)
+if(benchmark_FOUND AND NOT GLINT_SANITIZE)
   add_subdirectory(bench)
 endif()

@@ -4,6 +4,19 @@ import argparse, json, os, platform, shutil, statistics, subprocess, sys, tempfi
 
 RUNNER_DIR = "/usr/lib/x86_64-linux-gnu/piglit/bin"
 
+# Issue 23's before values (its measurements on a fresh 2-core machine), printed
+# beside each ratio this run measures; --baseline BIN also measures a before
+# binary side by side, in this run.
+BEFORE = {
+    "ref/gl 128": "1.61x in a check (median); 2.36x bench",
+    "ref/gl 256": "1.90x bench",
+    "ref/gl 512": "1.69x bench",
+    "fail/pass": "1.7-1.9x",
+    "cross/plain": "20x (8.0 s / 0.4 s), 5 of 27 phong cases flagged",
+    "ctest/check": "612x (245 s idle)",
+    "grade": "2.8x",
+}
+
 
 def run(cmd, env=None, cwd=None, ok=(0,)):
     """Runs cmd; returns (wall seconds, peak RSS in MiB of it or any child it waited for)."""
@@ -32,6 +45,9 @@ def main():
     ap.add_argument("--submissions", type=int, default=20)
     ap.add_argument("--task", default="phong")
     ap.add_argument("--buggy", default="light-reversed", help="tests/corpus/TASK/buggy/NAME for the failing check")
+    ap.add_argument("--baseline", default=None, help="a glint binary to measure side by side as 'before'")
+    ap.add_argument("--cross-check", action="store_true", help="also time --cross-check browser (needs Chromium)")
+    ap.add_argument("--ctest", action="store_true", help="also time `ctest --preset release` against one check")
     a = ap.parse_args()
     root = a.root
     glint = a.glint or os.path.join(root, "build/release/harness/glint")
@@ -130,7 +146,7 @@ def main():
         ref_ms = statistics.median(c["timings_ms"]["reference"] for c in cs)
         gl_ms = statistics.median(c["timings_ms"]["render_readback"] for c in cs)
         say(f"{size}x{size}: CPU reference / GL render per case (median)", statistics.median(ratios), "x",
-            f"ref {ref_ms:.1f} ms, GL {gl_ms:.1f} ms")
+            f"ref {ref_ms:.1f} ms, GL {gl_ms:.1f} ms; before {BEFORE['ref/gl ' + str(size)]}")
 
     # 3b. The reference's stages in one process (Google Benchmark, bench/reference_bench.cpp):
     #     the same top-level cases, hot, on one thread and on two.
@@ -153,10 +169,43 @@ def main():
     else:
         print(f"(no {gbench}: libbenchmark-dev missing, stage timings skipped)")
 
-    # 4. Failing vs passing check.
-    t_fail = median_wall([glint, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag"] + common, R, ok=(1,))
-    say(f"glint check, buggy {a.buggy}, wall", t_fail, "s")
-    say("failing check / passing check", t_fail / t_check, "x")
+    # 4. Failing vs passing check: alternated, so both see the same load; with
+    #    --baseline, the before binary's pair in the same rounds.
+    fail_cmd = lambda g: [g, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag"] + common
+    pass_cmd = lambda g: [g, "check", "--task", task, ref_v, ref_f] + common
+    binaries = [("now", glint)] + ([("before", a.baseline)] if a.baseline else [])
+    walls = {(n, k): [] for n, _ in binaries for k in ("fail", "pass")}
+    for _ in range(R):
+        for n, g in binaries:
+            walls[(n, "fail")].append(run(fail_cmd(g), ok=(1,))[0])
+            walls[(n, "pass")].append(run(pass_cmd(g))[0])
+    for n, _ in binaries:
+        t_fail, t_pass = statistics.median(walls[(n, "fail")]), statistics.median(walls[(n, "pass")])
+        say(f"glint check, buggy {a.buggy}, wall ({n})", t_fail, "s")
+        say(f"glint check, solution, wall ({n})", t_pass, "s")
+        say(f"failing check / passing check ({n})", t_fail / t_pass, "x", f"before {BEFORE['fail/pass']} (issue)")
+    if a.baseline:
+        say("failing check, before / now", statistics.median(walls[("before", "fail")]) /
+            statistics.median(walls[("now", "fail")]), "x")
+
+    # 4b. The cross-check against a plain check, alternated; and how many cases it flags.
+    if a.cross_check:
+        js = os.path.join(work, "cross.json")
+        cross = [glint, "check", "--task", task, ref_v, ref_f, "--cross-check", "browser", "--json", js] + common
+        t_cross = statistics.median(run(cross)[0] for _ in range(max(1, R // 2)))
+        cs = json.load(open(js))["cases"]
+        flagged = sum(1 for c in cs if (c.get("cross_check") or {}).get("implementation_dependent"))
+        checked = sum(1 for c in cs if "cross_check" in c)
+        say("glint check --cross-check browser, wall", t_cross, "s", f"{flagged} of {checked} cases flagged")
+        say("cross-checked / plain check", t_cross / t_check, "x", f"before {BEFORE['cross/plain']}")
+
+    # 4c. The release suite against one check (minutes: opt in with --ctest).
+    if a.ctest:
+        t = time.perf_counter()
+        subprocess.run(["ctest", "--preset", "release"], cwd=root, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        t_suite = time.perf_counter() - t
+        say("ctest --preset release, wall", t_suite, "s")
+        say("ctest release / one check", t_suite / t_check, "x", f"before {BEFORE['ctest/check']}")
 
     # 5. grade throughput.
     subs = os.path.join(work, "subs")
@@ -175,7 +224,7 @@ def main():
                         + common + extra, max(1, R // 2 + 1))
         rates[name] = a.submissions / w
         say(f"grade {a.submissions} submissions, {name}", rates[name], "sub/s", f"{w:.2f} s")
-    say("grade throughput after / before", rates[modes[2][0]] / rates[modes[0][0]], "x")
+    say("grade throughput after / before", rates[modes[2][0]] / rates[modes[0][0]], "x", f"before {BEFORE['grade']}")
 
     # 6. Peak RSS (the largest of glint and its GL child).
     rss = max(run(check)[1] for _ in range(3))

@@ -6,6 +6,9 @@
 # failing vs passing check; grade throughput before/after; peak RSS of the GL
 # child. Medians over repeats, ratios printed. Results: docs/performance.md.
 #   bash bench/run.sh [--glint build/release/harness/glint] [--repeats N] [--submissions N]
+#                     [--baseline BEFORE_GLINT] [--cross-check] [--ctest]
+# Each ratio is printed with issue 23's before value; --baseline measures a
+# before binary's failing/passing pair in the same rounds.
 set -euo pipefail
 here="$(cd "$(dirname "$0")" && pwd)"
 exec python3 "$here/glint_bench.py" --root "$(dirname "$here")" "$@"

@@ -9,10 +9,15 @@ if(NOT GLINT_DATA_TESTS_ONLY)
   add_subdirectory(unit)
   # The folder table of docs/architecture.md, kept: no include against it, no cycle.
   add_subdirectory(layering)
-  # The CPU rasteriser's coverage against llvmpipe's on awkward triangles.
-  add_subdirectory(raster)
-  # glint sweep: knob parser, a small sweep end to end, the verb's command line.
-  add_subdirectory(sweep)
+  # The CPU rasteriser's coverage against llvmpipe's on awkward triangles, and
+  # glint sweep (knob parser, a small sweep end to end, the verb's command
+  # line): not in the sanitize build, whose ctest (scripts/test.sh) runs the
+  # labels unit|reliability|fuzz|sanitize-sample, none of which these carry;
+  # building them under ASan cost CI time for tests it never ran.
+  if(NOT GLINT_SANITIZE)
+    add_subdirectory(raster)
+    add_subdirectory(sweep)
+  endif()
 endif()
 # Every case file as its own test, the shader corpora, the CLI's exit codes.
 include(cases.cmake)

@@ -13,13 +13,18 @@ if(NOT GLINT_DATA_TESTS_ONLY)
   )
 endif()
 
-# One Chromium launch per check; the checks run one after another.
+# One Chromium launch per check; the checks run one after another. The browser
+# tests hold the `chromium` lock (one Chromium at a time), not the whole suite:
+# glint bounds the browser's run itself (60 s + --timeout per case, wall
+# clock), and a check's verdict is llvmpipe's, so a busy neighbour costs them
+# time, not a result. RUN_SERIAL left the second core idle for their minute
+# and a half (browser-endless-loop is 70 s of waiting for that limit).
 add_test(NAME crosscheck/browser
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_cross_check.cmake)
 set_tests_properties(crosscheck/browser PROPERTIES
-  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 1200 RUN_SERIAL TRUE LABELS crosscheck)
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 1200 RESOURCE_LOCK chromium LABELS crosscheck)
 
 add_test(NAME crosscheck/no-chromium
          COMMAND ${CMAKE_COMMAND} -E env GLINT_CHROMIUM=/nonexistent/chromium
@@ -45,4 +50,4 @@ add_test(NAME crosscheck/browser-endless-loop
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser-endless -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_timeout.cmake)
 set_tests_properties(crosscheck/browser-endless-loop PROPERTIES
-  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 400 RUN_SERIAL TRUE LABELS crosscheck)
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 400 RESOURCE_LOCK chromium LABELS crosscheck)

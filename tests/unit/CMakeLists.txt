@@ -12,6 +12,7 @@ add_executable(glint_unit_tests
   conditioning_compare_test.cpp
   reference_properties_test.cpp
   explains_test.cpp
+  compact_sample_test.cpp
   combined_diagnosis_test.cpp
   parameter_fit_test.cpp
   parallel_test.cpp
