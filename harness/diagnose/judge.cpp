@@ -6,6 +6,7 @@
 #include <map>
 #include <span>
 
+#include "diagnose/compact_sample.hpp"
 #include "util/stopwatch.hpp"
 
 namespace glint {
@@ -107,23 +108,29 @@ std::vector<uint8_t> candidates_of(const std::vector<uint32_t>& pixels, const Ra
 }
 
 // Formulations `fs` compared with the image on the sample only, a first,
-// cheap look that shades just the sample's candidates: each one's figures on
-// the whole sample and (`on_grid`) on its grid.
+// cheap look that shades just the sample's candidates (on the sample as an
+// image of its own: diagnose/compact_sample.hpp): each one's figures on the
+// whole sample and (`on_grid`) on its grid.
 struct Screened {
     CompareMetrics all, grid;
 };
 
-std::vector<Screened> screen(const Scene& scene, const std::shared_ptr<const RasterResult>& raster,
-                             std::span<const Formulation> fs, const Sample& sample, const StudentImage& student,
-                             const Tolerance& tolerance, const Conditioning* spread,
-                             NanOutput nan_output, bool on_grid, VertexCache<double>& cache,
-                             const std::vector<uint8_t>* undefined_from = nullptr) {
-    const std::vector<uint8_t> candidates = candidates_of(sample.all, *raster);
+std::vector<Screened> screen(const Scene& scene, const RasterResult& raster, std::span<const Formulation> fs,
+                             const Sample& sample, const StudentImage& student, const Tolerance& tolerance,
+                             const Conditioning* spread, NanOutput nan_output, bool on_grid,
+                             VertexCache<double>& cache, const std::vector<uint8_t>* undefined_from = nullptr) {
+    const CompactSample compact = compact_sample(raster, student, sample.all);
+    const std::vector<uint32_t> grid = on_grid ? compact_positions(sample.all, sample.grid) : std::vector<uint32_t>{};
+    Conditioning compact_spread;
+    if (spread) compact_spread.spread = compact.gather(spread->spread);
+    const Conditioning* spread_here = spread ? &compact_spread : nullptr;
+    const std::vector<uint8_t> undefined = undefined_from ? compact.gather(*undefined_from) : std::vector<uint8_t>{};
     std::vector<Screened> out(fs.size());
-    for_each_shaded(scene, raster, fs, &candidates, [&](size_t i, ReferenceImage&& shaded) {
-        if (undefined_from) shaded.candidate_undefined = *undefined_from;
-        out[i].all = compare_images(student, shaded, tolerance, spread, nan_output, &sample.all).metrics;
-        if (on_grid) out[i].grid = compare_images(student, shaded, tolerance, spread, nan_output, &sample.grid).metrics;
+    for_each_shaded(scene, compact.raster, fs, nullptr, [&](size_t i, ReferenceImage&& shaded) {
+        if (undefined_from) shaded.candidate_undefined = undefined;
+        out[i].all = compare_images(compact.student, shaded, tolerance, spread_here, nan_output, &compact.all).metrics;
+        if (on_grid)
+            out[i].grid = compare_images(compact.student, shaded, tolerance, spread_here, nan_output, &grid).metrics;
     }, &cache);
     return out;
 }
@@ -282,7 +289,7 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
             }
         std::vector<Screened> on_sample(accepted.size() - 1);
         const std::vector<Screened> screened =
-            screen(scene, raster, unshaded, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
+            screen(scene, *raster, unshaded, sample, student, tolerance, nullptr, NanOutput::fails, true, vertices);
         for (size_t k = 0; k < unshaded_index.size(); ++k) on_sample[unshaded_index[k] - 1] = screened[k];
         for (size_t i = 1; i < accepted.size(); ++i) {
             if (!m.refs[i] || on_sample[i - 1].all.pixels) continue;
@@ -368,7 +375,7 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
                        NanOutput::fails, &sample.all)
             .metrics;
     const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
-    const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, student, tolerance,
+    const std::vector<Screened> screened = screen(scene, *raster, mistakes, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
                                                   &ref0.candidate_undefined);
     std::vector<Formulation> promising;
