@@ -17,7 +17,7 @@ namespace glint {
 namespace {
 
 // The kinds to try first: what the diagnosis says undoes its mistake, then
-// what undoes the fit's deviations, then the rest in their declared order.
+// what undoes the fit's deviations, then the rest.
 std::vector<RepairEdit> kind_order(const std::vector<CaseOutcome>& outcomes) {
     std::vector<RepairEdit> order;
     const auto add = [&](RepairEdit e) {
@@ -28,6 +28,13 @@ std::vector<RepairEdit> kind_order(const std::vector<CaseOutcome>& outcomes) {
         for (const auto& [p, ratio] : d->fit_ratios)
             for (RepairEdit e : words_of(deviation_of(p, ratio)).undone_by) add(e);
     }
+    // Then the rest, the families with few places and most fixes in the
+    // corpus first; those that multiply (every uniform by every other) last.
+    for (RepairEdit e : {RepairEdit::normalize_read, RepairEdit::reverse_difference, RepairEdit::swap_reflect_arguments,
+                         RepairEdit::negate_reflect_incident, RepairEdit::inverse_transpose_normal, RepairEdit::clamp_dot,
+                         RepairEdit::drop_gamma_pow, RepairEdit::alpha_one, RepairEdit::remove_factor,
+                         RepairEdit::literal_to_uniform, RepairEdit::add_factor, RepairEdit::swap_uniform})
+        add(e);
     for (int k = 0; k <= int(RepairEdit::drop_gamma_pow); ++k) add(RepairEdit(k));
     return order;
 }
