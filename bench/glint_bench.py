@@ -45,6 +45,7 @@ def main():
     ap.add_argument("--submissions", type=int, default=20)
     ap.add_argument("--task", default="phong")
     ap.add_argument("--buggy", default="light-reversed", help="tests/corpus/TASK/buggy/NAME for the failing check")
+    ap.add_argument("--meshes", default=None, help="the OBJ meshes' directory (default: ROOT/../shared/meshes)")
     ap.add_argument("--baseline", default=None, help="a glint binary to measure side by side as 'before'")
     ap.add_argument("--cross-check", action="store_true", help="also time --cross-check browser (needs Chromium)")
     ap.add_argument("--ctest", action="store_true", help="also time `ctest --preset release` against one check")
@@ -52,7 +53,7 @@ def main():
     root = a.root
     glint = a.glint or os.path.join(root, "build/release/harness/glint")
     task, R = a.task, a.repeats
-    meshes = os.path.join(root, "../shared/meshes")
+    meshes = a.meshes or os.path.join(root, "../shared/meshes")
     common = ["--root", root] + (["--meshes", meshes] if os.path.isdir(meshes) else [])
     ref_v, ref_f = f"{root}/shaders/{task}.vert", f"{root}/shaders/{task}.frag"
     bug = f"{root}/tests/corpus/{task}/buggy/{a.buggy}"
@@ -153,7 +154,7 @@ def main():
     gbench = a.reference_bench or os.path.join(root, "build/release/bench/glint_reference_bench")
     if os.path.exists(gbench):
         out = os.path.join(work, "stages.json")
-        run([gbench, "--task", task, "--root", root, "--meshes", meshes, f"--benchmark_out={out}",
+        run([gbench, "--task", task, "--root", root] + (["--meshes", meshes] if os.path.isdir(meshes) else []) + [f"--benchmark_out={out}",
              "--benchmark_out_format=json", "--benchmark_min_time=0.2",
              f"--benchmark_filter=^(rasterise|shade|reference)/{task}/[a-z-]+/"])
         stages = {}
