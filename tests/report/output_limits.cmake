@@ -43,7 +43,11 @@ endif()
 string(REGEX REPLACE "\n$" "" text "${out}${err}")
 string(REPLACE ";" "," text "${text}")  # list separators must not split lines
 string(REPLACE "\n" ";" lines "${text}")
-list(LENGTH lines count)
+# Counted by newlines: a list drops the blank lines, the terminal does not.
+string(REPLACE "\n" "" joined "${text}")
+string(LENGTH "${text}" with_newlines)
+string(LENGTH "${joined}" without_newlines)
+math(EXPR count "${with_newlines} - ${without_newlines} + 1")
 if(count GREATER max_lines)
   message(FATAL_ERROR "${count} lines for a ${KIND} check of ${TASK}: at most ${max_lines}")
 endif()
