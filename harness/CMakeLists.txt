@@ -36,6 +36,7 @@ add_library(glint_core STATIC
   shader/glsl_tokens.cpp
   shader/source_rewriter.cpp
   shader/repair_edit.cpp
+  shader/declared_uniforms.cpp
   gl/egl_context.cpp
   gl/gl_program.cpp
   gl/gl_renderer.cpp
@@ -71,6 +72,7 @@ add_library(glint_core STATIC
   report/class_index.cpp
   run/shader_under_test.cpp
   run/case_runner.cpp
+  run/inert_samplers.cpp
   run/reference_images.cpp
   run/suite_runner.cpp
   run/isolated_validation.cpp

@@ -56,9 +56,17 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
     cmd->add_option("--bind", args.binds,
                     "NAME=SEMANTIC binds a shader variable to a scene quantity (ShaderLabWeb's attachment names, "
                     "e.g. \"Model Matrix\", \"Light Position\", case-insensitive); NAME=VALUE binds a constant "
-                    "(true, 0.5, 1,0.5,0); NAME=EXPRESSION a product of semantics and numbers with an optional "
-                    "leading '-' and components (\"Light Position.x\", \"255*Object Color\", \"-Light Direction\", "
-                    "\"Ambient*Object Color*Light Color\"); a sampler takes a 1x1 texture's colour R,G,B[,A]. "
+                    "(true, 0.5, 1,0.5,0); NAME=EXPRESSION a product or quotient of semantics and numbers, left to "
+                    "right, with an optional leading '-' and components (\"Light Position.x\", \"255*Object "
+                    "Color\", \"-Light Direction\", \"Ambient*Object Color*Light Color\", \"Light Position/2\", "
+                    "\"1/Shininess\"); a matrix times a vector or matrix is the matrix product (\"View Matrix*Light "
+                    "Position\": a vec4 with w 1 for a position, 0 for a direction, whose xyz a vec3 takes; "
+                    "\"Projection Matrix*View Matrix\"); a float fills a vec3 as a grey (material_specular=Specular). "
+                    "Light semantics: \"View Light Position\"/\"View Light Direction\" (each case's light in eye "
+                    "space), switches \"Directional Light?\", \"Point Light?\", \"Light Type\" (int: 0 point, 1 "
+                    "directional), \"Light Position or Direction\" (vec4, w 1 or 0); an active switch makes every "
+                    "case run, point and directional. A sampler takes a 1x1 float texture of a colour R,G,B[,A] "
+                    "(exact: 0.5,0.5,1 is a flat normal map) or of a colour semantic (\"Object Color\"). "
                     "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
         ->expected(1)  // one value per --bind, so that shader files after it stay positional
         ->allow_extra_args(false)
@@ -82,8 +90,11 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "shaderlab (default): the sources as written; three: three.js ShaderMaterial, whose prelude "
                     "(modelMatrix, modelViewMatrix, projectionMatrix, viewMatrix, normalMatrix, cameraPosition, "
                     "isOrthographic; position, normal, uv; the GLSL ES 3.00 defines for attribute, varying, "
-                    "gl_FragColor, texture2D) goes before each stage; three-raw: RawShaderMaterial, nothing added. "
-                    "Under both, three.js's names bind to their scene quantities by default");
+                    "gl_FragColor, texture2D) goes before each stage; three-raw: RawShaderMaterial, nothing added (a "
+                    "stage without #version is GLSL ES 1.00); three-glsl3: RawShaderMaterial with glslVersion: "
+                    "THREE.GLSL3, where three.js writes #version 300 es before each stage (a stage's own #version is "
+                    "then an error, as in the browser). Under all three, three.js's names bind to their scene "
+                    "quantities by default");
     cmd->add_option("--cross-check", args.cross_check,
                     "browser: also draw every case in headless Chromium's WebGL 2 (ANGLE on SwiftShader) and compare "
                     "its pixels with llvmpipe's; where they differ away from edges the case gets an "

@@ -111,7 +111,7 @@ void CheckJob::State::prepare() {
     if (!precision) throw InputError(fmt::format("--precision {}: not one of browser, as-written", a.precision));
     const auto convention = parse_convention(a.convention);
     if (!convention)
-        throw InputError(fmt::format("--convention {}: not one of shaderlab, three, three-raw", a.convention));
+        throw InputError(fmt::format("--convention {}: not one of shaderlab, three, three-raw, three-glsl3", a.convention));
     group.options = {*convention, *precision};
     const BindOverrides user_binds = parse_bind_flags(a.binds);
 

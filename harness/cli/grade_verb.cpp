@@ -258,7 +258,7 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_flag("--per-process", args->per_process,
                   "run each submission as its own `glint check` process (slower; the default shares long-lived "
                   "isolated workers, a fresh one after any crash or timeout)");
-    cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw for every submission, as for check");
+    cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw | three-glsl3 for every submission, as for check");
     cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
     cmd->add_option("--config", args->config,
                     "a course file (TOML): the task's total points, weights per case (glob patterns on case names), "

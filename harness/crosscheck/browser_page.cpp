@@ -229,7 +229,8 @@ std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCas
         json attributes = json::array();
         for (const auto& a : c.attributes) attributes.push_back({{"name", a.name}, {"semantic", int(a.semantic)}});
         json uniforms = json::array();
-        for (const auto& u : c.uniforms) uniforms.push_back(uniform_json(u));
+        for (const auto& u : c.uniforms)
+            if (!u.texel) uniforms.push_back(uniform_json(u));  // a sampler's colour is not a uniform
         jcases.push_back({{"name", c.name}, {"width", c.width}, {"height", c.height}, {"mesh", mesh_index},
                           {"attributes", attributes}, {"uniforms", uniforms}});
     }

@@ -181,7 +181,7 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
     t += "clear color 0.0 0.0 0.0 1.0\nclear\n";
     for (const UniformValue& u : evaluate_uniforms(binding, scene)) {
         const char* type = runner_type(u.value.type);
-        if (!type) continue;
+        if (!type || u.texel) continue;  // a sampler's colour is its texture's, not a uniform
         std::string values;
         for (double d : u.value.data) {
             values += ' ';  // (appending, not " " + ...: GCC 12 misreads that as an overlapping copy)

@@ -1,6 +1,7 @@
 #include "gl/gl_renderer.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
@@ -51,24 +52,40 @@ void upload_uniform(GLint location, const Value& v) {
     }
 }
 
-// --bind SAMPLER=R,G,B[,A]: a 1x1 RGBA8 texture of that colour (a cube map:
-// each face), sampled the same everywhere, as a constant image a browser loads.
-GLuint make_constant_texture(const TextureBinding& t) {
-    GLubyte texel[4];
-    for (int i = 0; i < 4; ++i) texel[i] = GLubyte(std::lround(t.rgba[size_t(i)] * 255.0));
-    const GLenum target = t.type == GlslType::sampler_cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
+// --bind SAMPLER=R,G,B[,A]: a 1x1 texture of that colour (a cube map: each
+// face), sampled the same everywhere, as a constant image a browser loads.
+// Stored as RGBA32F so that the shader reads the colour exactly: in RGBA8,
+// 0.5 would be 128/255 and a flat normal map (0.5, 0.5, 1) would tilt every
+// normal by 0.32 degrees. GL ES 3.0 samples a float texture with NEAREST
+// filtering and no mipmaps without any extension; a 1x1 texture filters to
+// the same texel either way.
+GLuint make_constant_texture(GlslType type, const std::array<double, 4>& rgba) {
+    GLfloat texel[4];
+    for (size_t i = 0; i < 4; ++i) texel[i] = GLfloat(rgba[i]);
+    const GLenum target = type == GlslType::sampler_cube ? GL_TEXTURE_CUBE_MAP : GL_TEXTURE_2D;
     GLuint texture = 0;
     glGenTextures(1, &texture);
     glBindTexture(target, texture);
     if (target == GL_TEXTURE_2D) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, texel);
     } else {
         for (GLenum face = 0; face < 6; ++face)
-            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texel);
+            glTexImage2D(GL_TEXTURE_CUBE_MAP_POSITIVE_X + face, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, texel);
     }
     glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    check_gl("constant texture upload");
     return texture;
+}
+
+// A texture bound to a semantic colour takes this case's value, which
+// evaluate_uniforms hands over as a texel (never uploaded as a uniform).
+std::array<double, 4> texture_colour(const TextureBinding& t, const std::vector<UniformValue>& uniforms) {
+    if (!t.semantic) return t.rgba;
+    for (const auto& u : uniforms)
+        if (u.texel && u.name == t.name && u.value.data.size() == 4)
+            return {u.value.data[0], u.value.data[1], u.value.data[2], u.value.data[3]};
+    return t.rgba;
 }
 
 }  // namespace
@@ -155,6 +172,7 @@ void GlRenderer::draw(const GlProgram& program, const Binding& binding, const st
 
     glUseProgram(program.id());
     for (const auto& u : uniforms) {
+        if (u.texel) continue;  // a sampler's colour: it is in the texture
         const GLint location = glGetUniformLocation(program.id(), u.name.c_str());
         if (location >= 0) upload_uniform(location, u.value);  // the driver may drop what glslang kept
     }
@@ -199,7 +217,7 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
 
     std::vector<unsigned> textures;
-    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t));
+    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t.type, texture_colour(t, uniforms)));
 
     glBindFramebuffer(GL_FRAMEBUFFER, float_fbo_);
     draw(program, binding, uniforms, g, mesh->indices.size(), false, textures);

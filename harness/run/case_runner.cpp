@@ -86,6 +86,8 @@ RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRen
         out.reason = fmt::format("{} light case; the shader takes only a {} light",
                                  c.scene.light.type == LightType::point ? "point" : "directional",
                                  light == LightSupport::point ? "point" : "directional");
+        if (std::string w = inactive_light_warning(shader.binding, c.scene.light.type); !w.empty())
+            out.warnings.push_back(std::move(w));
         return rc;
     }
     if (light == LightSupport::hard_coded)

@@ -1,5 +1,6 @@
 #include "run/shader_under_test.hpp"
 
+#include "shader/declared_uniforms.hpp"
 #include "util/stopwatch.hpp"
 
 namespace glint {
@@ -46,7 +47,14 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
     s->driver_diagnostics = s->program->diagnostics();
     // The driver saw the promoted text: quote the student's own lines.
     if (promote) quote_student_lines(s->driver_diagnostics, s->compiled);
-    if (s->rejected()) return s;
+    if (s->rejected()) {
+        // The compilers' words never mention the version line three.js writes (or does not).
+        for (const ShaderFile* f : {&s->sources.vertex, &s->sources.fragment})
+            if (std::string hint = glsl3_hint(options.convention, *f); !hint.empty())
+                s->validation.diagnostics.insert(s->validation.diagnostics.begin(),
+                                                 Diagnostic{"glint", f->name, 0, "error", std::move(hint), ""});
+        return s;
+    }
     if (promote) {
         s->as_written = std::make_unique<GlProgram>(s->compiled);
         if (!s->as_written->ok()) {
@@ -56,7 +64,9 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
             s->as_written.reset();
         }
     }
-    s->binding = resolve_binding(s->validation.reflection, overrides, options.convention);
+    std::vector<std::string> declared = declared_uniform_names(s->compiled.vertex.text);
+    for (std::string& n : declared_uniform_names(s->compiled.fragment.text)) declared.push_back(std::move(n));
+    s->binding = resolve_binding(s->validation.reflection, overrides, options.convention, declared);
     return s;
 }
 

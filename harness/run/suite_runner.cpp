@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include "outcome/outcome_json.hpp"
+#include "run/inert_samplers.hpp"
 #include "run/shader_under_test.hpp"
 #include "util/error.hpp"
 #include "util/stopwatch.hpp"
@@ -28,6 +29,7 @@ void emit(const RunOptions& o, const nlohmann::json& event) { send_progress(o.pr
 
 void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report) {
     auto shader = prepare_shader(g.shaders, g.binds, g.options);
+    if (!shader->rejected()) bind_inert_samplers(*shader, g.cases, renderer_for(api_for(shader->validation.version)), options);
     report.gl = shader->gl;
     emit(options, {{"event", "gl"}, {"vendor", report.gl.vendor}, {"renderer", report.gl.renderer},
                    {"version", report.gl.version}, {"platform", report.gl.platform}});
@@ -93,8 +95,10 @@ using SixteenBitResults = std::vector<std::pair<std::string, SixteenBitRun>>;
 // The 16-bit pass of a group whose shader asks for mediump or lowp.
 void run_sixteen_bit_pass(const SuiteGroup& g, const RunOptions& options, SixteenBitResults& out) {
     auto shader = prepare_shader(g.shaders, g.binds, g.options);
-    if (shader->rejected() || !shader->as_written || !shader->binding.cannot_check_reason().empty()) return;
+    if (shader->rejected() || !shader->as_written) return;
     GlRenderer& renderer = renderer_for(api_for(shader->validation.version));
+    bind_inert_samplers(*shader, g.cases, renderer, options);
+    if (!shader->binding.cannot_check_reason().empty()) return;
     for (const CaseFile* c : g.cases) {
         const auto r = run_case_at_16_bits(*shader, *c, renderer, options);
         if (!r) continue;

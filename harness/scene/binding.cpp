@@ -1,6 +1,7 @@
 #include "scene/binding.hpp"
 
 #include <algorithm>
+#include <cctype>
 
 #include <fmt/format.h>
 
@@ -15,6 +16,15 @@ bool Binding::binds(std::string_view semantic_name) const {
         if (!u.expression) return false;
         const auto used = u.expression->semantics();
         return std::any_of(used.begin(), used.end(), [&](const Semantic* s) { return s->name == semantic_name; });
+    });
+}
+
+bool Binding::binds(LightRole role) const {
+    return std::any_of(uniforms.begin(), uniforms.end(), [&](const auto& u) {
+        if (u.semantic && light_role(*u.semantic) == role) return true;
+        if (!u.expression) return false;
+        const auto used = u.expression->semantics();
+        return std::any_of(used.begin(), used.end(), [&](const Semantic* s) { return light_role(*s) == role; });
     });
 }
 
@@ -56,6 +66,12 @@ std::string semantics_of_type(GlslType type, SemanticKind kind) {
     return list.empty() ? "(none of this type)" : list;
 }
 
+// What a sampler can take as its texel: a colour, or a float as a grey.
+bool is_colour(const Semantic& s) {
+    return s.kind == SemanticKind::uniform &&
+           (s.type == GlslType::float_ || (s.type == GlslType::vec3 && s.name.ends_with("Color")));
+}
+
 bool is_sampler(GlslType t) { return t == GlslType::sampler2d || t == GlslType::sampler_cube; }
 
 // --bind SAMPLER=R,G,B[,A] with each channel in 0..1.
@@ -77,9 +93,15 @@ std::optional<std::array<double, 4>> texture_colour(const std::string& spec) {
 // The uniform type an expression's result fills, or why it does not.
 std::optional<std::string> expression_mismatch(const BindExpression& e, GlslType type) {
     const int n = e.size();
+    if (e.matrix()) {
+        if ((n == 9 && type == GlslType::mat3) || (n == 16 && type == GlslType::mat4)) return std::nullopt;
+        return fmt::format("gives a mat{} for a {} uniform", n == 9 ? 3 : 4, glsl_type_name(type));
+    }
     const bool fits = (n == 1 && type == GlslType::float_) || (n == 2 && type == GlslType::vec2) ||
                       (n == 3 && type == GlslType::vec3) || (n == 4 && type == GlslType::vec4) ||
-                      (n == 3 && type == GlslType::vec4 && e.vec4_w());
+                      (n == 3 && type == GlslType::vec4 && e.vec4_w()) ||
+                      (n == 1 && type == GlslType::vec3) ||  // a grey: the float in each component
+                      (n == 4 && type == GlslType::vec3 && e.transformed_point());  // the product's xyz
     if (fits) return std::nullopt;
     if (n == 3 && type == GlslType::vec4)
         return std::string("gives a vec3 whose w is not known: its vector semantics are not all points (w = 1), "
@@ -130,8 +152,108 @@ const std::string* find_override(const BindOverrides& overrides, const std::stri
 
 }  // namespace
 
-Binding resolve_binding(const Reflection& reflection, const BindOverrides& overrides, Convention convention) {
+namespace {
+
+// The declared uniforms glslang finds inactive whose binding (a --bind, or the
+// default for the name) is a light semantic.
+std::vector<Binding::InactiveLightInput> inactive_light_inputs(const Reflection& reflection,
+                                                               const BindOverrides& overrides, Convention convention,
+                                                               const std::vector<std::string>& declared) {
+    std::vector<Binding::InactiveLightInput> out;
+    for (const std::string& name : declared) {
+        const bool active = std::any_of(reflection.uniforms.begin(), reflection.uniforms.end(),
+                                        [&](const ReflectedVariable& u) { return base_name(u.name) == name; });
+        const bool listed = std::any_of(out.begin(), out.end(), [&](const auto& i) { return i.name == name; });
+        if (active || listed) continue;
+        const Semantic* s = nullptr;
+        if (auto it = overrides.find(name); it != overrides.end()) {
+            s = find_semantic(it->second);
+            if (!s) {  // an expression: its light semantic, if any
+                try {
+                    for (const Semantic* e : BindExpression::parse(it->second, name).semantics())
+                        if (light_role(*e) != LightRole::none) s = e;
+                } catch (const InputError&) {
+                }
+            }
+        } else {
+            s = default_semantic_for(name, convention);
+        }
+        if (s && light_role(*s) != LightRole::none) out.push_back({name, light_role(*s)});
+    }
+    return out;
+}
+
+// --bind light=Light or --bind lights[0]=Light: the struct (or one element of
+// an array of structs) is the case's light, member by member, by the members'
+// names; the array's other elements are off (every member 0, false).
+struct LightMember {
+    std::string_view member;
+    std::string_view semantic;  // empty: true for the bound element (an "enabled" flag)
+};
+constexpr std::array kLightMembers{
+    LightMember{"position", "Light Position"},   LightMember{"pos", "Light Position"},
+    LightMember{"lightPosition", "Light Position"}, LightMember{"location", "Light Position"},
+    LightMember{"direction", "Light Direction"}, LightMember{"dir", "Light Direction"},
+    LightMember{"lightDirection", "Light Direction"},
+    LightMember{"color", "Light Color"},         LightMember{"colour", "Light Color"},
+    LightMember{"lightColor", "Light Color"},    LightMember{"intensity", "Light Color"},
+    // LearnOpenGL's light.ambient/diffuse/specular: the handout's one light colour serves every term.
+    LightMember{"ambient", "Light Color"},       LightMember{"diffuse", "Light Color"},
+    LightMember{"specular", "Light Color"},
+    LightMember{"isDirectional", "Directional Light?"}, LightMember{"directional", "Directional Light?"},
+    LightMember{"isPoint", "Point Light?"},
+    LightMember{"enabled", ""}, LightMember{"on", ""}, LightMember{"active", ""}, LightMember{"isOn", ""},
+};
+
+struct StructMember {
+    const Semantic* semantic = nullptr;
+    std::optional<Value> constant;
+    std::string key;      // the --bind that made it
+    std::string problem;  // a member the light has no name for
+};
+
+bool is_light_group(const std::string& spec) {
+    return spec.size() == 5 && std::equal(spec.begin(), spec.end(), "light", [](char a, char b) {
+               return std::tolower(static_cast<unsigned char>(a)) == b;
+           });
+}
+
+std::optional<StructMember> struct_member(const BindOverrides& overrides, const std::string& name, GlslType type) {
+    const size_t dot = name.find('.');
+    if (dot == std::string::npos) return std::nullopt;
+    const std::string owner = name.substr(0, dot), member = name.substr(dot + 1);
+    const Value off{type, std::vector<double>(size_t(component_count(type)), 0.0)};
+    if (auto it = overrides.find(owner); it != overrides.end() && is_light_group(it->second)) {
+        for (const auto& m : kLightMembers) {
+            if (m.member != member) continue;
+            if (m.semantic.empty()) {
+                if (type != GlslType::bool_ && type != GlslType::int_ && type != GlslType::float_) break;
+                return StructMember{nullptr, Value{type, {1.0}}, owner, ""};
+            }
+            return StructMember{find_semantic(m.semantic), std::nullopt, owner, ""};
+        }
+        std::string known;
+        for (const auto& m : kLightMembers) known += fmt::format("{}{}", known.empty() ? "" : ", ", m.member);
+        return StructMember{nullptr, std::nullopt, owner,
+                            fmt::format("--bind {}=Light: member {} ({}) has no light quantity by its name (known: "
+                                        "{}); bind it with --bind {}=SEMANTIC or VALUE",
+                                        owner, member, glsl_type_name(type), known, name)};
+    }
+    // Another element of an array one of whose elements is the light: off.
+    if (owner.empty() || owner.back() != ']') return std::nullopt;
+    const std::string array = base_name(owner);
+    for (const auto& [key, spec] : overrides)
+        if (is_light_group(spec) && key != owner && base_name(key) == array && key.back() == ']')
+            return StructMember{nullptr, off, key, ""};
+    return std::nullopt;
+}
+
+}  // namespace
+
+Binding resolve_binding(const Reflection& reflection, const BindOverrides& overrides, Convention convention,
+                        const std::vector<std::string>& declared_uniforms) {
     Binding binding;
+    binding.inactive_light_inputs = inactive_light_inputs(reflection, overrides, convention, declared_uniforms);
     std::vector<std::string> problems;
     std::vector<std::string> used;
 
@@ -144,12 +266,17 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
             }
             const std::string key = overrides.find(u.name) != overrides.end() ? u.name : base_name(u.name);
             used.push_back(key);
+            const Semantic* colour = find_semantic(*spec);
             if (const auto rgba = texture_colour(*spec))
-                binding.textures.push_back({u.name, u.type, *rgba});
+                binding.textures.push_back({u.name, u.type, *rgba, nullptr});
+            else if (colour && colour->kind == SemanticKind::uniform &&
+                     is_colour(*colour))
+                binding.textures.push_back({u.name, u.type, {1.0, 1.0, 1.0, 1.0}, colour});
             else
                 problems.push_back(fmt::format("--bind {}={}: a sampler takes the colour of a 1x1 texture, R,G,B or "
-                                               "R,G,B,A with each channel in 0..1 (e.g. --bind {}=1,1,1)",
-                                               key, *spec, key));
+                                               "R,G,B,A with each channel in 0..1 (e.g. --bind {}=1,1,1), or a "
+                                               "colour semantic (e.g. --bind {}=\"Object Color\")",
+                                               key, *spec, key, key));
             continue;
         }
         const std::vector<std::string> names = element_names(u);
@@ -159,7 +286,16 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
             const std::string* spec = find_override(overrides, name);
             const std::string key = overrides.find(name) != overrides.end() ? name : base_name(name);
             if (spec) used.push_back(key);
-            if (spec) {
+            const std::optional<StructMember> member = spec ? std::nullopt : struct_member(overrides, name, u.type);
+            if (member) {
+                used.push_back(member->key);
+                if (!member->problem.empty()) {
+                    problems.push_back(member->problem);
+                    continue;
+                }
+                b.semantic = member->semantic;
+                b.constant = member->constant;
+            } else if (spec) {
                 if (const Semantic* s = find_semantic(*spec); s && s->kind == SemanticKind::uniform) {
                     b.semantic = s;
                 } else if (auto v = parse_value(*spec, u.type)) {
@@ -213,10 +349,16 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
                                            semantics_of_type(u.type, SemanticKind::uniform)));
             continue;
         }
-        for (const std::string& name : unbound)
-            problems.push_back(fmt::format("active uniform {} {} has no binding; use --bind {}=SEMANTIC with one of: {}",
+        for (const std::string& name : unbound) {
+            const size_t dot = name.find('.');
+            const std::string light_struct =
+                dot == std::string::npos ? ""
+                                         : fmt::format(" (or, where {} is a light, --bind {}=Light for all its members)",
+                                                       name.substr(0, dot), name.substr(0, dot));
+            problems.push_back(fmt::format("active uniform {} {} has no binding; use --bind {}=SEMANTIC with one of: {}{}",
                                            glsl_type_name(u.type), name, name,
-                                           semantics_of_type(u.type, SemanticKind::uniform)));
+                                           semantics_of_type(u.type, SemanticKind::uniform), light_struct));
+        }
     }
 
     for (const auto& a : reflection.attributes) {
@@ -254,9 +396,9 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
 
 LightSupport light_support(const Binding& binding) {
     if (binding.headlight()) return LightSupport::headlight;
-    const bool point = binding.binds("Light Position");
-    const bool directional = binding.binds("Light Direction");
-    if (point && directional) return LightSupport::both;
+    const bool point = binding.binds(LightRole::point);
+    const bool directional = binding.binds(LightRole::directional);
+    if (binding.binds(LightRole::light_type) || (point && directional)) return LightSupport::both;
     if (point) return LightSupport::point;
     if (directional) return LightSupport::directional;
     return LightSupport::hard_coded;
@@ -271,6 +413,20 @@ bool supports(LightSupport support, LightType type) {
     return false;
 }
 
+std::string inactive_light_warning(const Binding& binding, LightType type) {
+    const LightRole wanted = type == LightType::point ? LightRole::point : LightRole::directional;
+    std::string names;
+    for (const auto& i : binding.inactive_light_inputs)
+        if (i.role == wanted || i.role == LightRole::light_type)
+            names += fmt::format("{}{}", names.empty() ? "" : ", ", i.name);
+    if (names.empty()) return "";
+    return fmt::format("the shader declares {} but never reads {}: glslang finds {} inactive, so a {} light cannot reach "
+                       "its lighting",
+                       names, names.find(',') == std::string::npos ? "it" : "them",
+                       names.find(',') == std::string::npos ? "it" : "them",
+                       type == LightType::point ? "point" : "directional");
+}
+
 namespace {
 
 std::optional<Value> evaluate_one(const UniformBinding& u, const Scene& scene) {
@@ -279,6 +435,8 @@ std::optional<Value> evaluate_one(const UniformBinding& u, const Scene& scene) {
     std::optional<std::vector<double>> v = u.expression->evaluate(scene);
     if (!v) return std::nullopt;
     if (u.type == GlslType::vec4 && v->size() == 3) v->push_back(*u.expression->vec4_w());
+    if (u.type == GlslType::vec3 && v->size() == 1) v->resize(3, (*v)[0]);
+    if (u.type == GlslType::vec3 && v->size() == 4) v->resize(3);
     return Value{u.type, std::move(*v)};
 }
 
@@ -291,7 +449,8 @@ std::string bound_to(const UniformBinding& u) {
 bool other_light_only(const UniformBinding& u, const Scene& scene) {
     std::vector<const Semantic*> used = u.semantic ? std::vector<const Semantic*>{u.semantic} : u.expression->semantics();
     return std::all_of(used.begin(), used.end(), [&](const Semantic* s) {
-        return s->evaluate(scene) || s->name == "Light Position" || s->name == "Light Direction";
+        const LightRole role = light_role(*s);
+        return s->evaluate(scene) || role == LightRole::point || role == LightRole::directional;
     });
 }
 
@@ -329,6 +488,18 @@ std::vector<UniformValue> evaluate_uniforms(const Binding& binding, const Scene&
         throw InputError(fmt::format("uniform {} is bound to {}, which task {}'s scene does not define; "
                                      "bind it to a constant with --bind {}=VALUE",
                                      u.name, bound_to(u), task_info(scene.task).name, u.name));
+    }
+    for (const auto& t : binding.textures) {
+        if (!t.semantic) continue;
+        std::optional<Value> v = t.semantic->evaluate(scene);
+        if (!v) {
+            throw InputError(fmt::format("sampler {} is bound to \"{}\", which task {}'s scene does not define; "
+                                         "bind it to a constant colour with --bind {}=R,G,B",
+                                         t.name, t.semantic->name, task_info(scene.task).name, t.name));
+        }
+        std::vector<double> rgba = v->data.size() == 1 ? std::vector<double>(3, v->data[0]) : v->data;
+        rgba.resize(4, 1.0);
+        out.push_back({t.name, Value{GlslType::vec4, std::move(rgba)}, true});
     }
     if (warnings && !zeroed.empty())
         warnings->push_back(fmt::format("task {} does not define {}: left at 0, as ShaderLabWeb leaves a uniform "

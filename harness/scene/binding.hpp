@@ -29,11 +29,15 @@ struct UniformBinding {
     bool by_name = false;
 };
 
-// --bind SAMPLER=R,G,B[,A]: a 1x1 texture of that colour (0..1).
+// --bind SAMPLER=R,G,B[,A]: a 1x1 texture of that colour (0..1), stored as
+// float so that the shader reads it exactly. --bind SAMPLER=SEMANTIC (a vec3
+// colour such as "Object Color", or a float as a grey, alpha 1): a 1x1
+// texture of that case's value.
 struct TextureBinding {
     std::string name;
     GlslType type = GlslType::sampler2d;
     std::array<double, 4> rgba{1.0, 1.0, 1.0, 1.0};
+    const Semantic* semantic = nullptr;
 };
 
 struct AttributeBinding {
@@ -50,8 +54,18 @@ struct Binding {
     // glint does not have, so the check cannot judge it ("cannot check", exit 5).
     std::vector<std::string> unbound_samplers;
     std::vector<std::string> warnings;
+    // Uniforms the source declares that glslang finds inactive but whose names
+    // (or --bind) say they carry the light: "lightPosition" for a point light.
+    // A shader that never reads its point-light input cannot take a point light;
+    // the n/a such a case gets names them.
+    struct InactiveLightInput {
+        std::string name;
+        LightRole role = LightRole::none;
+    };
+    std::vector<InactiveLightInput> inactive_light_inputs;
 
     bool binds(std::string_view semantic_name) const;  // directly or in an expression
+    bool binds(LightRole role) const;                   // a semantic of that role, directly or in an expression
     bool headlight() const { return binds("Headlight Position"); }
     // "cannot check: ..." naming each unbound sampler and the flag that binds it; "" when none.
     std::string cannot_check_reason() const;
@@ -63,18 +77,31 @@ using BindOverrides = std::map<std::string, std::string>;
 BindOverrides parse_bind_flags(const std::vector<std::string>& flags);  // throws InputError
 
 // Throws InputError naming every active variable that cannot be bound, with the --bind to use.
+// `declared_uniforms` (declared_uniform_names of both stages) lets it name
+// the inactive light inputs.
 Binding resolve_binding(const Reflection& reflection, const BindOverrides& overrides,
-                        Convention convention = Convention::shaderlab);
+                        Convention convention = Convention::shaderlab,
+                        const std::vector<std::string>& declared_uniforms = {});
 
 // Which light a shader can take: decided by the light semantics it binds. A
-// headlight takes every case: each case's light moves to its camera.
+// headlight takes every case: each case's light moves to its camera. An active
+// light-type switch (a uniform bound to "Directional Light?", "Point Light?" or
+// "Light Type") takes both kinds: the shader chooses per case, so every case
+// runs and both branches are judged, whichever light vectors it binds.
+// Without one, a shader that binds only one kind's vector takes only that kind.
 enum class LightSupport { point, directional, both, hard_coded, headlight };
 LightSupport light_support(const Binding& binding);
 bool supports(LightSupport support, LightType type);
+// For a case the shader cannot take: "" or one line naming the declared but
+// inactive inputs of that case's kind (or its inactive switch).
+std::string inactive_light_warning(const Binding& binding, LightType type);
 
 struct UniformValue {
     std::string name;
     Value value;
+    // The RGBA of a sampler bound to a semantic: the renderer makes it the
+    // sampler's 1x1 texture and uploads no uniform.
+    bool texel = false;
 };
 // Values for one case. Throws InputError when the scene lacks a quantity a
 // --bind names (a Lambert case has no "Specular"), except for the light vector

@@ -70,6 +70,24 @@ const std::array kSemantics{
         if (s.light.type != LightType::directional) return std::nullopt;
         return of(s.light.direction); }},
     Semantic{"Directional Light?", U, GlslType::bool_, [](const S& s) -> std::optional<Value> { return of_bool(s.light.type == LightType::directional); }},
+    // The light-type switches' other spellings: true for a point light; an int 0 for a point light, 1 for a directional one.
+    Semantic{"Point Light?", U, GlslType::bool_, [](const S& s) -> std::optional<Value> { return of_bool(s.light.type == LightType::point); }},
+    Semantic{"Light Type", U, GlslType::int_, [](const S& s) -> std::optional<Value> {
+        return Value{GlslType::int_, {s.light.type == LightType::directional ? 1.0 : 0.0}}; }},
+    // One vec4 for either kind, as OpenGL's fixed pipeline had it: (p, 1) for
+    // a point light, (d, 0) towards a directional one; with "Light Type" (or
+    // the w itself) the shader tells them apart.
+    Semantic{"Light Position or Direction", U, GlslType::vec4, [](const S& s) -> std::optional<Value> {
+        if (s.light.type == LightType::point) return Value{GlslType::vec4, {s.light.position.x, s.light.position.y, s.light.position.z, 1.0}};
+        return Value{GlslType::vec4, {s.light.direction.x, s.light.direction.y, s.light.direction.z, 0.0}}; }},
+    // Each case's light in eye (view) space, for templates that light there:
+    // V * (p, 1) for a point light, the upper 3x3 of V times the direction for a directional one.
+    Semantic{"View Light Position", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
+        if (s.light.type != LightType::point) return std::nullopt;
+        return of(glm::dvec3(s.view_matrix() * glm::dvec4(s.light.position, 1.0))); }},
+    Semantic{"View Light Direction", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
+        if (s.light.type != LightType::directional) return std::nullopt;
+        return of(upper3(s.view_matrix()) * s.light.direction); }},
     // Lambert's model is objectColor * 1 * <n,l>: a shader that writes the
     // handout's k_d, or a light colour, gets the model's own 1 and white.
     Semantic{"Light Color", U, GlslType::vec3, [](const S& s) -> std::optional<Value> {
@@ -103,6 +121,7 @@ constexpr std::array kVec4Forms{
     Vec4Form{"Camera Position", 1.0}, Vec4Form{"Camera Target", 1.0},      Vec4Form{"Model Position", 1.0},
     Vec4Form{"Light Position", 1.0},  Vec4Form{"Headlight Position", 1.0}, Vec4Form{"Light Direction", 0.0},
     Vec4Form{"Model Rotation Axis", 0.0}, Vec4Form{"Light Color", 1.0},    Vec4Form{"Object Color", 1.0},
+    Vec4Form{"View Light Position", 1.0}, Vec4Form{"View Light Direction", 0.0},
 };
 
 // mat4 semantics of affine transforms, whose upper 3x3 is a meaningful mat3
@@ -147,6 +166,16 @@ constexpr std::array kContract{
     DefaultName{"lightPosition", "Light Position"},
     DefaultName{"lightDirection", "Light Direction"},
     DefaultName{"directionalLight", "Directional Light?"},
+    // Switches whose name says which value means directional (an int
+    // `lightType` does not: 0 is a point light in one course, a directional one in another).
+    DefaultName{"isDirectional", "Directional Light?"},
+    DefaultName{"isDirectionalLight", "Directional Light?"},
+    DefaultName{"uDirectional", "Directional Light?"},
+    DefaultName{"u_directional", "Directional Light?"},
+    DefaultName{"uIsDirectional", "Directional Light?"},
+    DefaultName{"u_isDirectional", "Directional Light?"},
+    DefaultName{"uDirectionalLight", "Directional Light?"},
+    DefaultName{"u_directionalLight", "Directional Light?"},
     DefaultName{"lightColor", "Light Color"},
     DefaultName{"objectColor", "Object Color"},
     DefaultName{"ka", "Ambient"},
@@ -189,18 +218,22 @@ bool provides(const Semantic& semantic, GlslType type) {
     if (semantic.type == GlslType::vec3 && type == GlslType::vec4) return vec4_w(semantic).has_value();
     if (semantic.type == GlslType::mat4 && type == GlslType::mat3) return affine_mat4(semantic);
     if (semantic.type == GlslType::mat3 && type == GlslType::mat4) return mat4_form(semantic) != nullptr;
+    // A scalar as a grey vec3 (`uniform vec3 material_specular` <- Specular: ks, ks, ks).
+    if (semantic.type == GlslType::float_ && type == GlslType::vec3) return true;
     // A flag as an int or float 0/1 (`uniform int lightType`, `uniform float isDirectional`).
     if (semantic.type == GlslType::bool_) return type == GlslType::int_ || type == GlslType::float_;
+    if (semantic.type == GlslType::int_) return type == GlslType::float_;
     return false;
 }
 
 std::optional<Value> evaluate_as(const Semantic& semantic, GlslType type, const Scene& scene) {
     std::optional<Value> v = semantic.evaluate(scene);
     if (!v || semantic.type == type) return v;
-    if (semantic.type == GlslType::bool_) {
+    if (semantic.type == GlslType::bool_ || semantic.type == GlslType::int_) {
         v->type = type;  // 0 or 1
         return v;
     }
+    if (semantic.type == GlslType::float_ && type == GlslType::vec3) return Value{type, {v->data[0], v->data[0], v->data[0]}};
     if (type == GlslType::vec4) {
         v->type = GlslType::vec4;
         v->data.push_back(vec4_w(semantic).value_or(1.0));
@@ -213,6 +246,16 @@ std::optional<Value> evaluate_as(const Semantic& semantic, GlslType type, const 
     }
     if (const Mat4Form* f = mat4_form(semantic); f && type == GlslType::mat4) return of(f->matrix(scene));
     return std::nullopt;
+}
+
+LightRole light_role(const Semantic& semantic) {
+    const std::string_view n = semantic.name;
+    if (n == "Light Position" || n == "View Light Position") return LightRole::point;
+    if (n == "Light Direction" || n == "View Light Direction") return LightRole::directional;
+    // A vec4 whose w is the kind carries both: it is a switch as much as a vector.
+    if (n == "Directional Light?" || n == "Point Light?" || n == "Light Type" || n == "Light Position or Direction")
+        return LightRole::light_type;
+    return LightRole::none;
 }
 
 const Semantic* find_semantic(std::string_view name) {

@@ -41,6 +41,12 @@ bool provides(const Semantic& semantic, GlslType type);
 std::optional<Value> evaluate_as(const Semantic& semantic, GlslType type, const Scene& scene);
 // The w a vec3 semantic gets in a vec4: 1 (point, colour), 0 (direction); nullopt: none makes sense.
 std::optional<double> vec4_w(const Semantic& semantic);
+// What a semantic says about the case's light: its point-light vector ("Light
+// Position", "View Light Position"), its directional one ("Light Direction",
+// "View Light Direction"), or which kind it is (a light-type switch:
+// "Directional Light?", "Point Light?", "Light Type").
+enum class LightRole { none, point, directional, light_type };
+LightRole light_role(const Semantic& semantic);
 // Case-insensitive lookup by name.
 const Semantic* find_semantic(std::string_view name);
 // The semantic a variable is bound to when no --bind names it: the uniform

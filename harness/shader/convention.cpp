@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <string>
 
+#include <fmt/format.h>
+
 #include "shader/glsl_tokens.hpp"
 #include "shader/source_rewriter.hpp"
 
@@ -60,9 +62,10 @@ bool plain_line_number(const Token& t) {
 // stays, for the compiler to reject as it rejects it in the browser. A
 // `#line N` becomes `#line N+prelude_lines`, so that what the compiler then
 // reports minus the prelude is still the student's N, never a prelude line.
-std::string after_prelude(const std::string& student, const TokenizedSource& src, int prelude_lines) {
+std::string after_prelude(const std::string& student, const TokenizedSource& src, int prelude_lines,
+                          bool keep_version = false) {
     SourceRewriter edit(student);
-    if (!src.tokens.empty())
+    if (!src.tokens.empty() && !keep_version)
         if (const Directive* d = src.directive_of(src.tokens.front()); d && d->name == "version") edit.erase(d->offset, d->end);
     for (const Directive& d : src.directives) {
         if (d.name != "line" || d.end_token < d.first_token + 3) continue;
@@ -87,10 +90,57 @@ ShaderFile with_prelude(const ShaderFile& student, const std::string& prelude) {
     return f;
 }
 
+// three.js with glslVersion: THREE.GLSL3 on a RawShaderMaterial: "#version
+// 300 es\n" + the student's text. A #version of the student's own stays, and
+// the compiler rejects it as a second one, as it does in the browser.
+ShaderFile with_version_line(const ShaderFile& student) {
+    static constexpr std::string_view kVersion = "#version 300 es\n";
+    ShaderFile f = student;
+    f.prelude_lines = 1;
+    f.text = std::string(kVersion) + after_prelude(student.text, tokenize_glsl(student.text), 1, true);
+    return f;
+}
+
+bool has_version_directive(const TokenizedSource& src) {
+    return std::any_of(src.directives.begin(), src.directives.end(), [](const Directive& d) { return d.name == "version"; });
+}
+
+// `in`/`out` as a file-scope storage qualifier (not a parameter's), or `layout`.
+bool uses_glsl_es_300_syntax(const TokenizedSource& src) {
+    int braces = 0, parens = 0;
+    for (const Token& t : src.tokens) {
+        if (t.directive >= 0) continue;
+        if (t.is("{")) ++braces;
+        if (t.is("}")) --braces;
+        if (t.is("(")) ++parens;
+        if (t.is(")")) --parens;
+        if (t.kind != TokenKind::identifier) continue;
+        if (t.is("layout")) return true;
+        if (braces == 0 && parens == 0 && (t.is("in") || t.is("out"))) return true;
+    }
+    return false;
+}
+
 }  // namespace
 
+std::string glsl3_hint(Convention convention, const ShaderFile& student) {
+    const TokenizedSource src = tokenize_glsl(student.text);
+    if (convention == Convention::three_raw && !has_version_directive(src) && uses_glsl_es_300_syntax(src))
+        return fmt::format("{} has no #version line, so three.js's RawShaderMaterial compiles it as GLSL ES 1.00, "
+                           "but it uses GLSL ES 3.00 (in, out, layout): if the material sets glslVersion: THREE.GLSL3, "
+                           "check it with --convention three-glsl3 (three.js then writes #version 300 es first); "
+                           "otherwise add #version 300 es as its first line",
+                           student.name);
+    if (convention == Convention::three_glsl3 && has_version_directive(src))
+        return fmt::format("{} has its own #version line, and under glslVersion: THREE.GLSL3 three.js writes "
+                           "#version 300 es before it, so the browser rejects it too: remove the line, or check it "
+                           "with --convention three-raw",
+                           student.name);
+    return "";
+}
+
 std::optional<Convention> parse_convention(std::string_view name) {
-    for (Convention c : {Convention::shaderlab, Convention::three, Convention::three_raw})
+    for (Convention c : {Convention::shaderlab, Convention::three, Convention::three_raw, Convention::three_glsl3})
         if (convention_name(c) == name) return c;
     return std::nullopt;
 }
@@ -100,11 +150,14 @@ std::string_view convention_name(Convention convention) {
         case Convention::shaderlab: return "shaderlab";
         case Convention::three: return "three";
         case Convention::three_raw: return "three-raw";
+        case Convention::three_glsl3: return "three-glsl3";
     }
     return "?";
 }
 
 ShaderPair apply_convention(Convention convention, const ShaderPair& student) {
+    if (convention == Convention::three_glsl3)
+        return {with_version_line(student.vertex), with_version_line(student.fragment)};
     if (convention != Convention::three) return student;
     const TokenizedSource fragment = tokenize_glsl(student.fragment.text);
     std::string fragment_prelude(kThreeFragmentHead);

@@ -6,6 +6,7 @@ add_executable(glint_unit_tests
   mesh_test.cpp
   value_and_semantics_test.cpp
   binding_forms_test.cpp
+  binding_course_forms_test.cpp
   case_file_test.cpp
   compare_test.cpp
   png_io_test.cpp

@@ -81,8 +81,8 @@ TEST(BindExpression, ErrorsShowWhereParsingStopped) {
     EXPECT_NE(unknown.find("\n    Ambient*Objekt Color\n            ^"), std::string::npos) << unknown;
     EXPECT_NE(error_of("Light Position.q").find("has no component q"), std::string::npos);
     EXPECT_NE(error_of("Object Color*").find("after this"), std::string::npos);
-    EXPECT_NE(error_of("Object Color+Light Color").find("expected '*' or the end (at column 13)"), std::string::npos);
-    EXPECT_NE(error_of("Model Matrix*2").find("is a mat4"), std::string::npos);
+    EXPECT_NE(error_of("Object Color+Light Color").find("expected '*', '/' or the end (at column 13)"), std::string::npos);
+    EXPECT_NE(error_of("Directional Light?*2").find("is a bool"), std::string::npos);
     EXPECT_NE(error_of("Object Color*Light Position.xy").find("a vec3 times a vec2"), std::string::npos);
     EXPECT_NE(error_of("\"Light Position").find("unterminated quote"), std::string::npos);
 }
@@ -186,7 +186,7 @@ TEST(ResolveBindingForms, SamplersTakeAConstantTextureOrCannotBeChecked) {
     EXPECT_EQ(white.textures[0].rgba[3], 1.0);
     EXPECT_TRUE(white.cannot_check_reason().empty());
     EXPECT_THROW(resolve_binding(r, {{"diffuseMap", "1.5,0,0"}}), InputError);
-    EXPECT_THROW(resolve_binding(r, {{"diffuseMap", "Object Color"}}), InputError);
+    EXPECT_THROW(resolve_binding(r, {{"diffuseMap", "Light Position"}}), InputError);  // a colour semantic binds (issue 24)
 }
 
 TEST(ThreeJsNames, BindByDefaultOnlyUnderTheConvention) {

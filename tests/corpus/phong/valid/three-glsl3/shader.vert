@@ -1,0 +1,16 @@
+// three.js RawShaderMaterial with glslVersion: THREE.GLSL3: no #version of its own (three.js writes it).
+in vec3 position;
+in vec3 normal;
+uniform mat4 modelViewMatrix;
+uniform mat4 projectionMatrix;
+uniform mat3 normalMatrix;
+
+out vec3 vViewPosition;
+out vec3 vNormal;
+
+void main() {
+    vec4 viewPos = modelViewMatrix * vec4(position, 1.0);
+    vViewPosition = viewPos.xyz;
+    vNormal = normalMatrix * normal;
+    gl_Position = projectionMatrix * viewPos;
+}
