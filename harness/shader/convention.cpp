@@ -126,16 +126,14 @@ bool uses_glsl_es_300_syntax(const TokenizedSource& src) {
 std::string glsl3_hint(Convention convention, const ShaderFile& student) {
     const TokenizedSource src = tokenize_glsl(student.text);
     if (convention == Convention::three_raw && !has_version_directive(src) && uses_glsl_es_300_syntax(src))
-        return fmt::format("{} has no #version line, so three.js's RawShaderMaterial compiles it as GLSL ES 1.00, "
+        return fmt::format("no #version line: three.js's RawShaderMaterial compiles this stage as GLSL ES 1.00, "
                            "but it uses GLSL ES 3.00 (in, out, layout): if the material sets glslVersion: THREE.GLSL3, "
                            "check it with --convention three-glsl3 (three.js then writes #version 300 es first); "
-                           "otherwise add #version 300 es as its first line",
-                           student.name);
+                           "otherwise add #version 300 es as its first line");
     if (convention == Convention::three_glsl3 && has_version_directive(src))
-        return fmt::format("{} has its own #version line, and under glslVersion: THREE.GLSL3 three.js writes "
+        return std::string("this stage has its own #version line, and under glslVersion: THREE.GLSL3 three.js writes "
                            "#version 300 es before it, so the browser rejects it too: remove the line, or check it "
-                           "with --convention three-raw",
-                           student.name);
+                           "with --convention three-raw");
     return "";
 }
 

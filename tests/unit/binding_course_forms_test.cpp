@@ -309,7 +309,7 @@ TEST(Glsl3Convention, VersionLineFirstAndHints) {
     EXPECT_EQ(parse_convention("three-glsl3"), Convention::three_glsl3);
     const std::string hint = glsl3_hint(Convention::three_raw, student.vertex);
     EXPECT_NE(hint.find("--convention three-glsl3"), std::string::npos) << hint;
-    EXPECT_NE(hint.find("a.vert has no #version line"), std::string::npos) << hint;
+    EXPECT_EQ(hint.rfind("no #version line: ", 0), 0u) << hint;
     // GLSL ES 1.00 (attribute, varying) gets no hint, nor does a parameter's `in`, nor a shader with its version.
     EXPECT_EQ(glsl3_hint(Convention::three_raw, {"b.vert", "attribute vec3 p;\nvoid f(in vec3 x) {}\n", 0}), "");
     EXPECT_EQ(glsl3_hint(Convention::three_raw, {"c.vert", "#version 300 es\nin vec3 p;\n", 0}), "");
