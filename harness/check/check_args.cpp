@@ -61,7 +61,7 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "Color\", \"-Light Direction\", \"Ambient*Object Color*Light Color\", \"Light Position/2\", "
                     "\"1/Shininess\"); a matrix times a vector or matrix is the matrix product (\"View Matrix*Light "
                     "Position\": a vec4 with w 1 for a position, 0 for a direction, whose xyz a vec3 takes; "
-                    "\"Projection Matrix*View Matrix\"); a float fills a vec3 as a grey (material_specular=Specular). "
+                    "\"Projection Matrix*View Matrix\"); Ambient, Diffuse or Specular fills a vec3 as a grey (material_specular=Specular). "
                     "Light semantics: \"View Light Position\"/\"View Light Direction\" (each case's light in eye "
                     "space), switches \"Directional Light?\", \"Point Light?\", \"Light Type\" (int: 0 point, 1 "
                     "directional), \"Light Position or Direction\" (vec4, w 1 or 0); an active switch makes every "

@@ -100,7 +100,6 @@ std::optional<std::string> expression_mismatch(const BindExpression& e, GlslType
     const bool fits = (n == 1 && type == GlslType::float_) || (n == 2 && type == GlslType::vec2) ||
                       (n == 3 && type == GlslType::vec3) || (n == 4 && type == GlslType::vec4) ||
                       (n == 3 && type == GlslType::vec4 && e.vec4_w()) ||
-                      (n == 1 && type == GlslType::vec3) ||  // a grey: the float in each component
                       (n == 4 && type == GlslType::vec3 && e.transformed_point());  // the product's xyz
     if (fits) return std::nullopt;
     if (n == 3 && type == GlslType::vec4)
@@ -435,7 +434,6 @@ std::optional<Value> evaluate_one(const UniformBinding& u, const Scene& scene) {
     std::optional<std::vector<double>> v = u.expression->evaluate(scene);
     if (!v) return std::nullopt;
     if (u.type == GlslType::vec4 && v->size() == 3) v->push_back(*u.expression->vec4_w());
-    if (u.type == GlslType::vec3 && v->size() == 1) v->resize(3, (*v)[0]);
     if (u.type == GlslType::vec3 && v->size() == 4) v->resize(3);
     return Value{u.type, std::move(*v)};
 }

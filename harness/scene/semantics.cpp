@@ -143,6 +143,13 @@ const std::array kMat4Forms{
     Mat4Form{"Model Transform", [](const S& s) { return glm::dmat4(upper3(s.model_matrix())); }},
 };
 
+// The material's reflection coefficients, which courses also write as vec3
+// colours (LearnOpenGL's material.ambient/diffuse/specular); other floats
+// (a canvas size, a field of view) have no meaning as a colour.
+bool grey_coefficient(const Semantic& semantic) {
+    return semantic.name == "Ambient" || semantic.name == "Diffuse" || semantic.name == "Specular";
+}
+
 const Mat4Form* mat4_form(const Semantic& semantic) {
     for (const auto& f : kMat4Forms)
         if (f.semantic == semantic.name) return &f;
@@ -218,8 +225,8 @@ bool provides(const Semantic& semantic, GlslType type) {
     if (semantic.type == GlslType::vec3 && type == GlslType::vec4) return vec4_w(semantic).has_value();
     if (semantic.type == GlslType::mat4 && type == GlslType::mat3) return affine_mat4(semantic);
     if (semantic.type == GlslType::mat3 && type == GlslType::mat4) return mat4_form(semantic) != nullptr;
-    // A scalar as a grey vec3 (`uniform vec3 material_specular` <- Specular: ks, ks, ks).
-    if (semantic.type == GlslType::float_ && type == GlslType::vec3) return true;
+    // A material coefficient as a grey vec3 (`uniform vec3 material_specular` <- Specular: ks, ks, ks).
+    if (semantic.type == GlslType::float_ && type == GlslType::vec3) return grey_coefficient(semantic);
     // A flag as an int or float 0/1 (`uniform int lightType`, `uniform float isDirectional`).
     if (semantic.type == GlslType::bool_) return type == GlslType::int_ || type == GlslType::float_;
     if (semantic.type == GlslType::int_) return type == GlslType::float_;

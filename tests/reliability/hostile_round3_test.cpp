@@ -260,7 +260,7 @@ TEST(BindValues, ANulInAnExpressionKeepsItsCaret) {
     r.uniforms = {var("c", GlslType::vec3)};
     const std::string m =
         input_error_of([&] { resolve_binding(r, {{"c", std::string("Object Color\0*2", 15)}}); });
-    EXPECT_NE(m.find("expected '*' or the end (at column 13)\n    Object Color\\x00*2\n                ^"),
+    EXPECT_NE(m.find("expected '*', '/' or the end (at column 13)\n    Object Color\\x00*2\n                ^"),
               std::string::npos) << m;
 }
 
