@@ -65,7 +65,9 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "Light semantics: \"View Light Position\"/\"View Light Direction\" (each case's light in eye "
                     "space), switches \"Directional Light?\", \"Point Light?\", \"Light Type\" (int: 0 point, 1 "
                     "directional), \"Light Position or Direction\" (vec4, w 1 or 0); an active switch makes every "
-                    "case run, point and directional. A sampler takes a 1x1 float texture of a colour R,G,B[,A] "
+                    "case run, point and directional. STRUCT=Light (light=Light, lights[0]=Light) binds a light struct's "
+                    "members by their names (position, direction, color, isDirectional, enabled, ...) and turns the "
+                    "array's other elements off (0, false). A sampler takes a 1x1 float texture of a colour R,G,B[,A] "
                     "(exact: 0.5,0.5,1 is a flat normal map) or of a colour semantic (\"Object Color\"). "
                     "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
         ->expected(1)  // one value per --bind, so that shader files after it stay positional
