@@ -2,8 +2,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <span>
+
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "util/stopwatch.hpp"
 
@@ -167,6 +171,22 @@ bool worth_a_full_look(const CompareMetrics& m, const CompareMetrics& closest) {
     return m.rmse <= 0.5 * closest.rmse || m.failing_fraction <= 0.5 * closest.failing_fraction;
 }
 
+// A point light that a mistake moves inside the object's bounds (a headlight
+// taken through V lands on the world origin) leaves the front unlit: an image
+// of ambient only, which many mistakes draw. Naming that one would be a guess.
+bool light_moved_inside_object(const Scene& scene, const Formulation& f) {
+    if (!f.geometry.light_in_view_space || scene.light.type != LightType::point || !scene.mesh) return false;
+    const glm::dvec3 moved(scene.view_matrix() * glm::dvec4(scene.light.position, 1.0));
+    const glm::dmat4 model = scene.model_matrix();
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const auto& p : scene.mesh->positions) {
+        const glm::dvec3 w(model * glm::dvec4(p, 1.0));
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    return glm::all(glm::greaterThanEqual(moved, lo)) && glm::all(glm::lessThanEqual(moved, hi));
+}
+
 }  // namespace
 
 Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance& tolerance,
@@ -296,7 +316,8 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
         compare_images(student, refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
                        NanOutput::fails, &sample.all)
             .metrics;
-    const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
+    std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
+    std::erase_if(mistakes, [&](const Formulation& f) { return light_moved_inside_object(scene, f); });
     const std::vector<Screened> screened = screen(scene, raster, mistakes, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
                                                   &refs[0].candidate_undefined);

@@ -157,7 +157,7 @@ double best_exponent(const Fitter& fitter, double shininess, size_t stride) {
         const double step = best > 0 ? 0.25 : -0.25;
         for (double r = best + step; std::abs(r) <= 16.0001; r += step) {
             const double c = cost(r);
-            if (!(c < best_cost)) break;
+            if (!(c < 0.99 * best_cost)) break;  // a flat cost (a term missing altogether) is no direction
             best_cost = c, best = r;
         }
     }
