@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <map>
 #include <span>
+
+#include <glm/common.hpp>
+#include <glm/vector_relational.hpp>
 
 #include "diagnose/compact_sample.hpp"
 #include "util/stopwatch.hpp"
@@ -220,6 +224,22 @@ Conditioning spread_at(const Scene& scene, JudgeMemo& m, size_t i, const std::ve
     return out;
 }
 
+// A point light that a mistake moves inside the object's bounds (a headlight
+// taken through V lands on the world origin) leaves the front unlit: an image
+// of ambient only, which many mistakes draw. Naming that one would be a guess.
+bool light_moved_inside_object(const Scene& scene, const Formulation& f) {
+    if (!f.geometry.light_in_view_space || scene.light.type != LightType::point || !scene.mesh) return false;
+    const glm::dvec3 moved(scene.view_matrix() * glm::dvec4(scene.light.position, 1.0));
+    const glm::dmat4 model = scene.model_matrix();
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const auto& p : scene.mesh->positions) {
+        const glm::dvec3 w(model * glm::dvec4(p, 1.0));
+        lo = glm::min(lo, w);
+        hi = glm::max(hi, w);
+    }
+    return glm::all(glm::greaterThanEqual(moved, lo)) && glm::all(glm::lessThanEqual(moved, hi));
+}
+
 }  // namespace
 
 Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance& tolerance,
@@ -374,7 +394,8 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
         compare_images(student, *m.refs[closest], tolerance, spreads[closest].spread.empty() ? nullptr : &spreads[closest],
                        NanOutput::fails, &sample.all)
             .metrics;
-    const std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
+    std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
+    std::erase_if(mistakes, [&](const Formulation& f) { return light_moved_inside_object(scene, f); });
     const std::vector<Screened> screened = screen(scene, *raster, mistakes, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
                                                   &ref0.candidate_undefined);
