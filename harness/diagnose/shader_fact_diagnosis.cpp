@@ -10,41 +10,41 @@
 namespace glint {
 namespace {
 
-enum class LightRole { none, placement, colour };
+enum class LightUniformRole { none, placement, colour };
 
-LightRole role_of(std::string_view semantic) {
-    if (semantic == "Light Position" || semantic == "Light Direction") return LightRole::placement;
-    if (semantic == "Light Color") return LightRole::colour;
-    return LightRole::none;
+LightUniformRole role_of(std::string_view semantic) {
+    if (semantic == "Light Position" || semantic == "Light Direction") return LightUniformRole::placement;
+    if (semantic == "Light Color") return LightUniformRole::colour;
+    return LightUniformRole::none;
 }
 
 // The strongest role among semantics (an expression may name several).
-LightRole strongest(LightRole a, LightRole b) {
-    if (a == LightRole::placement || b == LightRole::placement) return LightRole::placement;
-    return a == LightRole::colour || b == LightRole::colour ? LightRole::colour : LightRole::none;
+LightUniformRole strongest(LightUniformRole a, LightUniformRole b) {
+    if (a == LightUniformRole::placement || b == LightUniformRole::placement) return LightUniformRole::placement;
+    return a == LightUniformRole::colour || b == LightUniformRole::colour ? LightUniformRole::colour : LightUniformRole::none;
 }
 
-LightRole role_of(const UniformBinding& u) {
+LightUniformRole role_of(const UniformBinding& u) {
     if (u.semantic) return role_of(u.semantic->name);
-    LightRole r = LightRole::none;
+    LightUniformRole r = LightUniformRole::none;
     if (u.expression)
         for (const Semantic* s : u.expression->semantics()) r = strongest(r, role_of(s->name));
     return r;
 }
 
 // A declared uniform glslang found inactive has no binding: what it would be bound to.
-LightRole role_unbound(const std::string& name, const BindOverrides& overrides, Convention convention) {
+LightUniformRole role_unbound(const std::string& name, const BindOverrides& overrides, Convention convention) {
     if (const auto o = overrides.find(name); o != overrides.end()) {
         if (const Semantic* s = find_semantic(o->second)) return role_of(s->name);
         // An expression or a constant: read its words (a constant names no light).
         std::string lower = o->second;
         std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return char(std::tolower(c)); });
         if (lower.find("light position") != std::string::npos || lower.find("light direction") != std::string::npos)
-            return LightRole::placement;
-        return lower.find("light color") != std::string::npos ? LightRole::colour : LightRole::none;
+            return LightUniformRole::placement;
+        return lower.find("light color") != std::string::npos ? LightUniformRole::colour : LightUniformRole::none;
     }
     const Semantic* s = default_semantic_for(name, convention);
-    return s ? role_of(s->name) : LightRole::none;
+    return s ? role_of(s->name) : LightUniformRole::none;
 }
 
 // "light.position" and "lights[0]" are parts of the declared `light` and `lights`.
@@ -66,7 +66,7 @@ LightUniforms light_uniforms(const ShaderFacts& facts, const Binding& binding, c
     for (const auto& [name, value] : overrides)
         if (const Semantic* s = find_semantic(value); s && s->name == "Headlight Position") return out;
     for (const std::string& name : facts.declared_uniforms) {
-        LightRole role = LightRole::none;
+        LightUniformRole role = LightUniformRole::none;
         bool bound = false;
         for (const UniformBinding& u : binding.uniforms)
             if (base_name(u.name) == name) {
@@ -74,8 +74,8 @@ LightUniforms light_uniforms(const ShaderFacts& facts, const Binding& binding, c
                 role = strongest(role, role_of(u));
             }
         if (!bound) role = role_unbound(name, overrides, convention);
-        if (role == LightRole::placement) out.placement.push_back(name);
-        if (role == LightRole::colour) out.colour.push_back(name);
+        if (role == LightUniformRole::placement) out.placement.push_back(name);
+        if (role == LightUniformRole::colour) out.colour.push_back(name);
     }
     return out;
 }

@@ -52,7 +52,7 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
         for (const ShaderFile* f : {&s->sources.vertex, &s->sources.fragment})
             if (std::string hint = glsl3_hint(options.convention, *f); !hint.empty())
                 s->validation.diagnostics.insert(s->validation.diagnostics.begin(),
-                                                 Diagnostic{"glint", f->name, 0, "error", std::move(hint), ""});
+                                                 Diagnostic{"glint", f->name, 0, "error", std::move(hint), "", ""});
         return s;
     }
     if (promote) {
