@@ -124,10 +124,16 @@ foreach(dir IN LISTS glint_corpus_dirs)
       message(FATAL_ERROR "${dir}/match.txt: write '.' for ';' (CMake splits arguments at ';')")
     endif()
     list(APPEND expect_args "-DMATCH=${must_match}")
+  endif()
   # fix.txt (buggy): the repair search's pinned outcome, `FILE:LINE: BEFORE → AFTER`
   # per change or `none`; the repaired pair is written beside the entry's
   # result and checked again by corpus-fix/<task>/... (exit 0 expected).
   set(fixed_dir "${corpus_results}/${rel}.fixed")
+  # Without a pinned fix.txt the search's answer is asserted nowhere: skip it
+  # (a failing check's search costs seconds, and the corpus has ~300 of them).
+  if(NOT EXISTS "${dir}/fix.txt")
+    list(APPEND extra --no-fix)
+  endif()
   if(category STREQUAL "buggy" AND EXISTS "${dir}/fix.txt")
     list(APPEND expect_args "-DFIX_FILE=${dir}/fix.txt")
     set(fix_args --task ${task} "${fixed_dir}/shader.vert" "${fixed_dir}/shader.frag" ${extra} --timeout 60 --no-fix
