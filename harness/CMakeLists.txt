@@ -33,6 +33,7 @@ add_library(glint_core STATIC
   shader/glslang_validator.cpp
   shader/convention.cpp
   shader/precision.cpp
+  shader/zero_init.cpp
   shader/glsl_tokens.cpp
   shader/source_rewriter.cpp
   shader/repair_edit.cpp

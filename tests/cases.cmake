@@ -56,7 +56,8 @@ endforeach()
 #    unambiguous); fails.txt: cases (one per line) that must fail, e.g. the stiff
 #    cases that exercise a mistake only extreme regimes show; fit.txt: lines
 #    "PARAM MIN MAX" (ka, kd, ks, shininess): the diagnosis's fitted value over
-#    the case's must lie in [MIN, MAX].
+#    the case's must lie in [MIN, MAX]. warns.txt: shader warnings, one per line (a part of
+#    one of shaders[].warnings); an empty file: no shader warning at all.
 #    All of a task's shaders are entries of one `glint batch` (corpus-batch/<task>).
 function(json_string out value)
   string(REPLACE "\\" "\\\\" value "${value}")
@@ -115,6 +116,12 @@ foreach(dir IN LISTS glint_corpus_dirs)
     string(REPLACE ";" "," fit "${fit}")
     list(APPEND expect_args "-DFIT=${fit}")
   endif()
+  if(EXISTS "${dir}/warns.txt")
+    # One warning per line (no "|" in a line), each a part of one shader warning; none at all when the file has no line.
+    file(STRINGS "${dir}/warns.txt" warn_lines REGEX "[^ ]")
+    string(JOIN "|" warns "${warn_lines}")
+    list(APPEND expect_args "-DWARNS=${warns}" "-DWARNS_GIVEN=1")
+  endif()
   if(category STREQUAL "unbound")
     list(APPEND expect_args "-DMATCH=cannot check: .*--bind [A-Za-z_]+=1,1,1.*verdict: CANNOT CHECK")
   endif()
@@ -142,6 +149,19 @@ foreach(dir IN LISTS glint_corpus_dirs)
            COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} -DRESULT=${corpus_results}/${rel} ${expect_args}
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
   set_tests_properties("corpus/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-${task}")
+endforeach()
+# warns.txt's contract can fail: a warning the shader does not get, and "none" for one that gets two.
+foreach(contract "outputs-written-first;is read before it is written" "accumulate-uninitialised-outputs;")
+  list(GET contract 0 name)
+  list(LENGTH contract parts)
+  set(want "")
+  if(parts GREATER 1)
+    list(GET contract 1 want)
+  endif()
+  add_test(NAME "corpus-contract/warns-${name}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DRESULT=${corpus_results}/gouraud/valid/${name} "-DWARNS=${want}"
+                   -DWARNS_GIVEN=1 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+  set_tests_properties("corpus-contract/warns-${name}" PROPERTIES FIXTURES_REQUIRED "corpus-gouraud" WILL_FAIL TRUE)
 endforeach()
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)

@@ -78,6 +78,11 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "that asks for them is also run as written and told whether it would pass at 16 bits (as phones "
                     "run it); as-written: the driver gets the shader unmodified (this llvmpipe evaluates mediump "
                     "and lowp at 16 bits)");
+    cmd->add_option("--zero-init", args.zero_init,
+                    "browser (default): locals, globals and stage outputs the shader declares without a value start "
+                    "at 0, as WebGL (ANGLE) starts them, and a variable certainly read before it is written gets a "
+                    "warning; as-written: the driver gets them uninitialised (this llvmpipe may drop what is "
+                    "accumulated into one)");
     cmd->add_option("--convention", args.convention,
                     "shaderlab (default): the sources as written; three: three.js ShaderMaterial, whose prelude "
                     "(modelMatrix, modelViewMatrix, projectionMatrix, viewMatrix, normalMatrix, cameraPosition, "

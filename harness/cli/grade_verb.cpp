@@ -40,7 +40,7 @@ struct GradeArgs {
     std::vector<std::string> binds;
     std::string images = "failing";
     bool per_process = false;
-    std::string convention, precision;
+    std::string convention, precision, zero_init;
     std::string config, shard;
     std::vector<std::string> merge;
 };
@@ -172,6 +172,7 @@ ExitCode run_grade(const GradeArgs& a) {
     if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
     if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
     if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
+    if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
     if (!a.binds.empty()) {
         o.extra.push_back("--bind");
         o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
@@ -260,6 +261,7 @@ Verb add_grade_verb(CLI::App& app) {
                   "isolated workers, a fresh one after any crash or timeout)");
     cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw for every submission, as for check");
     cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
+    cmd->add_option("--zero-init", args->zero_init, "browser | as-written for every submission, as for check");
     cmd->add_option("--config", args->config,
                     "a course file (TOML): the task's total points, weights per case (glob patterns on case names), "
                     "which count, how n/a cases score; summary.csv gains points,max_points (docs/grading-at-scale.md)");

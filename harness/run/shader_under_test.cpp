@@ -15,10 +15,17 @@ std::vector<Diagnostic> ShaderUnderTest::errors() const {
 
 namespace {
 
-ShaderPair promoted(const ShaderPair& p) {
+// The text the driver gets: each rewrite keeps every line on its number.
+ShaderPair for_driver(const ShaderPair& p, bool promote, bool zero_init) {
     ShaderPair out = p;
-    out.vertex.text = promote_precision(p.vertex.text);
-    out.fragment.text = promote_precision(p.fragment.text);
+    if (promote) {
+        out.vertex.text = promote_precision(out.vertex.text);
+        out.fragment.text = promote_precision(out.fragment.text);
+    }
+    if (zero_init) {
+        out.vertex.text = zero_initialise(out.vertex.text, Stage::vertex);
+        out.fragment.text = zero_initialise(out.fragment.text, Stage::fragment);
+    }
     return out;
 }
 
@@ -40,15 +47,20 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
     s->asks_reduced_precision = asks_for_reduced_precision(s->sources.vertex.text) ||
                                 asks_for_reduced_precision(s->sources.fragment.text);
     const bool promote = options.precision == PrecisionMode::browser && s->asks_reduced_precision;
+    const bool zero_init = options.zero_init == ZeroInitMode::browser;
     Stopwatch driver_time;
-    s->program = std::make_unique<GlProgram>(promote ? promoted(s->compiled) : s->compiled);
+    const ShaderPair driven = for_driver(s->compiled, promote, zero_init);
+    s->program = std::make_unique<GlProgram>(driven);
     s->driver_ms = driver_time.ms();
     s->driver_diagnostics = s->program->diagnostics();
-    // The driver saw the promoted text: quote the student's own lines.
-    if (promote) quote_student_lines(s->driver_diagnostics, s->compiled);
+    // The driver saw a rewritten text: quote the student's own lines.
+    if (promote || zero_init) quote_student_lines(s->driver_diagnostics, s->compiled);
     if (s->rejected()) return s;
+    for (Stage stage : {Stage::vertex, Stage::fragment})
+        for (auto& w : zero_init_warnings(s->compiled[stage], stage)) s->zero_init_warnings.push_back(std::move(w));
     if (promote) {
-        s->as_written = std::make_unique<GlProgram>(s->compiled);
+        // As written for precision only: the 16-bit note is about precision, zeros as browsers give them.
+        s->as_written = std::make_unique<GlProgram>(for_driver(s->compiled, false, zero_init));
         if (!s->as_written->ok()) {
             for (const auto& d : s->as_written->diagnostics())
                 if (d.severity == "error" && s->rejected_as_written.empty()) s->rejected_as_written = d.format();

@@ -2,7 +2,8 @@
 // A shader pair made ready once, for all the cases it runs: the convention's
 // prelude; glslang's compile, link and reflection of the student's text; the
 // driver's compile and link of the text a desktop browser would run (mediump
-// and lowp promoted, unless --precision as-written); the binding of its inputs.
+// and lowp promoted, unless --precision as-written; locals and outputs nobody
+// initialised start at zero, unless --zero-init as-written); the binding of its inputs.
 #include <memory>
 #include <string>
 #include <vector>
@@ -13,12 +14,14 @@
 #include "shader/convention.hpp"
 #include "shader/glslang_validator.hpp"
 #include "shader/precision.hpp"
+#include "shader/zero_init.hpp"
 
 namespace glint {
 
 struct ShaderOptions {
     Convention convention = Convention::shaderlab;
     PrecisionMode precision = PrecisionMode::browser;
+    ZeroInitMode zero_init = ZeroInitMode::browser;
 };
 
 struct ShaderUnderTest {
@@ -32,6 +35,8 @@ struct ShaderUnderTest {
     bool asks_reduced_precision = false;
     std::unique_ptr<GlProgram> as_written;
     std::string rejected_as_written;  // the driver's first error, when only the as-written pair fails
+    // The variables the shader certainly reads before writing (shader/zero_init.hpp), one line each.
+    std::vector<std::string> zero_init_warnings;
     Binding binding;
     GlInfo gl;
     double glslang_ms = 0.0;

@@ -35,6 +35,7 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
                     shader->rejected(), shader->validation.diagnostics, shader->binding.warnings,
                     shader->glslang_ms, shader->driver_ms, "", false, ""};
     sr.diagnostics.insert(sr.diagnostics.end(), shader->driver_diagnostics.begin(), shader->driver_diagnostics.end());
+    sr.warnings.insert(sr.warnings.end(), shader->zero_init_warnings.begin(), shader->zero_init_warnings.end());
     if (!shader->rejected()) {
         sr.cannot_check = shader->binding.cannot_check_reason();
         sr.asks_reduced_precision = g.options.precision == PrecisionMode::browser && shader->asks_reduced_precision;

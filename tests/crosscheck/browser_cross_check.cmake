@@ -31,9 +31,9 @@ function(make_root task)
   set(sample_count ${n} PARENT_SCOPE)
 endfunction()
 
-# check(NAME TASK VERT FRAG): runs the cross-checked check, sets rc, out, json.
+# check(NAME TASK VERT FRAG [ARGS...]): runs the cross-checked check, sets rc, out, json.
 function(check name task vert frag)
-  execute_process(COMMAND "${GLINT}" check --task ${task} "${vert}" "${frag}" --root "${root}" --timeout 120
+  execute_process(COMMAND "${GLINT}" check --task ${task} "${vert}" "${frag}" --root "${root}" --timeout 120 ${ARGN}
                           --cross-check browser --json "${WORK}/${name}.json" --report "${WORK}/${name}"
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
   file(WRITE "${WORK}/${name}.txt" "${out}${err}")
@@ -73,13 +73,15 @@ foreach(task lambert gouraud phong blinn-phong flat)
   endforeach()
 endforeach()
 
-# The uninitialised variable: flagged on every case, verdict unchanged.
+# The uninitialised variable, run as written (by default glint zero-initialises
+# it as WebGL does, and then agrees with Chromium: docs/conventions.md):
+# flagged on every case, verdict unchanged.
 make_root(lambert)
 set(frag "${CMAKE_CURRENT_LIST_DIR}/shaders/uninitialised.frag")
 execute_process(COMMAND "${GLINT}" check --task lambert "${root}/shaders/lambert.vert" "${frag}" --root "${root}"
-                        --timeout 120
+                        --timeout 120 --zero-init as-written
                 RESULT_VARIABLE plain_rc OUTPUT_QUIET ERROR_QUIET)
-check(uninitialised lambert "${root}/shaders/lambert.vert" "${frag}")
+check(uninitialised lambert "${root}/shaders/lambert.vert" "${frag}" --zero-init as-written)
 if(NOT rc EQUAL plain_rc)
   message(FATAL_ERROR "uninitialised: the cross-check changed the exit code from ${plain_rc} to ${rc}")
 endif()

@@ -3,7 +3,8 @@
 // GLSL leaves its value elsewhere undefined. llvmpipe (LLVM folds the undefined
 // value into the assigned one) shows plain Lambert; Chromium's WebGL
 // (ANGLE zero-initialises locals) shows black where n.l <= 0.5. The browser
-// cross-check must flag it "implementation-dependent".
+// cross-check must flag it "implementation-dependent" when glint runs it as
+// written (--zero-init as-written; by default glint zeroes d as ANGLE does).
 precision highp float;
 
 in vec3 fragmentPositionWorld;
