@@ -34,6 +34,7 @@ add_library(glint_core STATIC
   shader/convention.cpp
   shader/precision.cpp
   shader/zero_init.cpp
+  shader/sanitizer.cpp
   shader/glsl_tokens.cpp
   shader/source_rewriter.cpp
   shader/repair_edit.cpp
@@ -53,6 +54,7 @@ add_library(glint_core STATIC
   diagnose/material_parameter.cpp
   diagnose/parameter_fit.cpp
   diagnose/judge.cpp
+  diagnose/sanitizer_verdict.cpp
   diagnose/diagnosis.cpp
   compare/shown_image.cpp
   compare/student_image.cpp

@@ -13,6 +13,8 @@ if(NOT GLINT_DATA_TESTS_ONLY)
   add_subdirectory(raster)
   # glint sweep: knob parser, a small sweep end to end, the verb's command line.
   add_subdirectory(sweep)
+  # The shader sanitizer's instrumented render on llvmpipe, one operation at a time.
+  add_subdirectory(sanitizer)
 endif()
 # Every case file as its own test, the shader corpora, the CLI's exit codes.
 include(cases.cmake)

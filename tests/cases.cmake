@@ -255,3 +255,11 @@ set(glint_sanitize_sample
   cli/sample-buggy-diagnosed cli/sample-valid-es100 cli/sample-hostile cli/syntax-error-points-at-line
   cli/driver-link-error cli/bound-uniform cli/unbound-uniform cli/malformed-case)
 set_property(TEST ${glint_sanitize_sample} APPEND PROPERTY LABELS sanitize-sample)
+
+# The shader sanitizer's verdict (issue 24 item 2): a Gouraud shader clamping
+# after pow, not before, passes on llvmpipe but its pow(negative, s) decides
+# judged pixels; the case fails with the operation, the line and the change.
+glint_cli_test(sanitizer-pow-verdict 1
+               "pow\\(x, y\\) with x < 0, or x = 0 and y <= 0 \\([^)]*pow-clamped-after/shader.vert:35\\) decides [0-9]+ px: undefined in GLSL, so a browser or GPU may show them otherwise — clamp the dot product before pow, as the handout hints"
+               check --task gouraud "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gouraud/buggy/pow-clamped-after/shader.vert"
+               "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gouraud/buggy/pow-clamped-after/shader.frag" --timeout 60 ${glint_root_args})

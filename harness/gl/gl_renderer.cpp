@@ -79,10 +79,10 @@ GlRenderer::~GlRenderer() {
         glDeleteBuffers(4, buffers);
         glDeleteVertexArrays(1, &m.vao);
     }
-    const GLuint fbos[] = {float_fbo_, unorm_fbo_};
-    const GLuint rbs[] = {float_colour_, unorm_colour_, depth_};
-    glDeleteFramebuffers(2, fbos);
-    glDeleteRenderbuffers(3, rbs);
+    const GLuint fbos[] = {float_fbo_, unorm_fbo_, flags_fbo_};
+    const GLuint rbs[] = {float_colour_, unorm_colour_, depth_, flags_colour_, flags_};
+    glDeleteFramebuffers(3, fbos);
+    glDeleteRenderbuffers(5, rbs);
 }
 
 GlRenderer::GpuMesh& GlRenderer::upload(const std::shared_ptr<const Mesh>& mesh) {
@@ -130,7 +130,8 @@ void GlRenderer::ensure_targets(int width, int height) {
 }
 
 void GlRenderer::draw(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
-                      const GpuMesh& g, size_t index_count, bool blend, const std::vector<unsigned>& textures) {
+                      const GpuMesh& g, size_t index_count, bool blend, const std::vector<unsigned>& textures,
+                      bool sanitizer) {
     glViewport(0, 0, width_, height_);
     // ShaderLabWeb's Model pass state (shaderlabweb.md section 6).
     glEnable(GL_DEPTH_TEST);
@@ -152,6 +153,11 @@ void GlRenderer::draw(const GlProgram& program, const Binding& binding, const st
     // render() can tell "drawn black" from "not drawn" (discard, w = 0).
     // glClearBufferfv: glClearColor clamps to [0, 1] on GL ES 3.0.
     if (!blend) glClearBufferfv(GL_COLOR, 0, kUndrawn);
+    if (sanitizer) {
+        // An integer buffer is cleared only by glClearBuffer*; 0 is "no flag".
+        const GLuint zero[4] = {0, 0, 0, 0};
+        glClearBufferuiv(GL_COLOR, 1, zero);
+    }
 
     glUseProgram(program.id());
     for (const auto& u : uniforms) {
@@ -221,6 +227,52 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
         check_gl("draw and readback");
     }
     if (!textures.empty()) glDeleteTextures(GLsizei(textures.size()), textures.data());
+    return out;
+}
+
+GlRenderer::SanitizerFlags GlRenderer::render_sanitizer(const GlProgram& program, const Binding& binding,
+                                                        const std::vector<UniformValue>& uniforms,
+                                                        const std::shared_ptr<const Mesh>& mesh, int width,
+                                                        int height) {
+    ensure_targets(width, height);
+    if (!flags_fbo_ || flags_width_ != width || flags_height_ != height) {
+        if (!flags_fbo_) {
+            glGenFramebuffers(1, &flags_fbo_);
+            glGenRenderbuffers(1, &flags_colour_);
+            glGenRenderbuffers(1, &flags_);
+        }
+        glBindRenderbuffer(GL_RENDERBUFFER, flags_colour_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32F, width, height);
+        glBindRenderbuffer(GL_RENDERBUFFER, flags_);
+        glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA32UI, width, height);
+        glBindFramebuffer(GL_FRAMEBUFFER, flags_fbo_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, flags_colour_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_RENDERBUFFER, flags_);
+        glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+        const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+        glDrawBuffers(2, buffers);
+        if (GLenum s = glCheckFramebufferStatus(GL_FRAMEBUFFER); s != GL_FRAMEBUFFER_COMPLETE)
+            throw std::runtime_error(fmt::format("RGBA32F + RGBA32UI + depth24 framebuffer incomplete (0x{:x})", s));
+        flags_width_ = width;
+        flags_height_ = height;
+    }
+    const GpuMesh& g = upload(mesh);
+    std::vector<unsigned> textures;
+    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t));
+    glBindFramebuffer(GL_FRAMEBUFFER, flags_fbo_);
+    draw(program, binding, uniforms, g, mesh->indices.size(), false, textures, true);
+    std::vector<GLuint> words(size_t(width) * size_t(height) * 4);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadBuffer(GL_COLOR_ATTACHMENT1);
+    glReadPixels(0, 0, width, height, GL_RGBA_INTEGER, GL_UNSIGNED_INT, words.data());
+    glReadBuffer(GL_COLOR_ATTACHMENT0);
+    check_gl("sanitizer draw and readback");
+    if (!textures.empty()) glDeleteTextures(GLsizei(textures.size()), textures.data());
+    SanitizerFlags out{Image<uint32_t>(width, height), Image<uint32_t>(width, height)};
+    for (size_t i = 0; i < out.fragment.size(); ++i) {
+        out.fragment.pixels[i] = words[i * 4];
+        out.vertex.pixels[i] = words[i * 4 + 1];
+    }
     return out;
 }
 

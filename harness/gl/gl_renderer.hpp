@@ -37,6 +37,18 @@ public:
     Output render(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
                   const std::shared_ptr<const Mesh>& mesh, int width, int height);
 
+    // The sanitizer's render (shader/sanitizer.hpp): a program instrumented with
+    // `layout(location = 1) out uvec4 glint_sanitizer` drawn into RGBA32F +
+    // RGBA32UI + depth24 with blending off; per pixel of the visible surface,
+    // the fragment's flag word (x) and the vertex sites its triangle met (y),
+    // 0 where nothing was drawn.
+    struct SanitizerFlags {
+        Image<uint32_t> fragment, vertex;
+    };
+    SanitizerFlags render_sanitizer(const GlProgram& program, const Binding& binding,
+                                    const std::vector<UniformValue>& uniforms, const std::shared_ptr<const Mesh>& mesh,
+                                    int width, int height);
+
 private:
     struct GpuMesh {
         std::shared_ptr<const Mesh> mesh;  // keeps the key alive
@@ -45,11 +57,15 @@ private:
     GpuMesh& upload(const std::shared_ptr<const Mesh>& mesh);
     void ensure_targets(int width, int height);
     void draw(const GlProgram& program, const Binding& binding, const std::vector<UniformValue>& uniforms,
-              const GpuMesh& g, size_t index_count, bool blend, const std::vector<unsigned>& textures);
+              const GpuMesh& g, size_t index_count, bool blend, const std::vector<unsigned>& textures,
+              bool sanitizer = false);
 
     std::map<const Mesh*, GpuMesh> meshes_;
     unsigned float_fbo_ = 0, unorm_fbo_ = 0, float_colour_ = 0, unorm_colour_ = 0, depth_ = 0;
     int width_ = 0, height_ = 0;
+    // The sanitizer's target: its own colour and flag buffers, the depth buffer shared; made on first use.
+    unsigned flags_fbo_ = 0, flags_colour_ = 0, flags_ = 0;
+    int flags_width_ = 0, flags_height_ = 0;
 };
 
 }  // namespace glint

@@ -11,6 +11,7 @@
 #include "crosscheck/agreement.hpp"
 #include "diagnose/diagnosis.hpp"
 #include "diagnose/judge.hpp"
+#include "diagnose/sanitizer_verdict.hpp"
 #include "outcome/verdict.hpp"
 #include "reference/rasteriser.hpp"
 #include "util/image.hpp"
@@ -55,6 +56,9 @@ struct CaseOutcome {
     std::optional<size_t> reference_drift;  // pixels where the CPU reference no longer reproduces references/
     std::optional<BrowserAgreement> cross_check;  // --cross-check browser: Chromium's WebGL 2 against llvmpipe
     std::optional<SixteenBitRun> at_16_bits;      // mediump/lowp shaders: the verdict as written, at 16 bits
+    // The shader sanitizer (diagnose/sanitizer_verdict.hpp): each undefined operation of the student's
+    // own shader this case met, where, at how many pixels, and how many judged pixels it decides.
+    std::vector<SanitizerFinding> sanitizer;
 
     // For reports (empty when the case did not render).
     Rgba8Image shown;

@@ -82,6 +82,13 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
                        {"compare", c.times.compare_ms},
                        {"diagnose", c.times.diagnose_ms},
                        {"total", c.times.total_ms()}}}};
+    if (!c.sanitizer.empty()) {
+        nlohmann::json s = nlohmann::json::array();
+        for (const auto& f : c.sanitizer)
+            s.push_back({{"operation", f.operation}, {"file", f.file}, {"line", f.line}, {"pixels", f.pixels},
+                         {"decided_pixels", f.decided}});
+        j["sanitizer"] = s;
+    }
     if (c.verdict == Verdict::passed || c.verdict == Verdict::failed) {
         const auto& m = c.metrics;
         nlohmann::json failures = nlohmann::json::array();
@@ -164,6 +171,10 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
     c.verdict = parse_verdict(j.value("verdict", "error")).value_or(Verdict::error);
     c.reason = j.value("reason", "");
     c.warnings = j.value("warnings", std::vector<std::string>{});
+    if (j.contains("sanitizer") && j["sanitizer"].is_array())
+        for (const auto& f : j["sanitizer"])
+            c.sanitizer.push_back({f.value("operation", ""), f.value("file", ""), f.value("line", 0),
+                                   f.value("pixels", size_t(0)), f.value("decided_pixels", size_t(0))});
     c.variant = j.value("variant", "");
     c.closest_variant_rmse = j.value("closest_variant_rmse_lsb", 0.0);
     c.closest_variant_failing_fraction = j.value("closest_variant_failing_fraction", 0.0);

@@ -238,6 +238,9 @@ void write_case(std::string& h, const CaseOutcome& c, const std::string& id, con
         if (t.diagnose_ms > 0.0) timing += fmt::format(" · diagnose {:.1f}", t.diagnose_ms);
         row(h, "timings (ms)", timing);
     }
+    for (const auto& f : c.sanitizer)
+        row(h, "sanitizer", esc(fmt::format("{} at {}{} px, {} of them decided by it", f.operation, f.file,
+                                            f.line > 0 ? fmt::format(":{}: ", f.line) : ": ", f.pixels, f.decided)));
     for (const auto& w : c.warnings) row(h, "warning", "<span class=\"warn\">" + esc(w) + "</span>");
     h += "</dl>\n</div>\n";
     if (c.verdict == Verdict::failed && !c.metrics.first_failures.empty()) {

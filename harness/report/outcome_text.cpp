@@ -113,6 +113,9 @@ std::string case_details(const CaseOutcome& c) {
         out += fmt::format("timings: render {:.1f} ms, reference {:.1f} ms, compare {:.1f} ms, diagnose {:.1f} ms\n",
                            t.render_ms, t.reference_ms, t.compare_ms, t.diagnose_ms);
     }
+    for (const auto& f : c.sanitizer)
+        out += fmt::format("sanitizer: {} at {}{} px, {} of them decided by it\n", f.operation, f.file,
+                           f.line > 0 ? fmt::format(":{}: ", f.line) : ": ", f.pixels, f.decided);
     for (const auto& w : c.warnings) out += "warning: " + w + "\n";
     return out;
 }

@@ -113,6 +113,26 @@ RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRen
         }
         std::nth_element(render_times.begin(), render_times.begin() + long(render_times.size() / 2), render_times.end());
         out.times.render_ms = render_times[render_times.size() / 2];
+        if (shader.sanitized) {
+            // One render with the flags; two more, with the undefined results replaced, only where a flag is set.
+            GlRenderer::SanitizerFlags f =
+                renderer.render_sanitizer(*shader.sanitized, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+            const auto any = [](const Image<uint32_t>& i) {
+                return std::any_of(i.pixels.begin(), i.pixels.end(), [](uint32_t v) { return v != 0; });
+            };
+            rc.instrumented = &shader.sanitizer;
+            if (any(f.fragment) || any(f.vertex)) {
+                for (int resolve : {1, 2}) {
+                    std::vector<UniformValue> u = uniforms;
+                    u.push_back({"glint_resolve", Value{GlslType::int_, {double(resolve)}}});
+                    FloatImage raw = renderer.render(*shader.sanitized, shader.binding, u, scene.mesh, scene.width,
+                                                     scene.height).raw;
+                    (resolve == 1 ? rc.sanitizer.resolved_zero : rc.sanitizer.resolved_one) = std::move(raw);
+                }
+            }
+            rc.sanitizer.fragment_flags = std::move(f.fragment);
+            rc.sanitizer.vertex_flags = std::move(f.vertex);
+        }
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {
@@ -163,6 +183,20 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
             out.verdict = Verdict::failed;
         }
         if (out.raw.any()) out.warnings.push_back(raw_warning(out.raw));
+        if (rc.instrumented) {
+            out.sanitizer = sanitizer_findings(*rc.instrumented, rc.sanitizer, cmp.status, c.tolerance.lsb);
+            // An undefined operation of the student's own that decides judged pixels the reference
+            // defines fails the case: llvmpipe's value there is one implementation's choice.
+            for (const auto& f : out.sanitizer) {
+                if (f.decided <= size_t(std::max<long>(0, c.tolerance.max_failing_pixels))) continue;
+                if (out.verdict == Verdict::passed) {
+                    out.verdict = Verdict::failed;
+                    out.reason = sanitizer_verdict_text(f);
+                } else {
+                    out.warnings.push_back(sanitizer_verdict_text(f));
+                }
+            }
+        }
         if (cmp.metrics.undefined)
             out.warnings.push_back(fmt::format("{} px left without a verdict: the reference meets {} (undefined in GLSL)",
                                                cmp.metrics.undefined, undefined_ops_text(cmp.metrics.undefined_ops)));

@@ -40,6 +40,9 @@ struct RenderedCase {
     CaseOutcome outcome;          // final already when there is no scene (not applicable, or an error)
     std::optional<Scene> scene;
     GlRenderer::Output rendered;
+    // The sanitizer's renders and what they were made with (empty sites: it did not run).
+    const InstrumentedPair* instrumented = nullptr;
+    SanitizerRenders sanitizer;
 };
 RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
 CaseOutcome judge_case(RenderedCase&& rendered, const CaseFile& c, const RunOptions& options);

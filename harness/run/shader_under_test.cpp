@@ -68,6 +68,13 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
             s->as_written.reset();
         }
     }
+    if (options.sanitizer) {
+        s->sanitizer = instrument_for_sanitizer(driven);
+        if (s->sanitizer.ok) {
+            s->sanitized = std::make_unique<GlProgram>(s->sanitizer.pair);
+            if (!s->sanitized->ok()) s->sanitized.reset();  // the verdict stands on the plain program alone
+        }
+    }
     s->binding = resolve_binding(s->validation.reflection, overrides, options.convention);
     return s;
 }

@@ -14,6 +14,7 @@
 #include "shader/convention.hpp"
 #include "shader/glslang_validator.hpp"
 #include "shader/precision.hpp"
+#include "shader/sanitizer.hpp"
 #include "shader/zero_init.hpp"
 
 namespace glint {
@@ -22,6 +23,7 @@ struct ShaderOptions {
     Convention convention = Convention::shaderlab;
     PrecisionMode precision = PrecisionMode::browser;
     ZeroInitMode zero_init = ZeroInitMode::browser;
+    bool sanitizer = true;  // the instrumented second render (shader/sanitizer.hpp)
 };
 
 struct ShaderUnderTest {
@@ -37,6 +39,10 @@ struct ShaderUnderTest {
     std::string rejected_as_written;  // the driver's first error, when only the as-written pair fails
     // The variables the shader certainly reads before writing (shader/zero_init.hpp), one line each.
     std::vector<std::string> zero_init_warnings;
+    // The sanitizer: the driver's text instrumented, and its program (null where
+    // the pair cannot be instrumented or the instrumented pair does not link).
+    InstrumentedPair sanitizer;
+    std::unique_ptr<GlProgram> sanitized;
     Binding binding;
     GlInfo gl;
     double glslang_ms = 0.0;

@@ -18,6 +18,7 @@ add_executable(glint_unit_tests
   glsl_tokens_test.cpp
   shader_rewrites_test.cpp
   zero_init_test.cpp
+  sanitizer_instrument_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 find_package(rapidcheck REQUIRED CONFIG)
