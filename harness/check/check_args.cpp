@@ -83,6 +83,11 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "at 0, as WebGL (ANGLE) starts them, and a variable certainly read before it is written gets a "
                     "warning; as-written: the driver gets them uninitialised (this llvmpipe may drop what is "
                     "accumulated into one)");
+    cmd->add_option("--sanitizer", args.sanitizer,
+                    "on (default): each case is rendered once more with the student's pow, normalize, inversesqrt, "
+                    "sqrt, log and log2 instrumented (GLSL ES 3.00 pairs); an undefined operation that decides "
+                    "judged pixels fails the case with its line and the change to make; off: no such render")
+        ->check(CLI::IsMember({"on", "off"}));
     cmd->add_option("--convention", args.convention,
                     "shaderlab (default): the sources as written; three: three.js ShaderMaterial, whose prelude "
                     "(modelMatrix, modelViewMatrix, projectionMatrix, viewMatrix, normalMatrix, cameraPosition, "

@@ -39,7 +39,7 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 struct CheckArgs {
     CommonOptions common;
     std::string task, vert, frag, project, assets, submission, cross_check;
-    std::string precision = "browser", convention = "shaderlab", zero_init = "browser";
+    std::string precision = "browser", convention = "shaderlab", zero_init = "browser", sanitizer = "on";
     std::vector<std::string> binds, params;
 };
 

@@ -114,7 +114,7 @@ void CheckJob::State::prepare() {
         throw InputError(fmt::format("--convention {}: not one of shaderlab, three, three-raw", a.convention));
     const auto zero_init = parse_zero_init_mode(a.zero_init);
     if (!zero_init) throw InputError(fmt::format("--zero-init {}: not one of browser, as-written", a.zero_init));
-    group.options = {*convention, *precision, *zero_init};
+    group.options = {*convention, *precision, *zero_init, a.sanitizer != "off"};
     const BindOverrides user_binds = parse_bind_flags(a.binds);
 
     for (auto& c : load_cases(paths.cases()))

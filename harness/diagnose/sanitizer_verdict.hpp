@@ -7,10 +7,12 @@
 // (2) the reference judges the pixel (compare/'s PixelStatus::judged: it meets
 // no undefined operation of its own there and is well conditioned); and (3) the
 // value decides it: the pair rendered twice more with the undefined results
-// replaced by 0 and by 1 (two results an implementation might give) shows
-// values more than twice the tolerance apart, so at least one of those two
+// replaced by two results an implementation might give (shader/sanitizer.hpp:
+// pow(-0.5, s) as 0.5^s or 0, log2(0) as log2(1e-30) or -1e30) shows values
+// more than twice the tolerance apart, so at least one of those two
 // implementations would fail the pixel. A pow(negative, n) whose result is
-// clamped away or multiplied by 0 changes nothing and does not count. The
+// clamped away or multiplied by 0 changes nothing and does not count, nor does
+// exp2(s * log2(0)), which every such implementation makes 0. The
 // replacement applies to every site at once, so a pixel that differs counts
 // for each site flagged there.
 #include <string>

@@ -1,6 +1,7 @@
 #include "shader/sanitizer.hpp"
 
 #include <array>
+#include <utility>
 #include <memory>
 #include <set>
 
@@ -38,6 +39,22 @@ std::string domain_error(std::string_view function, const std::string& c, const 
     return c + " <= 0.0";  // inversesqrt, log, log2
 }
 
+// Two results an implementation might give instead, for `glint_resolve` 1 and 2
+// (type t): what the common ways of evaluating the function give outside its
+// domain, so that a shader relying on a result every implementation agrees on
+// (log2(0) as a huge negative number, whatever its exact value) is not blamed.
+std::pair<std::string, std::string> alternatives(std::string_view function, const std::string& t) {
+    if (function == "pow")  // |x|^y (x = 0, y <= 0: 1), or 0 (NaN, clamped by what follows)
+        return {t == "float" ? std::string("(x == 0.0 ? 1.0 : pow(abs(x), y))")
+                             : fmt::format("mix(pow(abs(x), y), {0}(1.0), equal(x, {0}(0.0)))", t),
+                t + "(0.0)"};
+    if (function == "sqrt") return {"sqrt(abs(x))", t + "(0.0)"};
+    if (function == "inversesqrt") return {fmt::format("inversesqrt(max(abs(x), {}(1e-30)))", t), t + "(0.0)"};
+    if (function == "log" || function == "log2")  // a finite, very negative logarithm of |x|, or about -Inf
+        return {fmt::format("{}(max(abs(x), {}(1e-30)))", function, t), t + "(-1e30)"};
+    return {t + "(0.0)", t + "(1.0)"};  // normalize: the zero vector, or a vector of ones
+}
+
 // One overload per genType: sets bit b when any component is outside the
 // domain, and returns what the builtin returns for the same arguments.
 std::string helpers(Stage stage) {
@@ -62,10 +79,11 @@ std::string helpers(Stage stage) {
                                     : "";
             // glint_resolve (0 unless the sanitizer's resolution renders set it): the result an
             // implementation might give instead, 0 or 1, to see whether the value decides a pixel.
+            const auto [alt1, alt2] = alternatives(w.function, t);
             out += fmt::format("highp {0} glint_{1}({2}, uint b) {{ {3}if ({4}) {{ glint_flags |= 1u << b; "
-                               "if (glint_resolve == 1) return {0}(0.0); if (glint_resolve == 2) return {0}(1.0); }} "
+                               "if (glint_resolve == 1) return {6}; if (glint_resolve == 2) return {7}; }} "
                                "return {5}; }} ",
-                               t, w.function, params, loop, test, call);
+                               t, w.function, params, loop, test, call, alt1, alt2);
         }
     }
     return out;

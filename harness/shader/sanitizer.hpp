@@ -7,8 +7,9 @@
 // function body becomes a call of a generated helper (`glint_pow(x, y, 5u)`)
 // that sets bit 5 of a global flag word when its arguments are outside the
 // function's domain and returns the original result — or, when the uniform
-// `glint_resolve` is 1 or 2, 0 or 1 instead (two results an implementation
-// might give: rendering both shows whether the undefined value decides a pixel). Bits name call sites
+// `glint_resolve` is 1 or 2, one of two results an implementation might give
+// instead (pow: |x|^y or 0; sqrt: sqrt(|x|) or 0; log: log(|x|) or -1e30, ...):
+// rendering both shows whether the undefined value decides a pixel. Bits name call sites
 // (a site table maps each bit to its operation and the student's line); the
 // last bit of each stage is "NaN or Inf reached an output". The student's
 // `main` is renamed and called from a generated `main` that, after it, checks
