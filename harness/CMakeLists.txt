@@ -35,6 +35,8 @@ add_library(glint_core STATIC
   shader/compile_hints.cpp
   shader/convention.cpp
   shader/precision.cpp
+  shader/zero_init.cpp
+  shader/sanitizer.cpp
   shader/glsl_tokens.cpp
   shader/source_rewriter.cpp
   shader/repair_edit.cpp
@@ -56,6 +58,7 @@ add_library(glint_core STATIC
   diagnose/parameter_fit.cpp
   diagnose/compact_sample.cpp
   diagnose/judge.cpp
+  diagnose/sanitizer_verdict.cpp
   diagnose/diagnosis.cpp
   diagnose/shader_fact_diagnosis.cpp
   compare/shown_image.cpp

@@ -59,6 +59,8 @@ endforeach()
 #    the case's must lie in [MIN, MAX]. match.txt: a regex (its first line) the
 #    check's text output must match, e.g. a compile hint of a broken shader
 #    (write '.' for ';', which CMake would split the argument at).
+#    warns.txt: shader warnings, one per line (a part of one of shaders[].warnings); an empty file: no shader
+#    warning at all.
 #    All of a task's shaders are entries of one `glint batch` (corpus-batch/<task>).
 function(json_string out value)
   string(REPLACE "\\" "\\\\" value "${value}")
@@ -157,6 +159,12 @@ foreach(dir IN LISTS glint_corpus_dirs)
       set_tests_properties("corpus-fix/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-fix-${task}")
     endif()
   endif()
+  if(EXISTS "${dir}/warns.txt")
+    # One warning per line (no "|" in a line), each a part of one shader warning; none at all when the file has no line.
+    file(STRINGS "${dir}/warns.txt" warn_lines REGEX "[^ ]")
+    string(JOIN "|" warns "${warn_lines}")
+    list(APPEND expect_args "-DWARNS=${warns}" "-DWARNS_GIVEN=1")
+  endif()
   if(category STREQUAL "unbound")
     list(APPEND expect_args "-DMATCH=verdict: CANNOT CHECK.*cannot check: .*--bind [A-Za-z_]+=1,1,1")
   endif()
@@ -184,6 +192,19 @@ foreach(dir IN LISTS glint_corpus_dirs)
            COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} -DRESULT=${corpus_results}/${rel} ${expect_args}
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
   set_tests_properties("corpus/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-${task}")
+endforeach()
+# warns.txt's contract can fail: a warning the shader does not get, and "none" for one that gets two.
+foreach(contract "outputs-written-first;is read before it is written" "accumulate-uninitialised-outputs;")
+  list(GET contract 0 name)
+  list(LENGTH contract parts)
+  set(want "")
+  if(parts GREATER 1)
+    list(GET contract 1 want)
+  endif()
+  add_test(NAME "corpus-contract/warns-${name}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DRESULT=${corpus_results}/gouraud/valid/${name} "-DWARNS=${want}"
+                   -DWARNS_GIVEN=1 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+  set_tests_properties("corpus-contract/warns-${name}" PROPERTIES FIXTURES_REQUIRED "corpus-gouraud" WILL_FAIL TRUE)
 endforeach()
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)
@@ -301,3 +322,11 @@ set(glint_sanitize_sample
   cli/sample-buggy-diagnosed cli/sample-valid-es100 cli/sample-hostile cli/syntax-error-points-at-line
   cli/driver-link-error cli/bound-uniform cli/unbound-uniform cli/malformed-case)
 set_property(TEST ${glint_sanitize_sample} APPEND PROPERTY LABELS sanitize-sample)
+
+# The shader sanitizer's verdict (issue 24 item 2): a Gouraud shader clamping
+# after pow, not before, passes on llvmpipe but its pow(negative, s) decides
+# judged pixels; the case fails with the operation, the line and the change.
+glint_cli_test(sanitizer-pow-verdict 1
+               "pow\\(x, y\\) with x < 0, or x = 0 and y <= 0 \\([^)]*pow-clamped-after/shader.vert:35\\) decides [0-9]+ px: undefined in GLSL, so a browser or GPU may show them otherwise — clamp the dot product before pow, as the handout hints"
+               check --task gouraud "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gouraud/buggy/pow-clamped-after/shader.vert"
+               "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gouraud/buggy/pow-clamped-after/shader.frag" --timeout 60 ${glint_root_args})

@@ -40,7 +40,7 @@ void add_common_options(CLI::App* app, CommonOptions& o, bool outputs);
 struct CheckArgs {
     CommonOptions common;
     std::string task, vert, frag, project, assets, submission, cross_check;
-    std::string precision = "browser", convention = "shaderlab";
+    std::string precision = "browser", convention = "shaderlab", zero_init = "browser", sanitizer = "on";
     std::vector<std::string> binds, params;
     bool no_fix = false;     // --no-fix: no repair search after a failing check
     std::string fix_out;     // --fix-out DIR: the repaired pair, with the student's file names
