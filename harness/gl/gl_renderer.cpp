@@ -276,7 +276,7 @@ GlRenderer::SanitizerFlags GlRenderer::render_sanitizer(const GlProgram& program
     }
     const GpuMesh& g = upload(mesh);
     std::vector<unsigned> textures;
-    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t));
+    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t.type, texture_colour(t, uniforms)));
     glBindFramebuffer(GL_FRAMEBUFFER, flags_fbo_);
     draw(program, binding, uniforms, g, mesh->indices.size(), false, textures, true);
     std::vector<GLuint> words(size_t(width) * size_t(height) * 4);
