@@ -140,7 +140,8 @@ foreach(dir IN LISTS glint_corpus_dirs)
     list(APPEND expect_args "-DFIX_FILE=${dir}/fix.txt")
     set(fix_args --task ${task} "${fixed_dir}/shader.vert" "${fixed_dir}/shader.frag" ${extra} --timeout 60 --no-fix
                  ${glint_root_args} ${glint_mesh_args})
-    list(APPEND extra --fix-out "${fixed_dir}")
+    # A pinned outcome must not depend on the load: the search gets the whole CPU limit.
+    list(APPEND extra --fix-out "${fixed_dir}" --fix-budget 50)
     file(STRINGS "${dir}/fix.txt" fix_first LIMIT_COUNT 1)
     if(NOT fix_first STREQUAL "none")
       set(fix_json_args)

@@ -296,6 +296,7 @@ SuiteJob CheckJob::suite() const {
         RepairOptions repair;
         // The search shares the child's CPU limit with the cases: it stops before it.
         repair.cpu_limit_s = s_->a.common.no_isolation ? 0.0 : s_->a.common.timeout_s;
+        repair.wall_budget_s = s_->a.fix_budget_s;
         options.after_failing_group = [repair](const GroupRun& run) { return repair_search(run, repair); };
     }
     return {{s_->group}, std::move(options), s_->a.common.limits()};

@@ -17,8 +17,8 @@ struct StudentAnswer {
                             // failed a comparison
     std::vector<std::string> candidates;  // the mistakes that explain it equally, in words (no diagnosis named)
     std::string change;                   // "change: <what in the code to change>"; "" when unknown
-    std::string fix;                      // the repair search's verified fix or closer edit (fix_text.hpp); "" when none
-    std::string seen_in;                  // "seen in: 14 of the 18 failing cases: a, b, c and 11 more"
+    std::string fix;      // the repair search's verified fix or closer edit (fix_text.hpp); "" when none
+    std::string seen_in;  // "seen in: 14 of the 18 failing cases: a, b, c and 11 more"
 
     // The lines in their order (empty ones left out).
     std::vector<std::string> lines() const;

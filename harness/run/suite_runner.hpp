@@ -31,7 +31,7 @@ struct GroupRun {
     const std::vector<CaseOutcome>& outcomes;  // parallel to group.cases
     std::vector<JudgeMemo>& memos;             // parallel to group.cases
     GlRenderer& renderer;
-    const RunOptions& options;                 // the options the cases ran with
+    const RunOptions& options;  // the options the cases ran with
     // This process's CPU seconds when the group started: a long-lived worker's
     // CPU limit is counted from there (isolate/worker_pool.cpp).
     double cpu_at_start_s = 0.0;

@@ -55,8 +55,8 @@ private:
         std::vector<int> components;  // empty: all of the semantic's
         int size = 1;                 // 1 to 4, or 9 / 16 for a matrix
         bool matrix = false;
-        bool divide = false;          // '/' before it (the first factor: never)
-        double w = 1.0;               // a vec3 a mat4 multiplies: its vec4 form's w
+        bool divide = false;  // '/' before it (the first factor: never)
+        double w = 1.0;       // a vec3 a mat4 multiplies: its vec4 form's w
     };
     std::string text_;
     bool negated_ = false;

@@ -54,6 +54,8 @@ foreach(dir IN LISTS buggy)
   pair("buggy-${n}" fail "${dir}/shader.vert" "${dir}/shader.frag")
 endforeach()
 file(GLOB broken LIST_DIRECTORIES true "${corpus}/broken/*")
+# The twenty keep the original broken pair(s); the compile-hint shaders (issue 19) are corpus tests.
+list(FILTER broken EXCLUDE REGEX "/files-swapped$")
 foreach(dir IN LISTS broken)
   get_filename_component(n "${dir}" NAME)
   pair("broken-${n}" rejected "${dir}/shader.vert" "${dir}/shader.frag")

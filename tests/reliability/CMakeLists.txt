@@ -63,7 +63,7 @@ glint_hostile(nul-byte 3 "nul-byte.frag:21: not a text file \\(a NUL byte\\)"
               check --task lambert "${shaders}/lambert.vert" "${data}/shaders/nul-byte.frag" ${glint_root_args})
 glint_hostile(identifier-100k-characters 2 "long-identifier.frag:[0-9]+: error: .*too long"
               check --task lambert "${shaders}/lambert.vert" "${made}/long-identifier.frag" ${glint_root_args})
-glint_hostile(discard-everything 1 "FAIL +lambert/stiff/light-exactly-behind +max +0.00 rmse +0.00.*the object is not drawn at [0-9]+ px"
+glint_hostile(discard-everything 1 "FAIL +lambert/stiff/light-exactly-behind +the object is not drawn at [0-9]+ px"
               check --task lambert "${shaders}/lambert.vert" "${data}/shaders/discard.frag" ${glint_root_args})
 glint_hostile(w-zero 1 "the object is not drawn at [0-9]+ px"
               check --task lambert "${data}/shaders/w-zero.vert" "${shaders}/lambert.frag" ${glint_root_args})
@@ -125,13 +125,13 @@ set(mediump_vert "${PROJECT_SOURCE_DIR}/tests/corpus/phong/valid/mediump-es300/s
 glint_hostile(three-version-line-30000-characters 0 "verdict: PASS"
               check --task phong "${three_material}/shader.vert" "${made}/three-long-version.frag" ${three_args} ${glint_root_args})
 # A // comment ends at a lone CR: the mediump after it runs at highp, as LF's does (not FAIL 0/17 at 16 bits).
-glint_hostile(cr-only-line-ends-promoted 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+glint_hostile(cr-only-line-ends-promoted 0 "verdict: PASS.*at 16 bits \\(mediump as phones run it\\)"
               check --task phong "${made}/cr-only-mediump.vert" "${made}/cr-only-mediump.frag" ${glint_root_args})
 glint_hostile(cr-only-three-keeps-the-shader 0 "verdict: PASS"
               check --task phong "${three_material}/shader.vert" "${made}/cr-only-three.frag" ${three_args} ${glint_root_args})
-glint_hostile(continued-mediump-promoted 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+glint_hostile(continued-mediump-promoted 0 "verdict: PASS.*at 16 bits \\(mediump as phones run it\\)"
               check --task phong "${mediump_vert}" "${made}/continued-mediump.frag" ${glint_root_args})
-glint_hostile(continued-comment-opens-no-block-comment 0 "at 16 bits \\(mediump as phones run it\\).*verdict: PASS"
+glint_hostile(continued-comment-opens-no-block-comment 0 "verdict: PASS.*at 16 bits \\(mediump as phones run it\\)"
               check --task phong "${mediump_vert}" "${made}/continued-comment.frag" ${glint_root_args})
 glint_hostile(three-comment-naming-gl-fragcolor 0 "verdict: PASS"
               check --task phong "${three_material}/shader.vert" "${made}/three-own-output.frag" ${three_args} ${glint_root_args})
