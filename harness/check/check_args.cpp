@@ -73,6 +73,9 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "members by their names (position, direction, color, isDirectional, enabled, ...) and turns the "
                     "array's other elements off (0, false). A sampler takes a 1x1 float texture of a colour R,G,B[,A] "
                     "(exact: 0.5,0.5,1 is a flat normal map) or of a colour semantic (\"Object Color\"). "
+                    "An attribute no mesh provides (a vertex colour: in vec3 aColor) takes a value every vertex reads, "
+                    "set with glVertexAttrib4f: a constant (aColor=1,0.5,0; w = 1, a float attribute reads the first "
+                    "number) or a colour semantic per case (aColor=\"Object Color\"); not an int or matrix attribute. "
                     "NAME is the GLSL name: aPos, light.position, weights (every element) or weights[1]")
         ->expected(1)  // one value per --bind, so that shader files after it stay positional
         ->allow_extra_args(false)

@@ -155,6 +155,11 @@ const char* kScript = R"js(
       c.attributes.forEach(function (a) {
         var loc = gl.getAttribLocation(program, a.name);
         if (loc < 0) return;
+        if (a.value) {  // bound to a constant or a semantic: the generic value, as glint sets it
+          gl.disableVertexAttribArray(loc);
+          gl.vertexAttrib4f(loc, a.value[0], a.value[1], a.value[2], a.value[3]);
+          return;
+        }
         var b = a.semantic === 0 ? m.position : a.semantic === 1 ? m.normal : m.uv;
         if (!b) { gl.vertexAttrib4f(loc, 0, 0, 0, 1); return; }  // ShaderLabWeb leaves the array disabled
         gl.bindBuffer(gl.ARRAY_BUFFER, b);
@@ -227,10 +232,17 @@ std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCas
                               {"indices", c.mesh->indices}});
         }
         json attributes = json::array();
-        for (const auto& a : c.attributes) attributes.push_back({{"name", a.name}, {"semantic", int(a.semantic)}});
+        for (const auto& a : c.attributes) {
+            json ja = {{"name", a.name}, {"semantic", int(a.semantic)}};
+            if (a.semantic == AttributeSemantic::constant) {
+                const std::array<double, 4> v = attribute_value(a, c.uniforms);
+                ja["value"] = json::array({float(v[0]), float(v[1]), float(v[2]), float(v[3])});
+            }
+            attributes.push_back(std::move(ja));
+        }
         json uniforms = json::array();
         for (const auto& u : c.uniforms)
-            if (!u.texel) uniforms.push_back(uniform_json(u));  // a sampler's colour is not a uniform
+            if (!u.texel && !u.attribute) uniforms.push_back(uniform_json(u));  // neither is a uniform
         jcases.push_back({{"name", c.name}, {"width", c.width}, {"height", c.height}, {"mesh", mesh_index},
                           {"attributes", attributes}, {"uniforms", uniforms}});
     }

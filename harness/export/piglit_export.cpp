@@ -56,14 +56,32 @@ std::string require_section(const GlslVersion& v, const Scene& scene) {
 
 // The mesh as a triangle list (shader_runner draws arrays): only the active
 // attributes the mesh has; a missing one stays disabled, as in ShaderLabWeb.
+// An attribute bound to a constant or a semantic (AttributeSemantic::constant)
+// is a column repeating this case's value on every vertex: what the generic
+// value glint sets gives each vertex, in the attribute's own type.
 std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vector<uint32_t>& order,
-                        const std::optional<std::vector<std::string>>& active, size_t& vertices) {
+                        const std::optional<std::vector<std::string>>& active,
+                        const std::vector<UniformValue>& uniforms, size_t& vertices) {
     struct Column {
         std::string header;
         AttributeSemantic semantic;
+        std::string constant;  // the row text of a constant column
     };
     std::vector<Column> columns;
     for (const auto& a : binding.attributes) {
+        if (a.semantic == AttributeSemantic::constant) {
+            if (active && std::find(active->begin(), active->end(), a.name) == active->end()) continue;
+            const std::array<double, 4> v = attribute_value(a, uniforms);
+            const int n = component_count(a.type);
+            std::string text;
+            for (int i = 0; i < n; ++i) {
+                if (i) text += ' ';
+                text += f32(v[size_t(i)]);
+            }
+            columns.push_back({fmt::format("{}/float/{}", a.name, n == 1 ? "float" : fmt::format("vec{}", n)),
+                               a.semantic, text});
+            continue;
+        }
         const bool has = a.semantic == AttributeSemantic::position                ? true
                          : a.semantic == AttributeSemantic::normal                ? mesh.has_normals()
                          : a.semantic == AttributeSemantic::texture_coordinates ? mesh.has_uvs()
@@ -71,7 +89,7 @@ std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vec
         if (!has) continue;
         if (active && std::find(active->begin(), active->end(), a.name) == active->end()) continue;
         const bool uv = a.semantic == AttributeSemantic::texture_coordinates;
-        columns.push_back({fmt::format("{}/float/{}", a.name, uv ? "vec2" : "vec3"), a.semantic});
+        columns.push_back({fmt::format("{}/float/{}", a.name, uv ? "vec2" : "vec3"), a.semantic, ""});
     }
     std::string s = "[vertex data]\n";
     for (size_t i = 0; i < columns.size(); ++i) s += (i ? " " : "") + columns[i].header;
@@ -82,7 +100,9 @@ std::string vertex_data(const Binding& binding, const Mesh& mesh, const std::vec
         std::string row;
         for (const auto& col : columns) {
             if (!row.empty()) row += "  ";
-            if (col.semantic == AttributeSemantic::texture_coordinates) {
+            if (col.semantic == AttributeSemantic::constant) {
+                row += col.constant;
+            } else if (col.semantic == AttributeSemantic::texture_coordinates) {
                 const auto& t = mesh.uvs[index];
                 row += f32(t.x) + " " + f32(t.y);
             } else {
@@ -170,7 +190,8 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
     std::vector<glm::dvec4> clip;
     const std::vector<uint32_t> order = painter_order(scene, clip);
     size_t vertices = 0;
-    t += vertex_data(binding, *scene.mesh, order, options.active_attributes, vertices) + "\n";
+    const std::vector<UniformValue> uniforms = evaluate_uniforms(binding, scene);
+    t += vertex_data(binding, *scene.mesh, order, options.active_attributes, uniforms, vertices) + "\n";
 
     t += "[test]\n";
     // ShaderLabWeb's Model pass (gl/gl_renderer.cpp): no culling, an opaque
@@ -179,9 +200,10 @@ PiglitTest piglit_shader_test(const ShaderPair& shaders, const GlslVersion& vers
     // alpha blending either, which changes nothing where alpha is 1 (the probes
     // are rgb only; glint warns of any other alpha).
     t += "clear color 0.0 0.0 0.0 1.0\nclear\n";
-    for (const UniformValue& u : evaluate_uniforms(binding, scene)) {
+    for (const UniformValue& u : uniforms) {
         const char* type = runner_type(u.value.type);
-        if (!type || u.texel) continue;  // a sampler's colour is its texture's, not a uniform
+        // A sampler's colour is its texture's, an attribute's is its vertex data column: neither is a uniform.
+        if (!type || u.texel || u.attribute) continue;
         std::string values;
         for (double d : u.value.data) {
             values += ' ';  // (appending, not " " + ...: GCC 12 misreads that as an overlapping copy)

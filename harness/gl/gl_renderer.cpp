@@ -178,7 +178,7 @@ void GlRenderer::draw(const GlProgram& program, const Binding& binding, const st
 
     glUseProgram(program.id());
     for (const auto& u : uniforms) {
-        if (u.texel) continue;  // a sampler's colour: it is in the texture
+        if (u.texel || u.attribute) continue;  // a sampler's colour is in the texture; an attribute's is below
         const GLint location = glGetUniformLocation(program.id(), u.name.c_str());
         if (location >= 0) upload_uniform(location, u.value);  // the driver may drop what glslang kept
     }
@@ -197,6 +197,13 @@ void GlRenderer::draw(const GlProgram& program, const Binding& binding, const st
     for (const auto& a : binding.attributes) {
         const GLint location = glGetAttribLocation(program.id(), a.name.c_str());
         if (location < 0) continue;
+        if (a.semantic == AttributeSemantic::constant) {
+            // Bound to a constant or a semantic: the generic value, array disabled.
+            const std::array<double, 4> v = attribute_value(a, uniforms);
+            glDisableVertexAttribArray(GLuint(location));
+            glVertexAttrib4f(GLuint(location), GLfloat(v[0]), GLfloat(v[1]), GLfloat(v[2]), GLfloat(v[3]));
+            continue;
+        }
         GLuint buffer = a.semantic == AttributeSemantic::position ? g.position
                         : a.semantic == AttributeSemantic::normal ? g.normal
                                                                   : g.uv;

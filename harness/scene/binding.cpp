@@ -72,6 +72,13 @@ bool is_colour(const Semantic& s) {
            (s.type == GlslType::float_ || (s.type == GlslType::vec3 && s.name.ends_with("Color")));
 }
 
+std::string colour_semantics() {
+    std::string list;
+    for (const auto& s : all_semantics())
+        if (is_colour(s)) list += fmt::format("{}\"{}\"", list.empty() ? "" : ", ", s.name);
+    return list;
+}
+
 bool is_sampler(GlslType t) { return t == GlslType::sampler2d || t == GlslType::sampler_cube; }
 
 // --bind SAMPLER=R,G,B[,A] with each channel in 0..1.
@@ -247,6 +254,63 @@ std::optional<StructMember> struct_member(const BindOverrides& overrides, const 
     return std::nullopt;
 }
 
+// --bind ATTR=VALUE or ATTR=SEMANTIC for an attribute no mesh array feeds: GL's
+// generic attribute is a float vec4, so only float attributes of up to four
+// components take it; `problem` says why not otherwise.
+std::optional<AttributeBinding> constant_attribute(const ReflectedVariable& a, const std::string& spec,
+                                                   std::string& problem) {
+    const std::string label = fmt::format("--bind {}={}", a.name, spec);
+    const bool float_vector =
+        a.type == GlslType::float_ || a.type == GlslType::vec2 || a.type == GlslType::vec3 || a.type == GlslType::vec4;
+    if (!float_vector) {
+        const bool integer = a.type == GlslType::int_ || a.type == GlslType::ivec2 || a.type == GlslType::ivec3 ||
+                             a.type == GlslType::ivec4 || a.type == GlslType::uint_;
+        problem = fmt::format(
+            "{}: attribute {} is {}; a constant or semantic attribute is set with glVertexAttrib4f, which feeds only "
+            "float, vec2, vec3 and vec4 attributes{}",
+            label, a.name, glsl_type_name(a.type),
+            integer ? " (an integer attribute would need glVertexAttribI4i, which ShaderLabWeb never calls)"
+            : is_matrix(a.type) ? " (a matrix attribute takes one generic value per column)"
+                                : "");
+        return std::nullopt;
+    }
+    AttributeBinding b{a.name, a.type, AttributeSemantic::constant, {0.0, 0.0, 0.0, 1.0}, nullptr};
+    if (const Semantic* s = find_semantic(spec)) {
+        if (s->kind == SemanticKind::uniform && is_colour(*s)) {
+            b.colour = s;
+            return b;
+        }
+        problem = fmt::format("{}: \"{}\" is a {} {} semantic; an attribute no mesh provides takes a colour semantic "
+                              "({}) or a float one (a grey), or a constant R,G,B[,A]",
+                              label, s->name, glsl_type_name(s->type),
+                              s->kind == SemanticKind::uniform ? "uniform" : "attribute", colour_semantics());
+        return std::nullopt;
+    }
+    // 1 to 4 numbers; those not given take the generic value's defaults (0, 0, 0, 1).
+    const size_t n = size_t(std::count(spec.begin(), spec.end(), ',')) + 1;
+    static constexpr GlslType kTypes[] = {GlslType::float_, GlslType::vec2, GlslType::vec3, GlslType::vec4};
+    std::optional<Value> v = n <= 4 ? parse_value(spec, kTypes[n - 1]) : std::nullopt;
+    const size_t needed = size_t(component_count(a.type));
+    if (!v || v->data.size() != n) {
+        problem = fmt::format("{}: not a semantic nor a constant; attribute {} ({}) takes a constant of 1 to 4 numbers "
+                              "(R,G,B: w = 1) or a colour semantic: {}",
+                              label, a.name, glsl_type_name(a.type), colour_semantics());
+        return std::nullopt;
+    }
+    if (n < needed && !(a.type == GlslType::vec4 && n == 3)) {
+        problem = fmt::format("{}: attribute {} is {} but the constant has {} component{}", label, a.name,
+                              glsl_type_name(a.type), n, n == 1 ? "" : "s");
+        return std::nullopt;
+    }
+    if (const auto bad = unrepresentable_component(*v)) {
+        problem = fmt::format("{}: attribute {} is {}, and {}{}", label, a.name, glsl_type_name(a.type), bad->why,
+                              caret_under_item(spec, bad->index));
+        return std::nullopt;
+    }
+    for (size_t i = 0; i < n; ++i) b.value[i] = v->data[i];
+    return b;
+}
+
 }  // namespace
 
 Binding resolve_binding(const Reflection& reflection, const BindOverrides& overrides, Convention convention,
@@ -364,11 +428,21 @@ Binding resolve_binding(const Reflection& reflection, const BindOverrides& overr
         const std::string* spec = find_override(overrides, a.name);
         if (spec) used.push_back(a.name);
         const Semantic* s = spec ? find_semantic(*spec) : default_semantic_for(a.name, convention);
+        if (spec && (!s || s->kind != SemanticKind::attribute)) {
+            // Not a mesh array: a constant or a semantic every vertex reads.
+            std::string problem;
+            if (auto c = constant_attribute(a, *spec, problem)) binding.attributes.push_back(std::move(*c));
+            else problems.push_back(problem);
+            continue;
+        }
         if (!s || s->kind != SemanticKind::attribute) {
-            problems.push_back(fmt::format("active attribute {} {} has no binding; use --bind {}=SEMANTIC with one of: {}",
+            problems.push_back(fmt::format("active attribute {} {} has no binding; use --bind {}=SEMANTIC with one of: {}; "
+                                           "or, for an attribute no mesh provides (a vertex colour), a constant "
+                                           "--bind {}=R,G,B or a colour semantic --bind {}=\"Object Color\"",
                                            glsl_type_name(a.type), a.name, a.name,
                                            semantics_of_type(GlslType::vec3, SemanticKind::attribute) + ", " +
-                                               semantics_of_type(GlslType::vec2, SemanticKind::attribute)));
+                                               semantics_of_type(GlslType::vec2, SemanticKind::attribute),
+                                           a.name, a.name));
             continue;
         }
         // A vec4 position or a vec3 texture coordinate reads the generic value for
@@ -499,11 +573,31 @@ std::vector<UniformValue> evaluate_uniforms(const Binding& binding, const Scene&
         rgba.resize(4, 1.0);
         out.push_back({t.name, Value{GlslType::vec4, std::move(rgba)}, true});
     }
+    for (const auto& a : binding.attributes) {
+        if (a.semantic != AttributeSemantic::constant || !a.colour) continue;
+        std::optional<Value> v = a.colour->evaluate(scene);
+        if (!v) {
+            throw InputError(fmt::format("attribute {} is bound to \"{}\", which task {}'s scene does not define; "
+                                         "bind it to a constant with --bind {}=R,G,B",
+                                         a.name, a.colour->name, task_info(scene.task).name, a.name));
+        }
+        // A float semantic is a grey, as for a sampler; alpha 1.
+        std::vector<double> rgba = v->data.size() == 1 ? std::vector<double>(3, v->data[0]) : v->data;
+        rgba.resize(4, 1.0);
+        out.push_back({a.name, Value{GlslType::vec4, std::move(rgba)}, false, true});
+    }
     if (warnings && !zeroed.empty())
         warnings->push_back(fmt::format("task {} does not define {}: left at 0, as ShaderLabWeb leaves a uniform "
                                         "nothing is attached to",
                                         task_info(scene.task).name, zeroed));
     return out;
+}
+
+std::array<double, 4> attribute_value(const AttributeBinding& attribute, const std::vector<UniformValue>& uniforms) {
+    for (const auto& u : uniforms)
+        if (u.attribute && u.name == attribute.name && u.value.data.size() == 4)
+            return {u.value.data[0], u.value.data[1], u.value.data[2], u.value.data[3]};
+    return attribute.value;
 }
 
 }  // namespace glint

@@ -40,10 +40,19 @@ struct TextureBinding {
     const Semantic* semantic = nullptr;
 };
 
+// An attribute the mesh feeds (position, normal, uv), or, with semantic
+// `constant`, one no ShaderLabWeb mesh provides (a course's `in vec3 aColor`)
+// bound to a value every vertex reads: --bind ATTR=R,G,B[,A] (`value`) or
+// --bind ATTR=SEMANTIC, a colour or float semantic evaluated per case
+// (`colour`). GL reads it as the generic attribute (glVertexAttrib4f with the
+// array disabled): x, y, z default to 0 and w to 1, so a vec3 gets w = 1 and a
+// float reads the first component.
 struct AttributeBinding {
     std::string name;
     GlslType type = GlslType::unknown;
     AttributeSemantic semantic = AttributeSemantic::position;
+    std::array<double, 4> value{0.0, 0.0, 0.0, 1.0};
+    const Semantic* colour = nullptr;
 };
 
 struct Binding {
@@ -102,7 +111,14 @@ struct UniformValue {
     // The RGBA of a sampler bound to a semantic: the renderer makes it the
     // sampler's 1x1 texture and uploads no uniform.
     bool texel = false;
+    // The vec4 generic value of an attribute bound to a constant or a semantic
+    // (AttributeSemantic::constant): the renderer hands it to glVertexAttrib4f,
+    // never to a uniform.
+    bool attribute = false;
 };
+// The generic value `attribute` (a constant attribute) reads in this case: the
+// `attribute` entry of `uniforms` by its name, else its constant.
+std::array<double, 4> attribute_value(const AttributeBinding& attribute, const std::vector<UniformValue>& uniforms);
 // Values for one case. Throws InputError when the scene lacks a quantity a
 // --bind names (a Lambert case has no "Specular"), except for the light vector
 // of the other light type, which a shader that takes both kinds receives as

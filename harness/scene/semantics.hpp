@@ -16,7 +16,9 @@ namespace glint {
 
 enum class SemanticKind { uniform, attribute };
 
-enum class AttributeSemantic { position, normal, texture_coordinates };
+// `constant`: no mesh array feeds it; every vertex reads one generic value
+// (--bind ATTR=R,G,B or ATTR="Object Color"; AttributeBinding holds it).
+enum class AttributeSemantic { position, normal, texture_coordinates, constant };
 
 struct Semantic {
     std::string_view name;

@@ -7,6 +7,7 @@ add_executable(glint_unit_tests
   value_and_semantics_test.cpp
   binding_forms_test.cpp
   binding_course_forms_test.cpp
+  constant_attribute_test.cpp
   case_file_test.cpp
   compare_test.cpp
   png_io_test.cpp
