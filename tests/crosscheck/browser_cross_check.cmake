@@ -73,6 +73,25 @@ foreach(task lambert gouraud phong blinn-phong flat)
   endforeach()
 endforeach()
 
+# Issue 24 item 3: a vertex colour bound to "Object Color" is a generic
+# attribute value; the page must set it as glint does (gl.vertexAttrib4f), or
+# Chromium draws another colour and every case is flagged.
+make_root(lambert)
+set(corpus_pair "${SOURCE}/tests/corpus/lambert/valid/vertex-colour-attribute-object-color")
+check(vertex-colour lambert "${corpus_pair}/shader.vert" "${corpus_pair}/shader.frag" --bind "aColor=Object Color")
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "vertex-colour: the correct shader did not pass (exit ${rc})")
+endif()
+string(JSON ncases LENGTH "${json}" cases)
+math(EXPR last "${ncases} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${json}" cases ${i} name)
+  string(JSON flagged ERROR_VARIABLE missing GET "${json}" cases ${i} cross_check implementation_dependent)
+  if(missing OR flagged)
+    message(FATAL_ERROR "vertex-colour: ${name} was not cross-checked or Chromium disagrees: ${missing}")
+  endif()
+endforeach()
+
 # The uninitialised variable, run as written (by default glint zero-initialises
 # it as WebGL does, and then agrees with Chromium: docs/conventions.md):
 # flagged on every case, verdict unchanged.

@@ -29,3 +29,10 @@ glint_piglit_test(lambert-normal-not-renormalised lambert -DSHADERS=${corpus}/la
 set(hostile "${PROJECT_SOURCE_DIR}/tests/reliability/data")
 glint_piglit_test(lambert-injects-require lambert -DSHADERS=${hostile}/piglit-inject)
 glint_piglit_test(lambert-unused-attribute lambert -DSHADERS=${hostile}/piglit-unused-attribute -DCORRECT=ON)
+# Issue 24 item 3: an attribute bound to a semantic or a constant is a vertex-data
+# column repeating its value; piglit must agree with glint's glVertexAttrib4f.
+glint_piglit_test(lambert-vertex-colour-attribute lambert
+                  -DSHADERS=${corpus}/lambert/valid/vertex-colour-attribute-object-color -DCORRECT=ON
+                  "-DBINDS=aColor=Object Color")
+glint_piglit_test(phong-vertex-colour-attribute-white phong
+                  -DSHADERS=${corpus}/phong/buggy/vertex-colour-attribute-constant-white "-DBINDS=aColor=1,1,1")

@@ -5,12 +5,20 @@
 # (fails, not skips: a skip is no verdict), and every case piglit fails glint
 # fails too.
 #   cmake -DGLINT=... -DRUNNER=... -DTASK=... -DROOT=... -DWORK=... [-DMESH_ARGS=...] [-DSHADERS=dir [-DCORRECT=ON]]
+#         [-DBINDS=NAME=VALUE|...] (each a --bind for both the export and the check; '|' separates them)
 file(REMOVE_RECURSE "${WORK}")
 set(pair)
 if(DEFINED SHADERS)
   set(pair "${SHADERS}/shader.vert" "${SHADERS}/shader.frag")
 endif()
-execute_process(COMMAND "${GLINT}" export --piglit --task ${TASK} ${pair} --out "${WORK}/piglit" --root "${ROOT}" ${MESH_ARGS}
+set(bind_args)
+if(DEFINED BINDS)
+  string(REPLACE "|" ";" bind_list "${BINDS}")
+  foreach(b IN LISTS bind_list)
+    list(APPEND bind_args --bind "${b}")
+  endforeach()
+endif()
+execute_process(COMMAND "${GLINT}" export --piglit --task ${TASK} ${pair} ${bind_args} --out "${WORK}/piglit" --root "${ROOT}" ${MESH_ARGS}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
@@ -33,7 +41,7 @@ if(NOT DEFINED SHADERS OR CORRECT)
   message("piglit passes all ${n} exported cases of the ${TASK} solution")
   return()
 endif()
-execute_process(COMMAND "${GLINT}" check --task ${TASK} ${pair} --json "${WORK}/glint.json" --root "${ROOT}" ${MESH_ARGS}
+execute_process(COMMAND "${GLINT}" check --task ${TASK} ${pair} ${bind_args} --json "${WORK}/glint.json" --root "${ROOT}" ${MESH_ARGS}
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 file(READ "${WORK}/glint.json" report)
 string(JSON count LENGTH "${report}" cases)
