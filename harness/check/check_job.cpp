@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include "check/check_run.hpp"
 #include "crosscheck/cross_check.hpp"
@@ -227,6 +228,21 @@ ExitCode CheckJob::State::finish(RunReport report, std::ostream& out, std::ostre
     return code;
 }
 
+// Where the cross-check finds Chromium and llvmpipe apart, the sanitizer's
+// findings in that case say whether the shader itself met an undefined
+// operation there: a fact about the case, said as one, not as the cause.
+static std::string undefined_operations_met(const CaseOutcome& c) {
+    std::vector<std::string> met;
+    for (const auto& f : c.sanitizer)
+        if (f.pixels > 0)
+            met.push_back(f.line > 0 ? fmt::format("{} at {}:{} on {} px", f.operation, f.file, f.line, f.pixels)
+                                     : fmt::format("{} in {} on {} px", f.operation, f.file, f.pixels));
+    if (met.empty()) return "";
+    return fmt::format("; the shader meets an undefined operation in this case ({}), which implementations may "
+                       "resolve differently (glint's sanitizer)",
+                       fmt::join(met, ", "));
+}
+
 // --cross-check browser: the compared cases' llvmpipe images (held in the report,
 // sent by the child) against the browser's; what it finds goes into the report.
 std::optional<CrossCheckSummary> CheckJob::State::cross_check(RunReport& report) const {
@@ -259,7 +275,7 @@ std::optional<CrossCheckSummary> CheckJob::State::cross_check(RunReport& report)
     for (const CaseAgreement& c : s.cases)
         for (auto& outcome : report.cases) {
             if (outcome.name != c.name) continue;
-            if (!c.warning.empty()) outcome.warnings.push_back(c.warning);
+            if (!c.warning.empty()) outcome.warnings.push_back(c.warning + undefined_operations_met(outcome));
             if (c.agreement) outcome.cross_check = c.agreement;
             if (!dir.empty() && !c.browser.pixels.empty()) {
                 write_png(dir / c.name / "browser.png", c.browser);

@@ -51,3 +51,17 @@ add_test(NAME crosscheck/browser-endless-loop
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser-endless -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_timeout.cmake)
 set_tests_properties(crosscheck/browser-endless-loop PROPERTIES
   SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 400 RESOURCE_LOCK chromium LABELS crosscheck)
+
+# Issue 24: where Chromium and llvmpipe differ on a case in which the shader
+# itself meets an undefined operation (pow of a negative base, clamped only
+# after pow), the warning names the sanitizer's finding there.
+add_test(NAME crosscheck/undefined-operation-named
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1
+                 "-DMATCH=implementation-dependent: .*the shader meets an undefined operation in this case \\(pow at [^ ]*shader.vert:35 on [0-9]+ px"
+                 -P "${PROJECT_SOURCE_DIR}/tests/expect_exit.cmake" --
+                 $<TARGET_FILE:glint> check --task gouraud
+                 ${PROJECT_SOURCE_DIR}/tests/corpus/gouraud/buggy/pow-clamped-after/shader.vert
+                 ${PROJECT_SOURCE_DIR}/tests/corpus/gouraud/buggy/pow-clamped-after/shader.frag
+                 --root ${PROJECT_SOURCE_DIR} --no-fix --cross-check browser)
+set_tests_properties(crosscheck/undefined-operation-named PROPERTIES
+  SKIP_REGULAR_EXPRESSION "cross-check browser: not run" TIMEOUT 600 RESOURCE_LOCK chromium LABELS crosscheck)
