@@ -95,7 +95,7 @@ MistakeWords words_of(Deviation d) {
                     {E::literal_to_uniform}};
         case Deviation::shininess_off:
             return {"the highlight has the wrong size: the exponent is not the case's shininess",
-                    "use the shininess uniform as the exponent of pow, not a number written in the shader",
+                    "make the exponent of pow the shininess uniform itself: not scaled, not another uniform",
                     {E::literal_to_uniform, E::swap_uniform}};
         case Deviation::specular_missing:
             return {"the specular term is missing", "add the specular term ks * pow(max(dot(r, v), 0.0), shininess) * lightColor",
