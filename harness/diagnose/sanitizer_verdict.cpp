@@ -53,13 +53,14 @@ std::string sanitizer_advice(const std::string& operation) {
     if (operation == "inversesqrt") return "keep inversesqrt's argument above 0";
     if (operation == "sqrt") return "keep sqrt's argument at or above 0";
     if (operation == "log") return "keep log's argument above 0";
+    if (operation == "division") return "guard the divisor so that it cannot be 0, e.g. max(d, 1e-4)";
     return "find where the NaN or Inf comes from";
 }
 
 std::string sanitizer_verdict_text(const SanitizerFinding& f) {
     SanitizerOp op = SanitizerOp::nan_or_inf_output;
     for (SanitizerOp o : {SanitizerOp::pow_undefined, SanitizerOp::normalize_zero, SanitizerOp::inversesqrt_domain,
-                          SanitizerOp::sqrt_negative, SanitizerOp::log_domain})
+                          SanitizerOp::sqrt_negative, SanitizerOp::log_domain, SanitizerOp::division_by_zero})
         if (sanitizer_op_name(o) == f.operation) op = o;
     const std::string where = f.line > 0 ? fmt::format("{}:{}", f.file, f.line) : f.file;
     return fmt::format("{} ({}) decides {} px: undefined in GLSL, so a browser or GPU may show them otherwise — {}",

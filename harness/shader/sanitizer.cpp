@@ -55,6 +55,26 @@ std::pair<std::string, std::string> alternatives(std::string_view function, cons
     return {t + "(0.0)", t + "(1.0)"};  // normalize: the zero vector, or a vector of ones
 }
 
+// glint_divisor: per float genType, sets bit b when a component of the divisor
+// is 0 and returns it; resolved, the zero components become 1e-30 (quotient
+// huge, the dividend's sign) or 1e30 (quotient about 0). Int, uint and matrix
+// divisors pass through unflagged, so that any divisor type still compiles.
+std::string divisor_helpers() {
+    std::string out;
+    for (int n = 1; n <= 4; ++n) {
+        const std::string t = n == 1 ? "float" : fmt::format("vec{}", n);
+        const std::string zero = n == 1 ? "x == 0.0" : fmt::format("any(equal(x, {}(0.0)))", t);
+        const std::string r1 = n == 1 ? "1e-30" : fmt::format("mix(x, {0}(1e-30), equal(x, {0}(0.0)))", t);
+        const std::string r2 = n == 1 ? "1e30" : fmt::format("mix(x, {0}(1e30), equal(x, {0}(0.0)))", t);
+        out += fmt::format("highp {0} glint_divisor(highp {0} x, uint b) {{ if ({1}) {{ glint_flags |= 1u << b; "
+                           "if (glint_resolve == 1) return {2}; if (glint_resolve == 2) return {3}; }} return x; }} ",
+                           t, zero, r1, r2);
+    }
+    for (const char* t : {"int", "ivec2", "ivec3", "ivec4", "uint", "uvec2", "uvec3", "uvec4", "mat2", "mat3", "mat4"})
+        out += fmt::format("highp {0} glint_divisor(highp {0} x, uint b) {{ return x; }} ", t);
+    return out;
+}
+
 // One overload per genType: sets bit b when any component is outside the
 // domain, and returns what the builtin returns for the same arguments.
 std::string helpers(Stage stage) {
@@ -86,7 +106,91 @@ std::string helpers(Stage stage) {
                                t, w.function, params, loop, test, call, alt1, alt2);
         }
     }
+    out += divisor_helpers();
     return out;
+}
+
+// The token matching the bracket at `open` ("(" or "["), or toks.size().
+size_t matching(const std::vector<const Token*>& toks, size_t open) {
+    const std::string_view o = toks[open]->spelling, c = o == "(" ? ")" : "]";
+    for (int level = 0; open < toks.size(); ++open) {
+        if (toks[open]->is(o)) ++level;
+        if (toks[open]->is(c) && --level == 0) return open;
+    }
+    return toks.size();
+}
+
+// The last token of the divisor starting at `i`: one identifier or one
+// parenthesised group, then `.member`, `[index]` and call suffixes; 0 when
+// the divisor is anything else (a literal, a unary minus: left alone).
+size_t divisor_end(const std::vector<const Token*>& toks, size_t i) {
+    if (i >= toks.size()) return 0;
+    size_t last;
+    if (toks[i]->kind == TokenKind::identifier) {
+        last = i;
+    } else if (toks[i]->is("(")) {
+        last = matching(toks, i);
+        if (last >= toks.size()) return 0;
+    } else {
+        return 0;
+    }
+    while (last + 1 < toks.size()) {
+        const Token& n = *toks[last + 1];
+        if (n.is(".") && last + 2 < toks.size() && toks[last + 2]->kind == TokenKind::identifier) {
+            last += 2;
+        } else if (n.is("[") || (n.is("(") && toks[last]->kind == TokenKind::identifier)) {
+            const size_t close = matching(toks, last + 1);
+            if (close >= toks.size()) return 0;
+            last = close;
+        } else {
+            break;
+        }
+    }
+    // `b++` / `b--`: the suffix would apply to the call.
+    if (last + 1 < toks.size() && (toks[last + 1]->is("++") || toks[last + 1]->is("--"))) return 0;
+    return last;
+}
+
+// `a /= ...`: the right-hand side, up to the statement's `;` (or a `,` or `)`
+// closing it at its own level, as in a for loop's increment); 0 when empty.
+size_t assigned_end(const std::vector<const Token*>& toks, size_t i) {
+    int level = 0;
+    for (size_t j = i; j < toks.size(); ++j) {
+        const Token& t = *toks[j];
+        if (t.is("(") || t.is("[")) ++level;
+        if (t.is(")") || t.is("]")) {
+            if (level == 0) return j > i ? j - 1 : 0;
+            --level;
+        }
+        if (level == 0 && (t.is(";") || t.is(",") || t.is("{") || t.is("}"))) return j > i ? j - 1 : 0;
+    }
+    return 0;
+}
+
+bool is_type_name(std::string_view s) {
+    static const std::set<std::string_view> types = {"float", "int", "uint", "bool", "vec2", "vec3", "vec4",
+                                                     "ivec2", "ivec3", "ivec4", "uvec2", "uvec3", "uvec4",
+                                                     "mat2", "mat3", "mat4"};
+    return types.count(s) > 0;
+}
+
+// Whether first..last names something other than a constructor: a divisor of
+// literals only (`(2.0 * 3.0)`, `float(3)`) cannot be zero by surprise.
+bool names_a_variable(const std::vector<const Token*>& toks, size_t first, size_t last) {
+    for (size_t j = first; j <= last; ++j)
+        if (toks[j]->kind == TokenKind::identifier && !is_type_name(toks[j]->spelling)) return true;
+    return false;
+}
+
+// Whether token i is inside a `const` declaration (its statement starts after
+// the last `;`, `{` or `}`): its initialiser must stay a constant expression.
+bool in_const_declaration(const std::vector<const Token*>& toks, size_t i) {
+    for (size_t j = i; j > 0; --j) {
+        const Token& t = *toks[j - 1];
+        if (t.is(";") || t.is("{") || t.is("}")) return false;
+        if (t.is("const")) return true;
+    }
+    return false;
 }
 
 struct Output {
@@ -143,6 +247,12 @@ StageResult instrument_stage(const ShaderFile& file, Stage stage) {
     int fragment_outputs = 0;
     const int site_bits = stage == Stage::vertex ? kVertexSiteBits : kFragmentSiteBits;
     int next_bit = 0;
+    struct Closer {
+        const Token* token;
+        bool after;
+        std::string text;
+    };
+    std::vector<Closer> closers;
     for (size_t i = 0; i < toks.size(); ++i) {
         const Token& t = *toks[i];
         const bool in_body = !code.empty() && code.front();
@@ -187,6 +297,19 @@ StageResult instrument_stage(const ShaderFile& file, Stage stage) {
             continue;
         }
         if (!in_body) continue;
+        if ((t.is("/") || t.is("/=")) && !in_const_declaration(toks, i)) {
+            const size_t last = t.is("/") ? divisor_end(toks, i + 1) : assigned_end(toks, i + 1);
+            if (last == 0 || !names_a_variable(toks, i + 1, last)) continue;
+            if (next_bit >= site_bits) {
+                ++r.uninstrumented;
+                continue;
+            }
+            const int bit = next_bit++;
+            edit.insert_before(*toks[i + 1], "glint_divisor(");
+            closers.push_back({toks[last], true, fmt::format(", {}u)", bit)});
+            r.sites.push_back({SanitizerOp::division_by_zero, stage, bit, t.line - file.prelude_lines});
+            continue;
+        }
         const Wrapped* w = wrapped(t.spelling);
         if (!w || i + 1 >= toks.size() || !toks[i + 1]->is("(") || (i > 0 && toks[i - 1]->is("."))) continue;
         // Its closing parenthesis.
@@ -202,9 +325,14 @@ StageResult instrument_stage(const ShaderFile& file, Stage stage) {
         }
         const int bit = next_bit++;
         edit.replace(t, fmt::format("glint_{}", w->function));
-        edit.insert_before(*toks[close], fmt::format(", {}u", bit));
+        closers.push_back({toks[close], false, fmt::format(", {}u", bit)});
         r.sites.push_back({w->op, stage, bit, t.line - file.prelude_lines});
     }
+    // Closing insertions that meet at one place (`pow(a, b / c)`: c's end is
+    // pow's `)`) must come out innermost first: the later-opened construct is
+    // the inner one, so they are made in reverse.
+    for (auto c = closers.rbegin(); c != closers.rend(); ++c)
+        c->after ? edit.insert_after(*c->token, c->text) : edit.insert_before(*c->token, c->text);
     if (!saw_main) {
         r.why_not = "no main";
         return r;
@@ -241,6 +369,7 @@ std::string sanitizer_op_words(SanitizerOp op) {
         case SanitizerOp::inversesqrt_domain: return "inversesqrt(x) with x <= 0";
         case SanitizerOp::sqrt_negative: return "sqrt(x) with x < 0";
         case SanitizerOp::log_domain: return "log(x) or log2(x) with x <= 0";
+        case SanitizerOp::division_by_zero: return "division by zero";
         case SanitizerOp::nan_or_inf_output: return "NaN or Inf in an output";
     }
     return "?";
@@ -253,6 +382,7 @@ std::string sanitizer_op_name(SanitizerOp op) {
         case SanitizerOp::inversesqrt_domain: return "inversesqrt";
         case SanitizerOp::sqrt_negative: return "sqrt";
         case SanitizerOp::log_domain: return "log";
+        case SanitizerOp::division_by_zero: return "division";
         case SanitizerOp::nan_or_inf_output: return "nan-or-inf-output";
     }
     return "?";

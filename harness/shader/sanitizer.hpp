@@ -22,8 +22,17 @@
 //   fragment's flags (x) and the vertex sites its triangle met (y); the
 //   student's output gets `layout(location = 0)` when it has none (two outputs
 //   need locations).
-// Division by zero is not instrumented (an operator, not a call: wrapping it
-// needs the expression's parse). Only GLSL ES 3.00 pairs are instrumented
+// Division: the divisor of `/` and `/=` becomes `glint_divisor(b, 5u)`, which
+// sets the bit when a component of b is 0.0 and returns b (or, resolved,
+// 1e-30 or 1e30 in its zero components: the quotient as a huge number with the
+// dividend's sign, or as about 0). Without a parse the divisor is only wrapped
+// when its extent is certain from the tokens: after `/`, one identifier with
+// member, index and call suffixes, or one parenthesised group (with suffixes);
+// after `/=`, everything up to the statement's `;`. A divisor without an
+// identifier (a literal, `(2.0 * 3.0)`, `float(3)`) and any division in a
+// `const` declaration (a call is no constant expression) are left alone; an
+// int, uint or matrix divisor goes through a pass-through overload that never
+// sets the bit (its type is unknown to the tokens; it costs a bit). Only GLSL ES 3.00 pairs are instrumented
 // (ES 1.00 has neither uint nor a second output; desktop GLSL has double
 // overloads); for others `ok` is false and `why_not` says so.
 #include <cstdint>
@@ -40,6 +49,7 @@ enum class SanitizerOp : uint8_t {
     inversesqrt_domain,   // inversesqrt(x): x <= 0
     sqrt_negative,        // sqrt(x): x < 0
     log_domain,           // log(x), log2(x): x <= 0
+    division_by_zero,     // a / b, a /= b: a component of the float divisor b is 0
     nan_or_inf_output,    // an output (or gl_Position) holds NaN or Inf
 };
 

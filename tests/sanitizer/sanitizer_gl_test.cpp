@@ -76,6 +76,8 @@ TEST(SanitizerGl, EachOperationFlagsOutsideItsDomainOnly) {
         {"vec4(vec3(sqrt(u.x)) * 0.1, 1.0)", {4.0, 0, 0, 0}, {-1.0, 0, 0, 0}},
         {"vec4(vec3(log(u.x)) * 0.1, 1.0)", {2.0, 0, 0, 0}, {0.0, 0, 0, 0}},
         {"vec4(vec3(log2(u.x)) * 0.1, 1.0)", {2.0, 0, 0, 0}, {-2.0, 0, 0, 0}},
+        {"vec4(c / u.x * 0.5 + 0.5, 1.0)", {2.0, 0, 0, 0}, {0.0, 0, 0, 0}},        // division by a uniform
+        {"vec4(c / u.xyz * 0.5 + 0.5, 1.0)", {2.0, 1.0, 3.0, 0}, {2.0, 0.0, 3.0, 0}},  // a vector's component
     };
     for (const auto& k : cases) {
         const Counts in = render(k.expression, k.inside);
@@ -85,6 +87,19 @@ TEST(SanitizerGl, EachOperationFlagsOutsideItsDomainOnly) {
         EXPECT_EQ(out.fragment_flagged, out.drawn) << k.expression;
         EXPECT_EQ(out.vertex_flagged, 0u) << k.expression;
     }
+}
+
+TEST(SanitizerGl, DivisionByAVaryingZeroOnPartOfTheImageFlagsThatPart) {
+    // max(c.x, 0.0) is 0 on the sphere's left half (c.x <= 0) and positive on the right.
+    const Counts part = render("vec4(vec3(0.05 / max(c.x, 0.0)), 1.0)", {0, 0, 0, 0});
+    ASSERT_GT(part.drawn, 500u);
+    EXPECT_GT(part.fragment_flagged, part.drawn / 3);
+    EXPECT_LT(part.fragment_flagged, part.drawn * 2 / 3);
+    // The same divided by a positive uniform: nowhere.
+    const Counts none = render("vec4(vec3(0.05 / max(u.x, 0.0)), 1.0)", {0.5, 0, 0, 0});
+    ASSERT_GT(none.drawn, 500u);
+    EXPECT_EQ(none.fragment_flagged, 0u);
+    EXPECT_EQ(none.output_flagged, 0u);
 }
 
 TEST(SanitizerGl, VertexSitesReachTheirTrianglesFragments) {

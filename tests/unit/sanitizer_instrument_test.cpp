@@ -121,6 +121,68 @@ TEST(SanitizerInstrument, SitesPastTheBitsAreLeftAsWritten) {
     EXPECT_TRUE(r.ok);
 }
 
+size_t count_sites(const InstrumentedPair& p, SanitizerOp op) {
+    size_t n = 0;
+    for (const auto& s : p.sites) n += s.op == op;
+    return n;
+}
+
+void expect_compiles(const InstrumentedPair& p, const std::string& what) {
+    ASSERT_TRUE(p.ok) << what << ": " << p.why_not;
+    const ValidationResult r = validate_with_glslang(p.pair);
+    std::string errors;
+    for (const auto& d : r.diagnostics) errors += d.format() + "\n";
+    EXPECT_TRUE(r.ok) << what << "\n" << errors << p.pair.fragment.text;
+}
+
+TEST(SanitizerInstrument, DivisionsByAVariableAreWrappedAndCompile) {
+    struct Case {
+        const char* body;
+        size_t sites;
+    };
+    const Case cases[] = {
+        {"    o = vec4(c / s, 1.0);", 1},
+        {"    o = vec4(c / c.x, 1.0);", 1},
+        {"    o = vec4(vec3(1.0) / (c + vec3(s)), 1.0);", 1},
+        {"    vec3 d = c; d /= dot(c, c) + s; o = vec4(d, 1.0);", 1},
+        {"    o = vec4(c / length(c - vec3(s)) / s, 1.0);", 2},
+        {"    o = vec4(vec3(pow(c.x, s / c.y)), 1.0);", 1},            // the divisor's end is pow's `)`
+        {"    o = vec4(c / sqrt(s), 1.0);", 1},                       // a wrapped call as the divisor
+        {"    int k = int(s); o = vec4(c, float(7 / k));", 1},        // int: a pass-through overload
+        {"    float a[2]; a[0] = s; o = vec4(c / a[0], 1.0);", 1},
+    };
+    for (const auto& k : cases) {
+        const InstrumentedPair p = instrument(k.body);
+        expect_compiles(p, k.body);
+        EXPECT_EQ(count_sites(p, SanitizerOp::division_by_zero), k.sites) << k.body;
+        const SanitizerSite* d = site(p, Stage::fragment, SanitizerOp::division_by_zero);
+        ASSERT_TRUE(d) << k.body;
+        EXPECT_EQ(d->line, 7) << k.body;
+        EXPECT_NE(p.pair.fragment.text.find("glint_divisor("), std::string::npos) << k.body;
+        EXPECT_EQ(count_line_ends(p.pair.fragment.text), count_line_ends(frag(k.body)));
+    }
+}
+
+TEST(SanitizerInstrument, LiteralConstantAndUnclearDivisorsAreLeftAlone) {
+    const char* bodies[] = {
+        "    o = vec4(c / 2.2, 1.0);",
+        "    o = vec4(c / (2.0 * 3.0), 1.0);",
+        "    o = vec4(c / float(3), 1.0);",
+        "    const float k = 1.0; const float g = 1.0 / k; o = vec4(c * g, 1.0);",  // a call is no constant
+        "    o = vec4(c / -s, 1.0);",                                                // unary minus: not guessed
+        "    vec3 d = c; d /= 2.0; o = vec4(d, 1.0);",
+    };
+    for (const char* body : bodies) {
+        const InstrumentedPair p = instrument(body);
+        expect_compiles(p, body);
+        EXPECT_EQ(count_sites(p, SanitizerOp::division_by_zero), 0u) << body;
+        // The helper definitions are there; no call of them.
+        const std::string& t = p.pair.fragment.text;
+        EXPECT_EQ(t.find("glint_divisor(", t.find("void glint_main")), std::string::npos) << body;
+    }
+    EXPECT_EQ(sanitizer_op_name(SanitizerOp::division_by_zero), "division");
+}
+
 TEST(SanitizerInstrument, SitesOfFlagWords) {
     const InstrumentedPair p = instrument("    o = vec4(normalize(c), 1.0);");
     ASSERT_TRUE(p.ok);
