@@ -102,6 +102,38 @@ TEST(SanitizerGl, DivisionByAVaryingZeroOnPartOfTheImageFlagsThatPart) {
     EXPECT_EQ(none.output_flagged, 0u);
 }
 
+// The two resolutions of a division by zero (shader/sanitizer.hpp): the
+// quotient as a huge number with the dividend's sign (glint_resolve 1), or
+// about 0 (glint_resolve 2); a nonzero divisor is left as it is.
+TEST(SanitizerGl, DivisionResolvesToHugeWithTheDividendsSignOrToZero) {
+    ShaderPair pair{{"t.vert", kVert, 0}, {"t.frag", frag("vec4(u.x / u.y, u.z / u.y, u.x / u.w, 1.0)"), 0}};
+    const InstrumentedPair p = instrument_for_sanitizer(pair);
+    ASSERT_TRUE(p.ok) << p.why_not;
+    GlContext::acquire(GlApi::gles3);
+    GlProgram program(p.pair);
+    ASSERT_TRUE(program.ok()) << p.pair.fragment.text;
+    GlRenderer renderer;
+    Binding binding;
+    binding.attributes = {{"vertexPosition", GlslType::vec3, AttributeSemantic::position}};
+    const auto mesh = std::make_shared<const Mesh>(make_sphere(16, 8));
+    auto first_drawn = [&](int resolve) {
+        const std::vector<UniformValue> uniforms = {{"u", Value{GlslType::vec4, {0.5, 0.0, -0.25, 2.0}}},
+                                                    {"w", Value{GlslType::vec4, {1.0, 2.0, 0.0, 0.0}}},
+                                                    {"glint_resolve", Value{GlslType::int_, {double(resolve)}}}};
+        const GlRenderer::Output o = renderer.render(program, binding, uniforms, mesh, 32, 32);
+        for (size_t i = 0; i < o.drawn.size(); ++i)
+            if (o.drawn.pixels[i]) return o.raw.pixels[i];
+        return glm::vec4(-7.0f);
+    };
+    const glm::vec4 huge = first_drawn(1), zero = first_drawn(2);
+    EXPECT_GT(huge.x, 1e20f);   //  0.5 / 0
+    EXPECT_LT(huge.y, -1e20f);  // -0.25 / 0
+    EXPECT_FLOAT_EQ(huge.z, 0.25f);
+    EXPECT_NEAR(zero.x, 0.0f, 1e-20f);
+    EXPECT_NEAR(zero.y, 0.0f, 1e-20f);
+    EXPECT_FLOAT_EQ(zero.z, 0.25f);
+}
+
 TEST(SanitizerGl, VertexSitesReachTheirTrianglesFragments) {
     const Counts in = render("vec4(c * 0.5 + 0.5, 1.0)", {0, 0, 0, 0}, {1.0, 2.0, 0, 0});
     ASSERT_GT(in.drawn, 500u);

@@ -7,6 +7,7 @@
 
 #include "shader/glsl_tokens.hpp"
 #include "shader/glslang_validator.hpp"
+#include "diagnose/sanitizer_verdict.hpp"
 #include "shader/sanitizer.hpp"
 
 namespace glint {
@@ -181,6 +182,14 @@ TEST(SanitizerInstrument, LiteralConstantAndUnclearDivisorsAreLeftAlone) {
         EXPECT_EQ(t.find("glint_divisor(", t.find("void glint_main")), std::string::npos) << body;
     }
     EXPECT_EQ(sanitizer_op_name(SanitizerOp::division_by_zero), "division");
+    SanitizerFinding f;
+    f.operation = "division";
+    f.file = "shader.frag";
+    f.line = 12;
+    f.decided = 40;
+    EXPECT_EQ(sanitizer_verdict_text(f),
+              "division by zero (shader.frag:12) decides 40 px: undefined in GLSL, so a browser or GPU may show "
+              "them otherwise — guard the divisor so that it cannot be 0, e.g. max(d, 1e-4)");
 }
 
 TEST(SanitizerInstrument, SitesOfFlagWords) {
