@@ -76,6 +76,8 @@ TEST(SanitizerGl, EachOperationFlagsOutsideItsDomainOnly) {
         {"vec4(vec3(sqrt(u.x)) * 0.1, 1.0)", {4.0, 0, 0, 0}, {-1.0, 0, 0, 0}},
         {"vec4(vec3(log(u.x)) * 0.1, 1.0)", {2.0, 0, 0, 0}, {0.0, 0, 0, 0}},
         {"vec4(vec3(log2(u.x)) * 0.1, 1.0)", {2.0, 0, 0, 0}, {-2.0, 0, 0, 0}},
+        {"vec4(c / u.x * 0.5 + 0.5, 1.0)", {2.0, 0, 0, 0}, {0.0, 0, 0, 0}},        // division by a uniform
+        {"vec4(c / u.xyz * 0.5 + 0.5, 1.0)", {2.0, 1.0, 3.0, 0}, {2.0, 0.0, 3.0, 0}},  // a vector's component
     };
     for (const auto& k : cases) {
         const Counts in = render(k.expression, k.inside);
@@ -85,6 +87,51 @@ TEST(SanitizerGl, EachOperationFlagsOutsideItsDomainOnly) {
         EXPECT_EQ(out.fragment_flagged, out.drawn) << k.expression;
         EXPECT_EQ(out.vertex_flagged, 0u) << k.expression;
     }
+}
+
+TEST(SanitizerGl, DivisionByAVaryingZeroOnPartOfTheImageFlagsThatPart) {
+    // max(c.x, 0.0) is 0 on the sphere's left half (c.x <= 0) and positive on the right.
+    const Counts part = render("vec4(vec3(0.05 / max(c.x, 0.0)), 1.0)", {0, 0, 0, 0});
+    ASSERT_GT(part.drawn, 500u);
+    EXPECT_GT(part.fragment_flagged, part.drawn / 3);
+    EXPECT_LT(part.fragment_flagged, part.drawn * 2 / 3);
+    // The same divided by a positive uniform: nowhere.
+    const Counts none = render("vec4(vec3(0.05 / max(u.x, 0.0)), 1.0)", {0.5, 0, 0, 0});
+    ASSERT_GT(none.drawn, 500u);
+    EXPECT_EQ(none.fragment_flagged, 0u);
+    EXPECT_EQ(none.output_flagged, 0u);
+}
+
+// The two resolutions of a division by zero (shader/sanitizer.hpp): the
+// quotient as a huge number with the dividend's sign (glint_resolve 1), or
+// about 0 (glint_resolve 2); a nonzero divisor is left as it is.
+TEST(SanitizerGl, DivisionResolvesToHugeWithTheDividendsSignOrToZero) {
+    ShaderPair pair{{"t.vert", kVert, 0}, {"t.frag", frag("vec4(u.x / u.y, u.z / u.y, u.x / u.w, 1.0)"), 0}};
+    const InstrumentedPair p = instrument_for_sanitizer(pair);
+    ASSERT_TRUE(p.ok) << p.why_not;
+    GlContext::acquire(GlApi::gles3);
+    GlProgram program(p.pair);
+    ASSERT_TRUE(program.ok()) << p.pair.fragment.text;
+    GlRenderer renderer;
+    Binding binding;
+    binding.attributes = {{"vertexPosition", GlslType::vec3, AttributeSemantic::position}};
+    const auto mesh = std::make_shared<const Mesh>(make_sphere(16, 8));
+    auto first_drawn = [&](int resolve) {
+        const std::vector<UniformValue> uniforms = {{"u", Value{GlslType::vec4, {0.5, 0.0, -0.25, 2.0}}},
+                                                    {"w", Value{GlslType::vec4, {1.0, 2.0, 0.0, 0.0}}},
+                                                    {"glint_resolve", Value{GlslType::int_, {double(resolve)}}}};
+        const GlRenderer::Output o = renderer.render(program, binding, uniforms, mesh, 32, 32);
+        for (size_t i = 0; i < o.drawn.size(); ++i)
+            if (o.drawn.pixels[i]) return o.raw.pixels[i];
+        return glm::vec4(-7.0f);
+    };
+    const glm::vec4 huge = first_drawn(1), zero = first_drawn(2);
+    EXPECT_GT(huge.x, 1e20f);   //  0.5 / 0
+    EXPECT_LT(huge.y, -1e20f);  // -0.25 / 0
+    EXPECT_FLOAT_EQ(huge.z, 0.25f);
+    EXPECT_NEAR(zero.x, 0.0f, 1e-20f);
+    EXPECT_NEAR(zero.y, 0.0f, 1e-20f);
+    EXPECT_FLOAT_EQ(zero.z, 0.25f);
 }
 
 TEST(SanitizerGl, VertexSitesReachTheirTrianglesFragments) {
