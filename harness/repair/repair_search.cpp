@@ -28,6 +28,13 @@ std::vector<RepairEdit> kind_order(const std::vector<CaseOutcome>& outcomes) {
         for (const auto& [p, ratio] : d->fit_ratios)
             for (RepairEdit e : words_of(deviation_of(p, ratio)).undone_by) add(e);
     }
+    // An undefined operation of the student's own that decides pixels (the
+    // sanitizer's finding: pow of a negative base, sqrt or log of one): the
+    // clamp that takes its argument out of the undefined range comes next.
+    for (const auto& c : outcomes)
+        for (const auto& f : c.sanitizer)
+            if (f.decided > 0 && (f.operation == "pow" || f.operation == "sqrt" || f.operation == "log"))
+                add(RepairEdit::clamp_dot);
     // Then the rest, the families with few places and most fixes in the
     // corpus first; those that multiply (every uniform by every other) last.
     for (RepairEdit e : {RepairEdit::normalize_read, RepairEdit::reverse_difference, RepairEdit::swap_reflect_arguments,
