@@ -1,6 +1,7 @@
 // Zero-initialisation as WebGL does it (shader/zero_init.hpp): which variables
 // get a zero, where the rewrite puts it (lines unchanged), and which reads
 // before writes the analysis is sure of.
+#include <optional>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -11,10 +12,11 @@
 namespace glint {
 namespace {
 
-const ZeroInitCandidate* find(const std::vector<ZeroInitCandidate>& cs, const std::string& name) {
+// A copy, never a pointer into `cs`: callers pass the temporary zero_init_candidates() returns.
+std::optional<ZeroInitCandidate> find(const std::vector<ZeroInitCandidate>& cs, const std::string& name) {
     for (const auto& c : cs)
-        if (c.name == name) return &c;
-    return nullptr;
+        if (c.name == name) return c;
+    return std::nullopt;
 }
 
 // Issue 24's Gouraud vertex shader: diffuse and specular accumulate from nothing.
@@ -35,17 +37,17 @@ const std::string kAccumulating =
 TEST(ZeroInit, OutputsReadFirstAreFoundWithTheirLine) {
     const auto cs = zero_init_candidates(kAccumulating, Stage::vertex);
     ASSERT_EQ(cs.size(), 3u);
-    const auto* d = find(cs, "diffuse");
+    const auto d = find(cs, "diffuse");
     ASSERT_TRUE(d);
     EXPECT_EQ(d->kind, ZeroInitKind::output);
     EXPECT_TRUE(d->read_before_written);
     EXPECT_EQ(d->read_line, 9);
-    const auto* s = find(cs, "specular");
+    const auto s = find(cs, "specular");
     ASSERT_TRUE(s);
     EXPECT_TRUE(s->read_before_written);
     EXPECT_EQ(s->read_line, 10);
     // Written first: a candidate (it gets its zero) but no finding.
-    const auto* w = find(cs, "written");
+    const auto w = find(cs, "written");
     ASSERT_TRUE(w);
     EXPECT_FALSE(w->read_before_written);
     EXPECT_FALSE(w->never_written);
@@ -84,17 +86,17 @@ TEST(ZeroInit, LocalsGetAnInitialiserAndAReadFirstIsFound) {
         "    c = vec4(a, b.x, d.y, e);\n"
         "}\n";
     const auto cs = zero_init_candidates(src, Stage::fragment);
-    const auto* a = find(cs, "a");
+    const auto a = find(cs, "a");
     ASSERT_TRUE(a);
     EXPECT_EQ(a->kind, ZeroInitKind::local);
     EXPECT_TRUE(a->read_before_written);
     EXPECT_EQ(a->read_line, 9);
-    const auto* b = find(cs, "b");
+    const auto b = find(cs, "b");
     ASSERT_TRUE(b);
     EXPECT_FALSE(b->read_before_written);
     EXPECT_FALSE(find(cs, "d"));  // it has an initialiser
     // e is read (line 10) before anything writes it.
-    const auto* e = find(cs, "e");
+    const auto e = find(cs, "e");
     ASSERT_TRUE(e);
     EXPECT_TRUE(e->read_before_written);
     EXPECT_EQ(e->read_line, 10);
@@ -118,7 +120,7 @@ TEST(ZeroInit, UnsureFlowsAreInitialisedButNotWarnedAbout) {
         "}\n";
     const auto cs = zero_init_candidates(src, Stage::fragment);
     for (const char* name : {"viaOut", "branch", "part"}) {
-        const auto* v = find(cs, name);
+        const auto v = find(cs, name);
         ASSERT_TRUE(v) << name;
         EXPECT_FALSE(v->read_before_written) << name;
     }
@@ -150,7 +152,7 @@ TEST(ZeroInit, StructMembersBlocksParametersArraysAndUniformsAreLeftAlone) {
     EXPECT_NE(out.find("float arr[2];"), std::string::npos);
     EXPECT_EQ(count_line_ends(out), count_line_ends(src));
     // g is used in main only, and first read there.
-    const auto* g = find(zero_init_candidates(src, Stage::fragment), "g");
+    const auto g = find(zero_init_candidates(src, Stage::fragment), "g");
     ASSERT_TRUE(g);
     EXPECT_EQ(g->kind, ZeroInitKind::global);
     EXPECT_TRUE(g->read_before_written);
@@ -158,7 +160,7 @@ TEST(ZeroInit, StructMembersBlocksParametersArraysAndUniformsAreLeftAlone) {
 
 TEST(ZeroInit, Es100VaryingIsAVertexOutputOnly) {
     const std::string vs = "attribute vec3 p;\nvarying vec3 v;\nvoid main() { v += p; gl_Position = vec4(p, 1.0); }\n";
-    const auto* v = find(zero_init_candidates(vs, Stage::vertex), "v");
+    const auto v = find(zero_init_candidates(vs, Stage::vertex), "v");
     ASSERT_TRUE(v);
     EXPECT_EQ(v->kind, ZeroInitKind::output);
     EXPECT_TRUE(v->read_before_written);
@@ -170,7 +172,7 @@ TEST(ZeroInit, Es100VaryingIsAVertexOutputOnly) {
 
 TEST(ZeroInit, OutputNeverWrittenAndHelperFunctionsAndMacros) {
     const std::string never = "#version 300 es\nout vec3 unused;\nvoid main() { gl_Position = vec4(0.0); }\n";
-    const auto* u = find(zero_init_candidates(never, Stage::vertex), "unused");
+    const auto u = find(zero_init_candidates(never, Stage::vertex), "unused");
     ASSERT_TRUE(u);
     EXPECT_TRUE(u->never_written);
     EXPECT_NE(zero_init_warnings({"a.vert", never, 0}, Stage::vertex)[0].find("`unused` is never written (a.vert:2)"),
@@ -181,7 +183,7 @@ TEST(ZeroInit, OutputNeverWrittenAndHelperFunctionsAndMacros) {
     EXPECT_FALSE(find(zero_init_candidates(helper, Stage::vertex), "o")->read_before_written);
     // A macro mentions it: no finding.
     const std::string macro = "#version 300 es\n#define SET o = vec3(1.0)\nout vec3 o;\nvoid main() { SET; o += o; }\n";
-    const auto* m = find(zero_init_candidates(macro, Stage::vertex), "o");
+    const auto m = find(zero_init_candidates(macro, Stage::vertex), "o");
     ASSERT_TRUE(m);
     EXPECT_FALSE(m->read_before_written);
     EXPECT_FALSE(m->never_written);
