@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "diagnose/sanitizer_verdict.hpp"
 #include "report/fix_text.hpp"
 
 namespace glint {
@@ -28,6 +29,22 @@ std::string verdict_line(const RunReport& r) {
     if (failing) counts += fmt::format(", {} failed", failing);
     if (const size_t na = r.count(Verdict::not_applicable)) counts += fmt::format(", {} not applicable", na);
     return fmt::format("verdict: {} ({})", run_verdict_word(r), counts);
+}
+
+// The sanitizer's verdict text when every compared failure is the sanitizer's
+// (its reason is a finding of that case's), else "".
+std::string sanitizer_cause(const RunReport& r) {
+    std::string first;
+    for (const auto& c : r.cases) {
+        if (c.verdict != Verdict::failed) continue;
+        const bool by_sanitizer = std::any_of(c.sanitizer.begin(), c.sanitizer.end(), [&](const SanitizerFinding& f) {
+            return f.decided > 0 && sanitizer_verdict_text(f) == c.reason;
+        });
+        if (!by_sanitizer) return "";
+        if (first.empty()) first = c.reason;
+    }
+    if (first.empty()) return "";
+    return "an undefined operation in the shader decides what is drawn, in the first failing case: " + first;
 }
 
 }  // namespace
@@ -61,7 +78,13 @@ StudentAnswer student_answer(const RunReport& r) {
     a.fix = fix_text(r);
     const size_t compared_failures = r.count(Verdict::failed);
     if (!r.diagnosis) {
-        if (compared_failures) a.diagnosis = "diagnosis: none; no known mistake explains the failing images clearly";
+        // Cases failed only by the sanitizer (their images match the reference,
+        // but an undefined operation of the shader's own decides pixels) have a
+        // cause already: the operation and its line, in the case's reason.
+        const std::string undefined = sanitizer_cause(r);
+        if (!undefined.empty()) a.diagnosis = "diagnosis: " + undefined;
+        else if (compared_failures)
+            a.diagnosis = "diagnosis: none; no known mistake explains the failing images clearly";
         return a;
     }
     const Diagnosis& d = *r.diagnosis;
