@@ -88,6 +88,14 @@ std::array<double, 4> texture_colour(const TextureBinding& t, const std::vector<
     return t.rgba;
 }
 
+// One constant texture per bound sampler, in the binding's order: what both
+// the plain render and the sanitizer's render draw with.
+std::vector<unsigned> constant_textures(const Binding& binding, const std::vector<UniformValue>& uniforms) {
+    std::vector<unsigned> textures;
+    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t.type, texture_colour(t, uniforms)));
+    return textures;
+}
+
 }  // namespace
 
 GlRenderer::~GlRenderer() {
@@ -229,8 +237,7 @@ GlRenderer::Output GlRenderer::render(const GlProgram& program, const Binding& b
     Output out{FloatImage(width, height), Rgba8Image(), Image<uint8_t>(width, height)};
     glPixelStorei(GL_PACK_ALIGNMENT, 4);
 
-    std::vector<unsigned> textures;
-    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t.type, texture_colour(t, uniforms)));
+    const std::vector<unsigned> textures = constant_textures(binding, uniforms);
 
     glBindFramebuffer(GL_FRAMEBUFFER, float_fbo_);
     draw(program, binding, uniforms, g, mesh->indices.size(), false, textures);
@@ -282,8 +289,7 @@ GlRenderer::SanitizerFlags GlRenderer::render_sanitizer(const GlProgram& program
         flags_height_ = height;
     }
     const GpuMesh& g = upload(mesh);
-    std::vector<unsigned> textures;
-    for (const auto& t : binding.textures) textures.push_back(make_constant_texture(t.type, texture_colour(t, uniforms)));
+    const std::vector<unsigned> textures = constant_textures(binding, uniforms);
     glBindFramebuffer(GL_FRAMEBUFFER, flags_fbo_);
     draw(program, binding, uniforms, g, mesh->indices.size(), false, textures, true);
     std::vector<GLuint> words(size_t(width) * size_t(height) * 4);
