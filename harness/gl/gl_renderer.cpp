@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <cmath>
 #include <stdexcept>
 #include <tuple>
@@ -101,13 +102,13 @@ std::vector<unsigned> constant_textures(const Binding& binding, const std::vecto
 GlRenderer::~GlRenderer() {
     for (auto& [key, m] : meshes_) {
         GLuint buffers[] = {m.position, m.normal, m.uv, m.index};
-        glDeleteBuffers(4, buffers);
+        glDeleteBuffers(GLsizei(std::size(buffers)), buffers);
         glDeleteVertexArrays(1, &m.vao);
     }
     const GLuint fbos[] = {float_fbo_, unorm_fbo_, flags_fbo_};
     const GLuint rbs[] = {float_colour_, unorm_colour_, depth_, flags_colour_, flags_};
-    glDeleteFramebuffers(3, fbos);
-    glDeleteRenderbuffers(5, rbs);
+    glDeleteFramebuffers(GLsizei(std::size(fbos)), fbos);
+    glDeleteRenderbuffers(GLsizei(std::size(rbs)), rbs);
 }
 
 GlRenderer::GpuMesh& GlRenderer::upload(const std::shared_ptr<const Mesh>& mesh) {
