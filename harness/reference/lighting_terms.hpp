@@ -28,14 +28,22 @@ T clamped_dot(const Vec3<T>& a, const Vec3<T>& b) {
     return std::clamp(glm::dot(a, b), T(0), T(1));
 }
 
-// GLSL's normalize: undefined for a zero vector (recorded), NaN as drivers give it.
+// normalize() of a zero vector, out of line: the caller's fast path stays small enough to inline.
 template <typename T>
-Vec3<T> glsl_normalize(const Vec3<T>& v) {
+[[gnu::noinline, gnu::cold]] Vec3<T> undefined_normalize() {
+    UndefinedScope::record(kNormalizeZero);
+    return Vec3<T>(std::numeric_limits<T>::quiet_NaN());
+}
+
+// GLSL's normalize: undefined for a zero vector (recorded), NaN as drivers give it.
+// Always inlined: a few normalisations per sample of every formulation judged,
+// and as a call it was a sixth of the reference's time (docs/performance.md).
+// Inlining moves no result: the build's x86-64 baseline has no FMA to contract into.
+template <typename T>
+[[gnu::always_inline]] inline Vec3<T> glsl_normalize(const Vec3<T>& v) {
     const T length = glm::length(v);
-    if (!(length > T(0))) {
-        UndefinedScope::record(kNormalizeZero);
-        return Vec3<T>(std::numeric_limits<T>::quiet_NaN());
-    }
+    if (!(length > T(0))) [[unlikely]]
+        return undefined_normalize<T>();
     // The fp64 reference multiplies by the reciprocal: one division, not three,
     // for a last-bit difference (about 1e-13 LSB). fp32 divides, as written.
     if constexpr (std::is_same_v<T, double>)

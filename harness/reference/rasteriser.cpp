@@ -295,14 +295,22 @@ bool covers(const Setup& s, const std::vector<const Fragment*>& set) {
 // Every fragment of one triangle that a rasteriser within the margin could
 // produce, in scan order. The edge functions step exactly, in integers, as the
 // snapped edges GL's fill rule is defined on.
+// The first and last pixel centre within the margin of [lo, hi] (sub-pixel units) along one axis.
+int first_centre(int64_t v, double margin) { return int(std::ceil((double(v) - margin - kHalfPixel) / kSubpixelScale)); }
+int last_centre(int64_t v, double margin) { return int(std::floor((double(v) + margin - kHalfPixel) / kSubpixelScale)); }
+
+// The rows a triangle's fragments may lie on, before clamping to the image.
+std::pair<int, int> triangle_rows(const ScreenTriangle& t, double margin) {
+    const auto [miny, maxy] = std::minmax({t.fy[0], t.fy[1], t.fy[2]});
+    return {first_centre(miny, margin), last_centre(maxy, margin)};
+}
+
 void scan_triangle(const ScreenTriangle& t, uint32_t ti, int W, int row_begin, int row_end, double margin,
                    std::vector<Fragment>& frags) {
     const auto [minx, maxx] = std::minmax({t.fx[0], t.fx[1], t.fx[2]});
-    const auto [miny, maxy] = std::minmax({t.fy[0], t.fy[1], t.fy[2]});
-    const auto lo = [&](int64_t v) { return int(std::ceil((double(v) - margin - kHalfPixel) / kSubpixelScale)); };
-    const auto hi = [&](int64_t v) { return int(std::floor((double(v) + margin - kHalfPixel) / kSubpixelScale)); };
-    const int x0 = std::max(0, lo(minx)), x1 = std::min(W - 1, hi(maxx));
-    const int y0 = std::max(row_begin, lo(miny)), y1 = std::min(row_end - 1, hi(maxy));
+    const auto [rows_lo, rows_hi] = triangle_rows(t, margin);
+    const int x0 = std::max(0, first_centre(minx, margin)), x1 = std::min(W - 1, last_centre(maxx, margin));
+    const int y0 = std::max(row_begin, rows_lo), y1 = std::min(row_end - 1, rows_hi);
     if (x0 > x1 || y0 > y1) return;
     constexpr int64_t kStep = 1 << kSubpixelBits;
     std::array<int64_t, 3> dx{}, dy{};
@@ -384,20 +392,18 @@ struct Scratch {
     std::vector<uint32_t> end;    // per pixel: one past its last fragment in `order`
     std::vector<uint32_t> order;  // fragment indices grouped by pixel
     std::vector<const Fragment*> set, group;
+    std::vector<std::vector<uint32_t>> tiles;  // per tile of rows: the triangles reaching it, in draw order
 };
 
-// Rows [row_begin, row_end) of the result: per pixel its candidates, appended
-// to `candidates` (first[] relative to the band's first candidate), its
-// coverage class and whether it has a winner or may stay background.
-void rasterise_rows(const Setup& s, int W, int row_begin, int row_end, double margin, RasterResult& r,
-                    std::vector<Candidate>& candidates) {
+// Rows [row_begin, row_end) from the fragments of those rows, in draw order:
+// per pixel its candidates, appended to `candidates`, its coverage class and
+// whether it has a winner or may stay background.
+void resolve_rows(const Setup& s, int W, int row_begin, int row_end, Scratch& scratch, RasterResult& r,
+                  std::vector<Candidate>& candidates) {
     constexpr int k = Clipper::k;
     const size_t band_first = size_t(row_begin) * size_t(W);
     const size_t band_pixels = size_t(row_end - row_begin) * size_t(W);
-    thread_local Scratch scratch;
     std::vector<Fragment>& frags = scratch.frags;
-    frags.clear();
-    for (uint32_t ti = 0; ti < s.tris.size(); ++ti) scan_triangle(s.tris[ti], ti, W, row_begin, row_end, margin, frags);
 
     // Group by pixel (a counting sort: the fragments of a pixel keep their draw
     // order), then each group in depth-test order: nearest first, earlier draw first on ties.
@@ -452,6 +458,39 @@ void rasterise_rows(const Setup& s, int W, int row_begin, int row_end, double ma
     }
 }
 
+// Rows [row_begin, row_end) of the result, a tile of rows at a time (the
+// candidates appended to `candidates` in pixel order, first[] relative to the
+// band's first candidate). A pixel's candidates depend only on the fragments
+// at that pixel, in draw order, so tiling changes nothing in the result.
+//
+// Tiles of RasterInput::tile_pixels: a tile's fragments (40 bytes each, one or
+// two per pixel) then stay in the cache while they are grouped by pixel and
+// depth-sorted. Scanned all at once, a 512² image's fragments run to 10 MB and
+// every pixel's group missed the cache: a seventh of the rasteriser's time went
+// to the insertion sort's loads alone (docs/performance.md).
+void rasterise_rows(const Setup& s, int W, int row_begin, int row_end, double margin, size_t tile_pixels,
+                    RasterResult& r, std::vector<Candidate>& candidates) {
+    thread_local Scratch scratch;
+    const int tile_rows = int(std::clamp<size_t>(tile_pixels / size_t(std::max(W, 1)), 1, size_t(std::max(row_end - row_begin, 1))));
+    const auto tiles = size_t((row_end - row_begin + tile_rows - 1) / tile_rows);
+    // Each triangle binned into the tiles its rows reach, in draw order.
+    scratch.tiles.resize(std::max(tiles, scratch.tiles.size()));
+    for (size_t i = 0; i < tiles; ++i) scratch.tiles[i].clear();
+    for (uint32_t ti = 0; ti < s.tris.size(); ++ti) {
+        const auto [lo, hi] = triangle_rows(s.tris[ti], margin);
+        const int y0 = std::max(row_begin, lo), y1 = std::min(row_end - 1, hi);
+        if (y0 > y1) continue;
+        for (int tile = (y0 - row_begin) / tile_rows; tile <= (y1 - row_begin) / tile_rows; ++tile)
+            scratch.tiles[size_t(tile)].push_back(ti);
+    }
+    for (size_t tile = 0; tile < tiles; ++tile) {
+        const int y0 = row_begin + int(tile) * tile_rows, y1 = std::min(row_end, y0 + tile_rows);
+        scratch.frags.clear();
+        for (uint32_t ti : scratch.tiles[tile]) scan_triangle(s.tris[ti], ti, W, y0, y1, margin, scratch.frags);
+        resolve_rows(s, W, y0, y1, scratch, r, candidates);
+    }
+}
+
 }  // namespace
 
 RasterResult rasterise(const RasterInput& in) {
@@ -479,7 +518,7 @@ RasterResult rasterise(const RasterInput& in) {
     band_candidates.resize(std::max(bands, band_candidates.size()));
     for (size_t b = 0; b < bands; ++b) band_candidates[b].clear();
     parallel_for(size_t(H), kMinRows, [&](size_t band, size_t y0, size_t y1) {
-        rasterise_rows(s, W, int(y0), int(y1), margin, r, band_candidates[band]);
+        rasterise_rows(s, W, int(y0), int(y1), margin, in.tile_pixels, r, band_candidates[band]);
     });
     size_t total = 0;
     for (size_t b = 0; b < bands; ++b) total += band_candidates[b].size();

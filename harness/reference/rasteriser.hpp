@@ -29,6 +29,10 @@ struct RasterInput {
     // Half-width of the band around each edge, in pixels, inside which coverage
     // counts as uncertain. 1/16 px is the coarsest sub-pixel grid GL ES permits.
     double coverage_margin = 1.0 / 16.0;
+    // Pixels per tile of rows the scan works on (at least one row): the result
+    // does not depend on it (RasteriserTest.TilingChangesNothing), only the
+    // working set does, which must stay within the cache.
+    size_t tile_pixels = 8192;
 };
 
 struct Candidate {

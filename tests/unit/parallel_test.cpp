@@ -133,5 +133,43 @@ TEST(ParallelReference, SeveralThreadsGiveTheOneThreadReferenceBitForBit) {
     }
 }
 
+bool same_raster(const RasterResult& a, const RasterResult& b) {
+    if (!same_bytes(a.coverage.pixels, b.coverage.pixels) || !same_bytes(a.first, b.first) ||
+        !same_bytes(a.has_winner, b.has_winner) || !same_bytes(a.background_possible, b.background_possible) ||
+        a.candidates.size() != b.candidates.size())
+        return false;
+    for (size_t i = 0; i < a.candidates.size(); ++i) {
+        const Candidate &x = a.candidates[i], &y = b.candidates[i];
+        if (x.triangle != y.triangle || x.depth != y.depth || x.weights != y.weights) return false;
+    }
+    return true;
+}
+
+// The scan works a tile of rows at a time, each triangle binned into the tiles
+// it reaches: one row per tile, an odd height that splits triangles anywhere,
+// and the whole image as one tile must give the same rasterisation, on one
+// thread and on three (whose bands split the tiles again).
+TEST(ParallelReference, TilesOfAnySizeGiveTheSameRasterisation) {
+    // Seen from close, clipped at its sides; and from afar, small in the frame.
+    for (const glm::dvec3 camera : {glm::dvec3{0.4, 0.7, 2.2}, glm::dvec3{0.0, 0.0, 9.0}}) {
+        const Scene scene = test::lit_sphere(Task::phong, 96, 48, 200, 150, camera);
+        const glm::dmat4 clip_from_object = scene.projection_matrix() * scene.view_matrix() * scene.model_matrix();
+        RasterInput in;
+        in.width = scene.width;
+        in.height = scene.height;
+        in.indices = scene.mesh->indices;
+        for (const auto& p : scene.mesh->positions) in.clip.push_back(clip_from_object * glm::dvec4(p, 1.0));
+        in.tile_pixels = size_t(in.width) * size_t(in.height);
+        const RasterResult whole = rasterise(in);
+        ASSERT_GT(whole.candidates.size(), 1000u);
+        for (const size_t tile : {size_t(1), size_t(in.width), size_t(7 * in.width + 3), size_t(1) << 20}) {
+            in.tile_pixels = tile;
+            EXPECT_TRUE(same_raster(whole, rasterise(in))) << "tiles of " << tile << " px";
+            const ParallelScope scope(3);
+            EXPECT_TRUE(same_raster(whole, rasterise(in))) << "tiles of " << tile << " px, three threads";
+        }
+    }
+}
+
 }  // namespace
 }  // namespace glint
