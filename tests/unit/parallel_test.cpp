@@ -151,7 +151,7 @@ bool same_raster(const RasterResult& a, const RasterResult& b) {
 // thread and on three (whose bands split the tiles again).
 TEST(ParallelReference, TilesOfAnySizeGiveTheSameRasterisation) {
     // Seen from close, clipped at its sides; and from afar, small in the frame.
-    for (const glm::dvec3 camera : {glm::dvec3{0.4, 0.7, 2.2}, glm::dvec3{0.0, 0.0, 9.0}}) {
+    for (const glm::dvec3& camera : {glm::dvec3{0.4, 0.7, 2.2}, glm::dvec3{0.0, 0.0, 9.0}}) {
         const Scene scene = test::lit_sphere(Task::phong, 96, 48, 200, 150, camera);
         const glm::dmat4 clip_from_object = scene.projection_matrix() * scene.view_matrix() * scene.model_matrix();
         RasterInput in;
