@@ -7,9 +7,16 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 # ccache (scripts/install-deps.sh installs it): a rebuild after a pull or a
 # branch switch, and the sanitize build of the same sources, reuse objects.
+# Its base_dir is this tree, whatever ccache.conf says: ccache rewrites the
+# paths under it to relative ones before hashing, so a clone in any folder
+# (CI's fresh clone, another worktree) hits what another clone compiled. No
+# hash of the working directory either (hash_dir, on by default, hashes it
+# whenever -g is given, i.e. in the sanitize build): a hit's debug
+# information then names the folder it was first compiled in, which only a
+# debugger's source lookup would notice.
 find_program(GLINT_CCACHE ccache)
 if(GLINT_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${GLINT_CCACHE}")
+  set(CMAKE_CXX_COMPILER_LAUNCHER env "CCACHE_BASEDIR=${CMAKE_SOURCE_DIR}" CCACHE_NOHASHDIR=1 "${GLINT_CCACHE}")
 endif()
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
