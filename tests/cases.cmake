@@ -13,6 +13,39 @@ set(glint_root_args --root "${PROJECT_SOURCE_DIR}")
 set(expect_exit ${CMAKE_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --)
 
 set(batch_entry ${CMAKE_COMMAND} -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+# glint_entry_line(OUT VERDICT [KEY VALUE]... | -DKEY=VALUE...): one line of a
+# fixture's entries file (batch_fixture.cmake), every value a bracket argument
+# (taken literally: regexes, paths). -DKEY=VALUE is the form the entries'
+# expectations are collected in (as expect_exit.cmake takes them).
+function(glint_entry_line out verdict)
+  set(line "glint_entry([==[${verdict}]==]")
+  set(key "")
+  foreach(arg IN LISTS ARGN)
+    if(key STREQUAL "" AND arg MATCHES "^-D([A-Z_]+)=(.*)$")
+      set(key "${CMAKE_MATCH_1}")
+      set(value "${CMAKE_MATCH_2}")
+    elseif(key STREQUAL "")
+      set(key "${arg}")
+      continue()
+    else()
+      set(value "${arg}")
+    endif()
+    if(value MATCHES "]==]")
+      message(FATAL_ERROR "an entry's value holds ]==]: ${value}")
+    endif()
+    string(APPEND line " ${key} [==[${value}]==]")
+    set(key "")
+  endforeach()
+  set(${out} "${line})" PARENT_SCOPE)
+endfunction()
+# glint_write_if_changed(FILE TEXT): a list or entries file rewritten only when
+# it changes, so a reconfigure does not touch what ctest reads.
+function(glint_write_if_changed file text)
+  file(WRITE "${file}.new" "${text}")
+  file(COPY_FILE "${file}.new" "${file}" ONLY_IF_DIFFERENT)
+endfunction()
+# An entry's test reads the verdict its fixture wrote.
+set(entry_verdict sh "${CMAKE_CURRENT_SOURCE_DIR}/entry_verdict.sh")
 
 # One glint process serves many tests: a fixture test per task runs all of its
 # cases (or all of its corpus shaders) in one process, the GL work in
@@ -31,17 +64,23 @@ foreach(case_file IN LISTS glint_case_files)
   string(REGEX REPLACE "\\.toml$" "" name "${rel}")
   string(REGEX REPLACE "/.*" "" dir "${rel}")
   list(APPEND case_dirs "${dir}")
-  add_test(NAME "case/${name}"
-           COMMAND ${CMAKE_COMMAND} -DJSON=${case_reports}/${dir}.json -DPASSES=${name}
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+  set(verdict "${case_reports}/verdicts/${name}.verdict")
+  glint_entry_line(line "${verdict}" JSON "${case_reports}/${dir}.json" PASSES "${name}")
+  string(REPLACE "-" "_" var "${dir}")
+  list(APPEND case_entries_${var} "${line}")
+  add_test(NAME "case/${name}" COMMAND ${entry_verdict} "${verdict}")
   set_tests_properties("case/${name}" PROPERTIES FIXTURES_REQUIRED "cases-${dir}")
 endforeach()
 list(REMOVE_DUPLICATES case_dirs)
 foreach(dir IN LISTS case_dirs)
+  string(REPLACE "-" "_" var "${dir}")
+  string(JOIN "\n" entries ${case_entries_${var}})
+  set(entries_file "${case_reports}/${dir}.entries.cmake")
+  glint_write_if_changed("${entries_file}" "${entries}\n")
   # Exit 1 (a case fails) is that case's test's failure, not the fixture's.
   add_test(NAME "cases-run/${dir}"
-           COMMAND ${CMAKE_COMMAND} "-DEXPECT=0|1" -DREMOVE=${case_reports}/${dir}.json
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+           COMMAND ${CMAKE_COMMAND} "-DEXPECT_RUN=0|1" -DREMOVE=${case_reports}/${dir}.json -DENTRIES=${entries_file}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
                    $<TARGET_FILE:glint> run "${PROJECT_SOURCE_DIR}/cases/${dir}" --json ${case_reports}/${dir}.json
                    ${glint_root_args} ${glint_mesh_args})
   set_tests_properties("cases-run/${dir}" PROPERTIES FIXTURES_SETUP "cases-${dir}")
@@ -154,9 +193,10 @@ foreach(dir IN LISTS glint_corpus_dirs)
       string(REPLACE "-" "_" fix_var "${task}")
       list(APPEND corpus_fix_tasks "${task}")
       list(APPEND corpus_fix_entries_${fix_var} "{\"name\": ${quoted_fix_name}, \"args\": [${fix_json_args}]}")
-      add_test(NAME "corpus-fix/${rel}"
-               COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -DRESULT=${corpus_results}-fixed/${rel}
-                       -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+      set(fixed_result "${corpus_results}-fixed/${rel}")
+      glint_entry_line(line "${fixed_result}.verdict" RESULT "${fixed_result}" EXPECT 0)
+      list(APPEND corpus_fix_verdicts_${fix_var} "${line}")
+      add_test(NAME "corpus-fix/${rel}" COMMAND ${entry_verdict} "${fixed_result}.verdict" "${fixed_result}.out")
       set_tests_properties("corpus-fix/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-fix-${task}")
     endif()
   endif()
@@ -189,9 +229,10 @@ foreach(dir IN LISTS glint_corpus_dirs)
   list(APPEND corpus_tasks "${task}")
   string(REPLACE "-" "_" var "${task}")
   list(APPEND corpus_entries_${var} "{\"name\": ${quoted_name}, \"args\": [${json_args}]}")
-  add_test(NAME "corpus/${rel}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT=${code} -DRESULT=${corpus_results}/${rel} ${expect_args}
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+  set(result "${corpus_results}/${rel}")
+  glint_entry_line(line "${result}.verdict" RESULT "${result}" EXPECT ${code} ${expect_args})
+  list(APPEND corpus_verdicts_${var} "${line}")
+  add_test(NAME "corpus/${rel}" COMMAND ${entry_verdict} "${result}.verdict" "${result}.out")
   set_tests_properties("corpus/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-${task}")
 endforeach()
 # warns.txt's contract can fail: a warning the shader does not get, and "none" for one that gets two.
@@ -207,15 +248,50 @@ foreach(contract "outputs-written-first;is read before it is written" "accumulat
                    -DWARNS_GIVEN=1 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
   set_tests_properties("corpus-contract/warns-${name}" PROPERTIES FIXTURES_REQUIRED "corpus-gouraud" WILL_FAIL TRUE)
 endforeach()
+# batch_fixture.cmake's contract can fail too: over a hand-made batch result
+# (tests/data/fixture-contract/judged.*, a FAIL diagnosed light-reversed), an
+# entry that meets its expectations passes, one that does not fails under its
+# own name saying why, and so do an entry the batch left no result for and one
+# whose verdict was never written.
+set(contract_data "${CMAKE_CURRENT_SOURCE_DIR}/data/fixture-contract")
+set(contract_out "${CMAKE_CURRENT_BINARY_DIR}/fixture-contract")
+glint_entry_line(met "${contract_out}/met.verdict" RESULT "${contract_data}/judged" EXPECT 1
+                 -DDIAGNOSIS=light-reversed -DFAILS=lambert/sphere-point)
+glint_entry_line(wrong "${contract_out}/wrong-diagnosis.verdict" RESULT "${contract_data}/judged" EXPECT 1
+                 -DDIAGNOSIS=normal-not-renormalised)
+glint_entry_line(code "${contract_out}/wrong-exit.verdict" RESULT "${contract_data}/judged" EXPECT 0)
+glint_entry_line(missing "${contract_out}/no-result.verdict" RESULT "${contract_data}/absent" EXPECT 0)
+glint_write_if_changed("${contract_out}/entries.cmake" "${met}\n${wrong}\n${code}\n${missing}\n")
+add_test(NAME corpus-contract/fixture-judges
+         COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${contract_out}/entries.cmake
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" -- ${CMAKE_COMMAND} -E true)
+set_tests_properties(corpus-contract/fixture-judges PROPERTIES FIXTURES_SETUP fixture-contract
+                     PASS_REGULAR_EXPRESSION "batch_fixture: 3 entries fail their expectations")
+add_test(NAME corpus-contract/entry-met COMMAND ${entry_verdict} "${contract_out}/met.verdict"
+                                                "${contract_data}/judged.out")
+foreach(contract "wrong-diagnosis;expected the diagnosis normal-not-renormalised, got 'light-reversed'"
+                 "wrong-exit;expected exit code 0, got 1" "no-result;the batch left no result for this entry"
+                 "never-judged;no verdict for this entry")
+  list(GET contract 0 name)
+  list(GET contract 1 want)
+  add_test(NAME corpus-contract/entry-${name}
+           COMMAND ${CMAKE_COMMAND} -DEXPECT=1 "-DMATCH=${want}" -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+                   ${entry_verdict} "${contract_out}/${name}.verdict")
+  set_tests_properties(corpus-contract/entry-${name} PROPERTIES FIXTURES_REQUIRED fixture-contract)
+endforeach()
+set_tests_properties(corpus-contract/entry-met PROPERTIES FIXTURES_REQUIRED fixture-contract)
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)
   string(REPLACE "-" "_" var "${task}")
   string(JOIN ",\n " entries ${corpus_entries_${var}})
   set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.json")
-  file(WRITE "${list_file}.new" "[${entries}]\n")
-  file(COPY_FILE "${list_file}.new" "${list_file}" ONLY_IF_DIFFERENT)
+  glint_write_if_changed("${list_file}" "[${entries}]\n")
+  string(JOIN "\n" verdicts ${corpus_verdicts_${var}})
+  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.entries.cmake")
+  glint_write_if_changed("${entries_file}" "${verdicts}\n")
   add_test(NAME "corpus-batch/${task}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
                    $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
   # A task's whole corpus, diagnoses included, in one process: past the preset's per-test limit.
   set_tests_properties("corpus-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-${task}" TIMEOUT 3600)
@@ -229,10 +305,13 @@ foreach(task IN LISTS corpus_fix_tasks)
   string(REPLACE "-" "_" var "${task}")
   string(JOIN ",\n " entries ${corpus_fix_entries_${var}})
   set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-fixed.json")
-  file(WRITE "${list_file}.new" "[${entries}]\n")
-  file(COPY_FILE "${list_file}.new" "${list_file}" ONLY_IF_DIFFERENT)
+  glint_write_if_changed("${list_file}" "[${entries}]\n")
+  string(JOIN "\n" verdicts ${corpus_fix_verdicts_${var}})
+  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-fixed.entries.cmake")
+  glint_write_if_changed("${entries_file}" "${verdicts}\n")
   add_test(NAME "corpus-fix-batch/${task}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT=0 -P "${CMAKE_CURRENT_SOURCE_DIR}/expect_exit.cmake" --
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
                    $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}-fixed")
   set_tests_properties("corpus-fix-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-fix-${task}"
                        FIXTURES_REQUIRED "corpus-${task}" TIMEOUT 3600)
