@@ -159,7 +159,12 @@ endif()
 set(plain_source "${source}")
 set(source "${WORK}/course-source")
 file(WRITE "${WORK}/course.toml" "points = 50\n[results]\nvisibility = \"after_due_date\"\n[weight]\n\"lambert/stiff/*\" = 0.5\n[visibility]\n\"lambert/stiff/*\" = \"hidden\"\n")
+# --scripts-only, as above: what follows reads setup.sh and course.toml and runs
+# run_autograder with GLINT=, never the zip. Making the zip (a traced check,
+# then 75 MiB packed) was most of this test's time; autograder/isolated-root
+# makes and runs one.
 execute_process(COMMAND "${GLINT}" autograder --task lambert --out "${source}" --timeout 120 --config "${WORK}/course.toml"
+                        --scripts-only
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT EXISTS "${source}/course.toml")
   message(FATAL_ERROR "glint autograder --config exited ${rc} or bundled no course.toml:\n${out}${err}")
