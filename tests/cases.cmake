@@ -59,6 +59,8 @@ endforeach()
 #    the case's must lie in [MIN, MAX]. match.txt: a regex (its first line) the
 #    check's text output must match, e.g. a compile hint of a broken shader
 #    (write '.' for ';', which CMake would split the argument at).
+#    words.txt (buggy): the `diagnosis:` and `change:` lines the check's text prints, exactly and in order
+#    (what a student reads; valid shaders are asserted to get no diagnosis at all).
 #    warns.txt: shader warnings, one per line (a part of one of shaders[].warnings); an empty file: no shader
 #    warning at all.
 #    All of a task's shaders are entries of one `glint batch` (corpus-batch/<task>).
@@ -166,6 +168,14 @@ foreach(dir IN LISTS glint_corpus_dirs)
     string(JOIN "|" warns "${warn_lines}")
     list(APPEND expect_args "-DWARNS=${warns}" "-DWARNS_GIVEN=1")
   endif()
+  # words.txt (buggy): the answer's `diagnosis:` and `change:` lines, exactly, in order (issue 19).
+  if(EXISTS "${dir}/words.txt")
+    list(APPEND expect_args "-DWORDS_FILE=${dir}/words.txt")
+  endif()
+  # A correct shader gets no diagnosis at all, in the text or the JSON.
+  if(category STREQUAL "valid")
+    list(APPEND expect_args -DNO_DIAGNOSIS=1)
+  endif()
   if(category STREQUAL "unbound")
     list(APPEND expect_args "-DMATCH=verdict: CANNOT CHECK.*cannot check: .*--bind [A-Za-z_]+=1,1,1")
   endif()
@@ -207,6 +217,17 @@ foreach(contract "outputs-written-first;is read before it is written" "accumulat
                    -DWARNS_GIVEN=1 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
   set_tests_properties("corpus-contract/warns-${name}" PROPERTIES FIXTURES_REQUIRED "corpus-gouraud" WILL_FAIL TRUE)
 endforeach()
+# words.txt's and the valid category's contracts can fail: another mistake's words for a
+# light-reversed shader, and "no diagnosis" asserted of a buggy shader that has one.
+add_test(NAME corpus-contract/words-wrong
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DRESULT=${corpus_results}/lambert/buggy/light-reversed
+                 -DWORDS_FILE=${CMAKE_CURRENT_SOURCE_DIR}/data/words-wrong.txt
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+add_test(NAME corpus-contract/no-diagnosis-of-buggy
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DRESULT=${corpus_results}/lambert/buggy/light-reversed -DNO_DIAGNOSIS=1
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+set_tests_properties(corpus-contract/words-wrong corpus-contract/no-diagnosis-of-buggy
+                     PROPERTIES FIXTURES_REQUIRED "corpus-lambert" WILL_FAIL TRUE)
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)
   string(REPLACE "-" "_" var "${task}")

@@ -110,15 +110,18 @@ struct FitSummary {
     double ambient = 0.0;    // ambient_added: the fitted ambient coefficient (median)
 };
 
-// Within 15 % of the median: the same number from case to case.
-bool agrees(double x, double m) { return std::abs(x - m) <= 0.15 * std::max(std::abs(m), 0.1); }
+constexpr double kAgreeing = 0.15;   // within 15 % of the median: the same number from case to case
+constexpr double kAgreeFloor = 0.1;  // below this the median's 15 % is measured against 0.1
+constexpr double kVaryingBy = 1.5;   // the cases' shininess varies when the largest is 1.5 times the smallest
+
+bool agrees(double x, double m) { return std::abs(x - m) <= kAgreeing * std::max(std::abs(m), kAgreeFloor); }
 
 // A hard-coded exponent: the cases' shininess varies (by half or more) but the
 // fitted exponent is one absolute number in three quarters of them.
 std::optional<double> hard_coded_exponent(const std::vector<double>& fitted, const std::vector<double>& expected) {
     if (fitted.size() < 2) return std::nullopt;
     const auto [lo, hi] = std::minmax_element(expected.begin(), expected.end());
-    if (*hi < 1.5 * *lo) return std::nullopt;
+    if (*hi < kVaryingBy * *lo) return std::nullopt;
     const double m = median(fitted);
     const size_t agreeing = size_t(std::count_if(fitted.begin(), fitted.end(), [&](double f) { return agrees(f, m); }));
     if (agreeing < needed(fitted.size())) return std::nullopt;
@@ -192,7 +195,7 @@ std::string fit_description(const FitSummary& s) {
             case Deviation::diffuse_scaled: parts.push_back(scaled(d, Parameter::kd, "what kd gives")); break;
             case Deviation::specular_scaled: parts.push_back(scaled(d, Parameter::ks, "what ks gives")); break;
             case Deviation::shininess_off:
-                parts.push_back(fmt::format("{}: it acts like {:.2f} times the shininess", words_of(d).what,
+                parts.push_back(fmt::format("{} (it acts like {:.2f} times the shininess)", words_of(d).what,
                                             ratio(Parameter::shininess)));
                 break;
             case Deviation::shininess_hard_coded:

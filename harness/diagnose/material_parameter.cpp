@@ -94,7 +94,7 @@ MistakeWords words_of(Deviation d) {
                     "use the shininess uniform as the exponent of pow, not a number written in the shader",
                     {E::literal_to_uniform}};
         case Deviation::shininess_off:
-            return {"the highlight has the wrong size: the exponent is not the case's shininess",
+            return {"the highlight has the wrong size: the exponent of pow is not the shininess itself",
                     "make the exponent of pow the shininess uniform itself: not scaled, not another uniform",
                     {E::literal_to_uniform, E::swap_uniform}};
         case Deviation::specular_missing:
@@ -104,7 +104,9 @@ MistakeWords words_of(Deviation d) {
             return {"the specular term has the wrong strength", "multiply the specular term by ks, and by nothing else",
                     {E::swap_uniform, E::add_factor, E::remove_factor}};
         case Deviation::specular_tinted:
-            return {"the highlight has the wrong colour", "colour the specular term by lightColor only",
+            return {"the highlight has the wrong colour: it is not the light's colour (the specular term is "
+                    "multiplied by another colour, such as the object colour)",
+                    "colour the specular term by lightColor only",
                     {E::remove_factor}};
     }
     return {"?", "?", {}};

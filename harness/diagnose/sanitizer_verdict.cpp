@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 
 #include <fmt/format.h>
 
@@ -62,7 +63,9 @@ std::string sanitizer_verdict_text(const SanitizerFinding& f) {
     for (SanitizerOp o : {SanitizerOp::pow_undefined, SanitizerOp::normalize_zero, SanitizerOp::inversesqrt_domain,
                           SanitizerOp::sqrt_negative, SanitizerOp::log_domain, SanitizerOp::division_by_zero})
         if (sanitizer_op_name(o) == f.operation) op = o;
-    const std::string where = f.line > 0 ? fmt::format("{}:{}", f.file, f.line) : f.file;
+    // The file's name, as the fix line gives it: the student knows where it lies.
+    const std::string file = std::filesystem::path(f.file).filename().string();
+    const std::string where = f.line > 0 ? fmt::format("{}:{}", file, f.line) : file;
     return fmt::format("{} ({}) decides {} px: undefined in GLSL, so a browser or GPU may show them otherwise — {}",
                        sanitizer_op_words(op), where, f.decided, sanitizer_advice(f.operation));
 }

@@ -1,6 +1,7 @@
 #include "diagnose/shader_fact_diagnosis.hpp"
 
 #include <algorithm>
+#include <filesystem>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
@@ -92,9 +93,11 @@ std::optional<Diagnosis> shader_fact_diagnosis(const ShaderFacts& facts, const L
             if (v.line > 0) where.push_back(fmt::format("`{}` at line {}", v.name, v.line));
         }
         const bool one = names.size() == 1;
+        // The file's name, as the fix line gives it: the student knows where it lies (and a pin holds no checkout path).
+        const std::string file = std::filesystem::path(vertex_file).filename().string();
         const std::string declared =
-            where.empty() ? "" : one ? fmt::format(" ({}: declared at line {})", vertex_file, facts.unwritten_varyings[0].line)
-                                     : fmt::format(" ({}: declared {})", vertex_file, fmt::join(where, ", "));
+            where.empty() ? "" : one ? fmt::format(" ({}: declared at line {})", file, facts.unwritten_varyings[0].line)
+                                     : fmt::format(" ({}: declared {})", file, fmt::join(where, ", "));
         d.description = fmt::format("{} {} never written in the vertex shader{}, so the fragment shader reads an "
                                     "undefined value",
                                     quoted_list(names), one ? "is" : "are", declared);

@@ -133,8 +133,11 @@ std::vector<Formulation> mistake_catalogue(Task task) {
         flat ? Words{"the face normal comes from the derivatives of the view-space position while the light and view vectors are in world space",
                      "take the derivatives of the world-space position, or move the light and the camera to view space as well",
                      {E::swap_variable, E::change_space}}
-             : Words{"the normal is transformed to view space while the light and view vectors stay in world space",
-                     "transform the normal by the inverse transpose of the model matrix only, or move the light and the camera to view space as well",
+             : spec ? Words{"the normal is transformed to view space while the light and view vectors stay in world space",
+                            "transform the normal by the inverse transpose of the model matrix only, or move the light and the camera to view space as well",
+                            {E::change_space, E::inverse_transpose_normal}}
+             : Words{"the normal is transformed to view space while the light vector stays in world space",
+                     "transform the normal by the inverse transpose of the model matrix only, or move the light to view space as well",
                      {E::change_space, E::inverse_transpose_normal}},
         [](Formulation& f) { f.geometry.normal_in_view_space = true; });
     if (per_fragment)
@@ -166,14 +169,17 @@ std::vector<Formulation> mistake_catalogue(Task task) {
          "use max(dot(n, l), 0.0) as the diffuse cosine",
          {E::clamp_dot}},
         [](Formulation& f) { f.composition.diffuse_cosine = DiffuseCosine::half_lambert; });
+    // Lambert has no view vector: the words name only the vectors the task has.
     add("position-object-space",
-        {"the surface position used for the light and view vectors is the object-space vertex position, not transformed by the model matrix",
+        {spec ? "the surface position used for the light and view vectors is the object-space vertex position, not transformed by the model matrix"
+              : "the surface position used for the light vector is the object-space vertex position, not transformed by the model matrix",
          "multiply the vertex position by the model matrix and pass that world-space position to the lighting",
          {E::change_space}},
         [](Formulation& f) { f.geometry.position = PositionAsWritten::object; });
     if (!flat) {
         // gl_Position's xyz, or its xyz divided by w: either way projected, not world, coordinates.
-        const Words clip{"the surface position used for the light and view vectors is the projected (clip-space or NDC) position, gl_Position",
+        const Words clip{spec ? "the surface position used for the light and view vectors is the projected (clip-space or NDC) position, gl_Position"
+                              : "the surface position used for the light vector is the projected (clip-space or NDC) position, gl_Position",
                          "pass the world-space position (model matrix times the vertex position) to the lighting, not the projected one",
                          {E::change_space, E::swap_variable}};
         add("position-clip-space", clip, [](Formulation& f) { f.geometry.position = PositionAsWritten::clip; });
@@ -181,7 +187,9 @@ std::vector<Formulation> mistake_catalogue(Task task) {
     }
     add("light-reversed",
         {"the light vector points from the light to the surface instead of from the surface to the light",
-         "reverse the light vector: lightPosition - position for a point light, -lightDirection for a directional one",
+         // lightDirection points towards the light (the handout's l): a directional light's l is itself, not its negation.
+         "reverse the light vector so that it points from the surface to the light: lightPosition - position for a point light, "
+         "lightDirection itself for a directional one (it already points towards the light)",
          {E::reverse_difference, E::negate_vector}},
         [](Formulation& f) { f.geometry.light_vector = LightAsWritten::reversed; });
     add_every_form("light-not-normalised",

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "report/outcome_text.hpp"
+#include "report/student_answer.hpp"
 
 namespace glint {
 
@@ -59,14 +60,27 @@ std::string case_markdown(const CaseOutcome& c) {
     std::string out;
     if (!c.description.empty()) out += markdown_text(c.description) + "\n\n";
     if (c.verdict == Verdict::not_applicable) return out + "Not applicable: " + markdown_text(c.reason) + "\n";
-    if (c.verdict != Verdict::passed) out += "**" + markdown_text(case_headline(c)) + "**\n\n";
-    return out + markdown_code(case_details(c));
+    // A student reads this: the answer's words for the case, its figures, and no
+    // cause per case (the run's diagnosis, in the top-level output, says it once).
+    if (c.verdict != Verdict::passed) out += "**" + markdown_text(case_answer(c)) + "**\n\n";
+    return out + markdown_code(case_details(c, false));
 }
 
 std::string points_text(double p) { return fmt::format("{}", round_points(p)); }
 
+// The student's answer as the terminal prints it, a paragraph a line (the
+// verdict is in the bold line above it).
+std::string answer_markdown(const RunReport& r) {
+    std::string out;
+    const StudentAnswer answer = student_answer(r);
+    for (const auto& line : answer.lines())
+        if (line != answer.verdict) out += markdown_text(line) + "\n\n";
+    return out;
+}
+
 }  // namespace
 
+// NOLINTNEXTLINE(readability-function-size): Gradescope's results object, field by field in its schema's order
 nlohmann::json to_gradescope_json(const RunReport& r, const CourseFile* course) {
     nlohmann::json tests = nlohmann::json::array();
     const double total = course ? course->total(r.task) : 0.0;
@@ -131,8 +145,7 @@ nlohmann::json to_gradescope_json(const RunReport& r, const CourseFile* course) 
                                       r.count(Verdict::not_applicable)
                                   ? " (the points of cases that do not apply are shared among the others)"
                                   : "");
-    if (const std::string d = run_diagnosis_text(r); !d.empty()) output += markdown_text(d) + "\n\n";
-    if (const std::string a = run_advice_text(r); !a.empty()) output += markdown_text("change: " + a) + "\n\n";
+    output += answer_markdown(r);
     if (const std::string c = cannot_check_text(r); !c.empty()) output += markdown_text(c) + "\n\n";
     if (const std::string note = sixteen_bit_text(r); !note.empty()) output += markdown_text(note) + "\n\n";
     if (r.any_rejected()) {

@@ -33,8 +33,8 @@ std::string gradescope_input_error_text(const std::string& command, const std::s
 
 // Markdown for untrusted text: ASCII punctuation backslash-escaped, & < > as
 // character references, so that nothing becomes markup or a link.
-std::string markdown_text(std::string_view s);
-// A fenced code block that no backtick run in `s` can close.
-std::string markdown_code(std::string_view s);
+std::string markdown_text(std::string_view raw);
+// A fenced code block that no backtick run in `raw` can close.
+std::string markdown_code(std::string_view raw);
 
 }  // namespace glint

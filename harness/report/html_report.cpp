@@ -132,6 +132,8 @@ void write_diagnostic(std::string& h, const Diagnostic& d) {
     h += fmt::format("<li><code>{}<span class=\"{}\">{}</span>: {}</code> <span class=\"meta\">({})</span>", esc(where),
                      sev, esc(d.severity), esc(d.message), esc(d.origin));
     if (!d.quoted.empty()) h += fmt::format("<pre class=\"src\">{:>4} | {}</pre>", d.line, esc(d.quoted));
+    // What the student may have meant (shader/compile_hints.hpp), as the terminal shows it under the message.
+    if (!d.hint.empty()) h += "<p class=\"hint\">hint: " + esc(d.hint) + "</p>";
     h += "</li>\n";
 }
 
@@ -181,6 +183,7 @@ void row(std::string& h, std::string_view term, const std::string& html_value) {
     h += fmt::format("<dt>{}</dt><dd>{}</dd>\n", esc(term), html_value);
 }
 
+// NOLINTNEXTLINE(readability-function-size): one case's section, in the order the page shows it
 void write_case(std::string& h, const CaseOutcome& c, const std::string& id, const fs::path& dir) {
     h += fmt::format("<section class=\"box{}\" id=\"{}\">\n<div class=\"case-head\">{}<h3>{}</h3>",
                      c.verdict == Verdict::failed ? " failing" : is_failure(c.verdict) ? " broken" : "", id,

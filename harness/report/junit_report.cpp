@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "report/outcome_text.hpp"
+#include "report/student_answer.hpp"
 #include "report/text_report.hpp"
 
 namespace glint {
@@ -91,7 +92,8 @@ std::string to_junit_xml(const RunReport& r) {
     for (const auto& c : r.cases) {
         x += "    <testcase" + attr("classname", task_of(r, c)) + attr("name", c.name) +
              attr("time", seconds(c.times.total_ms())) + ">\n";
-        const std::string message = case_headline(c);
+        // The student answer's words for the case; the body keeps every figure, for CI logs.
+        const std::string message = case_answer(c);
         if (c.verdict == Verdict::not_applicable || c.verdict == Verdict::not_run) {
             // not run: the check stopped at an earlier case, whose <failure> says why
             x += "      <skipped" + attr("message", message) + "/>\n";

@@ -9,14 +9,7 @@
 namespace glint {
 
 std::string run_diagnosis_text(const RunReport& r) {
-    const StudentAnswer a = student_answer(r);
-    std::string out = a.diagnosis;
-    for (size_t i = 0; i < a.candidates.size(); ++i) out += (i ? "; " : " ") + a.candidates[i];
-    return out;
-}
-
-std::string run_advice_text(const RunReport& r) {
-    return r.ran_cases() && r.diagnosis && !r.diagnosis->name.empty() ? r.diagnosis->advice : "";
+    return student_answer(r).diagnosis;
 }
 
 std::string diagnosis_figures_text(const RunReport& r) {
@@ -65,34 +58,9 @@ namespace {
 
 bool compared(const CaseOutcome& c) { return c.verdict == Verdict::passed || c.verdict == Verdict::failed; }
 
-std::string metrics_text(const CaseOutcome& c) {
-    const auto& m = c.metrics;
-    return fmt::format("max {:.2f} rmse {:.2f} p99 {:.2f} LSB, {} failing pixels ({:.2f}%)", m.max_error, m.rmse,
-                       m.p99_error, m.failing, 100.0 * m.failing_fraction);
-}
-
 }  // namespace
 
-std::string case_headline(const CaseOutcome& c) {
-    std::string out(verdict_name(c.verdict));
-    if (compared(c)) {
-        out += ": " + metrics_text(c);
-        if (c.verdict == Verdict::passed && !c.variant.empty() && c.variant != "reference")
-            out += "; matched accepted variant: " + c.variant;
-        if (c.verdict == Verdict::failed) {
-            if (names_closest_variant(c)) out += "; closest accepted: " + c.variant;
-            if (!c.explaining.empty()) {
-                out += "; explained by: ";
-                for (size_t i = 0; i < c.explaining.size(); ++i)
-                    out += (i ? ", " : "") + c.explaining[i].description;
-            }
-        }
-    }
-    if (!c.reason.empty()) out += (compared(c) ? "; " : ": ") + c.reason;
-    return out;
-}
-
-std::string case_details(const CaseOutcome& c) {
+std::string case_details(const CaseOutcome& c, bool causes) {
     std::string out = fmt::format("verdict: {}\n", verdict_name(c.verdict));
     if (!c.description.empty()) out += "case: " + c.description + "\n";
     if (!c.reason.empty()) out += "reason: " + c.reason + "\n";
@@ -100,11 +68,13 @@ std::string case_details(const CaseOutcome& c) {
         const auto& m = c.metrics;
         if (c.verdict == Verdict::passed)
             out += "matched: " + (c.variant.empty() ? std::string("reference") : c.variant) + "\n";
-        else if (names_closest_variant(c))
+        else if (causes && names_closest_variant(c))
             out += closest_variant_text(c) + "\n";
-        for (const auto& e : c.explaining)
-            out += fmt::format("explained by: {} (RMSE {:.2f} LSB)\n", e.description, e.rmse);
-        if (c.fit) out += "parameter fit: " + fit_line(*c.fit) + "\n";
+        if (causes) {
+            for (const auto& e : c.explaining)
+                out += fmt::format("explained by: {} (RMSE {:.2f} LSB)\n", e.description, e.rmse);
+            if (c.fit) out += "parameter fit: " + fit_line(*c.fit) + "\n";
+        }
         if (c.verdict == Verdict::failed) out += "error figures below: against the reference formulation\n";
         out += fmt::format("error: max {:.2f}, RMSE {:.2f}, p99 {:.2f} LSB (tolerance {:.2f} LSB)\n", m.max_error,
                            m.rmse, m.p99_error, c.tolerance.lsb);

@@ -10,12 +10,9 @@
 namespace glint {
 
 // The check's diagnosis in one line of words, as the student's answer has it
-// ("diagnosis: <what is wrong>", or that no mistake is named, with the
-// candidates in words); "" when no case failed a comparison (nothing to diagnose).
+// ("diagnosis: <what is wrong>", mistakes that give the same image joined by
+// "or", or that no mistake is named); "" when no case failed a comparison.
 std::string run_diagnosis_text(const RunReport& r);
-
-// What in the code to change, "" when the diagnosis does not say.
-std::string run_advice_text(const RunReport& r);
 
 // The diagnosis's figures, for --verbose: "diagnosis figures: RMSE 1.07 LSB against
 // this mistake, 1.76 LSB against the closest accepted formulation; also explained by: ...".
@@ -28,13 +25,13 @@ bool names_closest_variant(const CaseOutcome& c);
 // "3 passed, 2 failed, 1 not applicable".
 std::string run_counts_text(const RunReport& r);
 
-// One line: why a case did not pass, e.g. "FAIL: max 97.00 rmse 31.21 p99 80.00 LSB,
-// 3021 failing pixels (7.38%); closest accepted: <variant, not the reference>; explained by: light reversed".
-std::string case_headline(const CaseOutcome& c);
-
 // Everything known about a case, one fact a line: verdict, variant, explaining
-// mistakes, metrics, reason, warnings, first failing pixels, timings.
-std::string case_details(const CaseOutcome& c);
+// mistakes, metrics, reason, warnings, first failing pixels, timings. With
+// causes false, the lines that name causes per case (the closest accepted
+// formulation, the mistakes that explain it, the parameter fit) are left out:
+// a text a student reads says the cause once, as the run's diagnosis.
+// (A case's headline is the student answer's case_answer, student_answer.hpp.)
+std::string case_details(const CaseOutcome& c, bool causes = true);
 
 // The parameter fit of a failing case, one line: "ka 0.000 (case 0.100), kd 0.700 (case
 // 0.700), ...; residual 0.31 LSB; explains the image: ka fitted 0.000, case 0.100: the ambient term is missing".

@@ -60,10 +60,22 @@ std::string mistake_words(const RunReport& r, const std::string& name) {
     return words;
 }
 
+std::string case_figure(const CaseOutcome& c) {
+    if (!c.reason.empty()) return c.reason;
+    if (c.verdict != Verdict::failed) return "";
+    const auto& m = c.metrics;
+    if (m.nan_inf) return fmt::format("{} px NaN or Inf", m.nan_inf);
+    return fmt::format("{} px off ({:.1f}%), up to {:.0f} LSB", m.failing, 100.0 * m.failing_fraction, m.max_error);
+}
+
+std::string case_answer(const CaseOutcome& c) {
+    const std::string figure = case_figure(c);
+    return std::string(verdict_name(c.verdict)) + (figure.empty() ? "" : ": " + figure);
+}
+
 std::vector<std::string> StudentAnswer::lines() const {
     std::vector<std::string> out{verdict};
     if (!diagnosis.empty()) out.push_back(diagnosis);
-    for (const auto& c : candidates) out.push_back("  - " + c);
     if (!change.empty()) out.push_back(change);
     // A verified repair ("fix: ..."), right after the change to make.
     if (!fix.empty()) out.push_back(fix);
@@ -89,9 +101,13 @@ StudentAnswer student_answer(const RunReport& r) {
     }
     const Diagnosis& d = *r.diagnosis;
     if (d.name.empty()) {
-        a.diagnosis = "diagnosis: none; glint cannot tell which of these mistakes it is, each explains the failing "
-                      "cases as well:";
-        for (const auto& name : d.also_possible) a.candidates.push_back(mistake_words(r, name));
+        // Mistakes that give the same image are one answer, said as one sentence
+        // with "or": naming either alone could be the wrong one.
+        std::string either;
+        for (size_t i = 0; i < d.also_possible.size(); ++i)
+            either += (i ? ", or " : "") + mistake_words(r, d.also_possible[i]);
+        a.diagnosis = "diagnosis: " + either + " (these give the same image; glint cannot tell which)";
+        if (!d.advice.empty()) a.change = "change: " + d.advice;
         return a;
     }
     a.diagnosis = "diagnosis: " + mistake_words(r, d.name);

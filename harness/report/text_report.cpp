@@ -54,6 +54,7 @@ void write_accounting_table(std::ostream& out, const RunReport& r) {
 namespace {
 
 // Today's whole account, for --verbose, summary.txt and JUnit's system-out.
+// NOLINTNEXTLINE(readability-function-size): the whole account, line by line in the order it prints
 void write_verbose_report(std::ostream& out, const RunReport& r, bool colour) {
     out << fmt::format("glint {}{}  [{}]\n", r.command, r.task.empty() ? "" : " --task " + r.task,
                        r.gl.renderer.empty() ? "GL context not reached" : r.gl.renderer + " | " + r.gl.version);
@@ -125,15 +126,6 @@ void write_verbose_report(std::ostream& out, const RunReport& r, bool colour) {
 }
 
 constexpr size_t kWarningLines = 3;  // the default text's warnings; the rest under --verbose
-
-// A failing case in one short figure; another verdict by its reason.
-std::string case_figure(const CaseOutcome& c) {
-    if (!c.reason.empty()) return c.reason;
-    if (c.verdict != Verdict::failed) return "";
-    const auto& m = c.metrics;
-    if (m.nan_inf) return fmt::format("{} px NaN or Inf", m.nan_inf);
-    return fmt::format("{} px off ({:.1f}%), up to {:.0f} LSB", m.failing, 100.0 * m.failing_fraction, m.max_error);
-}
 
 // A warning's kind: its text with the numbers left out ("raw fragColor: # px with alpha != 1").
 std::string warning_kind(std::string_view w) {

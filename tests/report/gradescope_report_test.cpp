@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "report/student_answer.hpp"
 #include "report_fixtures.hpp"
 
 namespace glint {
@@ -26,10 +27,37 @@ TEST(GradescopeReport, OneTestPerApplicableCaseWorthOnePoint) {
     EXPECT_EQ(j["tests"][1]["name"], "phong/light-behind");
     EXPECT_EQ(j["tests"][1]["status"], "failed");
     const std::string out = j["tests"][1]["output"];
-    EXPECT_NE(out.find("explained by: light vector reversed"), std::string::npos) << out;
-    EXPECT_NE(out.find("max 97.00"), std::string::npos) << out;
+    EXPECT_NE(out.find("**FAIL: 3021 px off (18.4%), up to 97 LSB**"), std::string::npos) << out;
+    EXPECT_NE(out.find("max 97.00"), std::string::npos) << out;  // the figures stay, in the details block
     EXPECT_EQ(j["tests"][2]["name"], "phong/teapot");
     EXPECT_NE(j["tests"][2]["output"].get<std::string>().find("timed out"), std::string::npos);
+}
+
+// What a student reads on Gradescope agrees with the answer (issue 19): the
+// top-level output holds the answer's lines; a case names no cause, neither
+// "explained by" nor a parameter fit nor a closest formulation.
+TEST(GradescopeReport, SaysTheAnswerOnceAndNoCausePerCase) {
+    RunReport r = test::checked_report();
+    r.diagnosis->advice = "point the light vector from the surface to the light";
+    r.cases[1].explaining.push_back({"no-diffuse", "the diffuse term is missing", 0.9, 0.0, "", {}});
+    r.cases[1].variant = "specular x objectColor";
+    r.cases[1].fit = ParameterFit{};  // a fit on a structural diagnosis: a detail, never the student's
+    r.cases[1].fit->explains = true;
+    const auto j = nlohmann::json::parse(gradescope_text(r));
+    const std::string top = j["output"];
+    const StudentAnswer answer = student_answer(r);
+    for (const auto& line : answer.lines()) {
+        if (line != answer.verdict) {
+            EXPECT_NE(top.find(markdown_text(line)), std::string::npos) << line << "\n" << top;
+        }
+    }
+    EXPECT_NE(top.find("change: point the light vector"), std::string::npos) << top;
+    const std::string failed = j["tests"][1]["output"];
+    EXPECT_EQ(failed.find("explained by"), std::string::npos) << failed;
+    EXPECT_EQ(failed.find("diffuse term is missing"), std::string::npos) << failed;
+    EXPECT_EQ(failed.find("light vector reversed"), std::string::npos) << failed;
+    EXPECT_EQ(failed.find("closest accepted"), std::string::npos) << failed;
+    EXPECT_EQ(failed.find("parameter fit"), std::string::npos) << failed;
 }
 
 TEST(GradescopeReport, TopLevelScoreTimeAndVerdict) {

@@ -140,6 +140,18 @@ TEST_F(HtmlReport, RejectedShaderShowsTheDiagnosticsWithTheQuotedLine) {
     EXPECT_EQ(page.find("<h2>Cases</h2>"), std::string::npos);
 }
 
+// A compile hint (shader/compile_hints.hpp) shows beside its error, as in the terminal.
+TEST_F(HtmlReport, RejectedShaderShowsTheCompileHint) {
+    RunReport r = test::rejected_report();
+    EXPECT_EQ(html_report(r, dir_).find("hint:"), std::string::npos);
+    r.shaders[0].diagnostics[0].hint = "line 21 may be missing a ';' & <more>";
+    const std::string page = html_report(r, dir_);
+    const size_t error = page.find("<span class=\"error\">error</span>");
+    const size_t hint = page.find("<p class=\"hint\">hint: line 21 may be missing a &#39;;&#39; &amp; &lt;more&gt;</p>");
+    ASSERT_NE(hint, std::string::npos) << page;
+    EXPECT_LT(error, hint);
+}
+
 TEST_F(HtmlReport, OddCaseNamesAreEscapedInAltText) {
     RunReport r = test::checked_report();
     r.cases[0].name = "odd name/\xC3\xA9\"x";

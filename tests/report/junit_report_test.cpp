@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include "report/student_answer.hpp"
 #include "report_fixtures.hpp"
 #include "xml_check.hpp"
 
@@ -62,8 +63,8 @@ TEST(JunitReport, FailureSkippedAndErrorFollowTheVerdict) {
     // The reason, the metrics and the diagnosis of the failed case.
     const auto& f = failures[0];
     EXPECT_EQ(f.attrs.at("type"), "FAIL");
-    EXPECT_NE(f.attrs.at("message").find("max 97.00"), std::string::npos) << f.attrs.at("message");
-    EXPECT_NE(f.attrs.at("message").find("explained by: light vector reversed"), std::string::npos);
+    // The headline is the student answer's line for the case, nothing more (issue 19).
+    EXPECT_EQ(f.attrs.at("message"), "FAIL: 3021 px off (18.4%), up to 97 LSB");
     EXPECT_NE(f.text.find("failing pixels: 3021 of 16384"), std::string::npos) << f.text;
     EXPECT_NE(f.text.find("pixel (10, 20) full"), std::string::npos) << f.text;
     EXPECT_EQ(failures[1].attrs.at("type"), "TIMEOUT");
@@ -77,6 +78,26 @@ TEST(JunitReport, FailureSkippedAndErrorFollowTheVerdict) {
     }
     EXPECT_TRUE(verdict);
     EXPECT_TRUE(diagnosis);
+}
+
+// A case's headline names no cause: not the run's diagnosis again, and not a
+// mistake the diagnosis did not name (the old headline listed "explained by: ..."
+// for every mistake that matched the case, symptoms included).
+TEST(JunitReport, HeadlinesSayWhatTheAnswerSaysAndNoCause) {
+    RunReport r = test::checked_report();
+    r.cases[1].explaining.push_back({"no-diffuse", "the diffuse term is missing", 0.9, 0.0, "", {}});
+    r.cases[1].variant = "specular x objectColor";  // a closest formulation that is not the reference
+    const auto p = test::parse_xml(to_junit_xml(r));
+    ASSERT_TRUE(p.ok) << p.error;
+    const auto failures = named(p, "failure");
+    ASSERT_EQ(failures.size(), 2u);
+    const std::string message = failures[0].attrs.at("message");
+    EXPECT_EQ(message.find("explained by"), std::string::npos) << message;
+    EXPECT_EQ(message.find("diffuse term is missing"), std::string::npos) << message;
+    EXPECT_EQ(message.find("light vector reversed"), std::string::npos) << message;
+    EXPECT_EQ(message.find("closest accepted"), std::string::npos) << message;
+    EXPECT_EQ(message, case_answer(r.cases[1]));
+    EXPECT_EQ(failures[1].attrs.at("message"), case_answer(r.cases[3]));  // the timed-out case: its reason
 }
 
 TEST(JunitReport, EscapesUntrustedText) {

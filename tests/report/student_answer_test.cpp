@@ -36,15 +36,24 @@ TEST(StudentAnswer, SaysWhatIsWrongWhatToChangeAndWhere) {
     EXPECT_EQ(lines[2], a.change);
 }
 
-TEST(StudentAnswer, WithoutANamedMistakeSaysSoWithTheCandidatesInWords) {
+TEST(StudentAnswer, MistakesGivingTheSameImageAreOneSentenceWithOr) {
     RunReport r = test::checked_report();
     r.diagnosis->name.clear();
     r.diagnosis->also_possible = {"light-reversed", "view-reversed"};
+    r.diagnosis->advice.clear();
     const StudentAnswer a = student_answer(r);
-    EXPECT_EQ(a.diagnosis.rfind("diagnosis: none", 0), 0u) << a.diagnosis;
-    // The catalogue's words where a case has them, the name made readable where none does.
-    EXPECT_EQ(a.candidates, (std::vector<std::string>{"light vector reversed", "view reversed"}));
+    // One sentence with "or" (issue 19): the catalogue's words where a case has
+    // them, the name made readable where none does; neither alone.
+    EXPECT_EQ(a.diagnosis, "diagnosis: light vector reversed, or view reversed (these give the same image; glint "
+                           "cannot tell which)");
     EXPECT_TRUE(a.change.empty());
+    const std::vector<std::string> lines = a.lines();
+    EXPECT_EQ(std::count_if(lines.begin(), lines.end(),
+                            [](const std::string& l) { return l.find("reversed") != std::string::npos; }),
+              1);
+    r.diagnosis->advice = "point the light vector at the light, or point the view vector at the camera";
+    EXPECT_EQ(student_answer(r).change,
+              "change: point the light vector at the light, or point the view vector at the camera");
     r.diagnosis.reset();
     EXPECT_EQ(student_answer(r).diagnosis, "diagnosis: none; no known mistake explains the failing images clearly");
 }

@@ -28,6 +28,7 @@ struct Checked {
 
 // As `glint check` prepares the pair: args.txt's --bind and --convention, the
 // convention's prelude, glslang, the binding.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): vertex, fragment, args, the order of every glint check
 Checked check_pair(const fs::path& vert, const fs::path& frag, const fs::path& args) {
     std::vector<std::string> binds;
     Convention convention = Convention::shaderlab;
@@ -96,8 +97,8 @@ TEST(FactDiagnosis, TheFactsCorpusShadersGetTheirs) {
     const fs::path phong = corpus / "phong/buggy/varying-normal-never-written";
     const Checked c = check_pair(phong / "shader.vert", phong / "shader.frag", "");
     EXPECT_EQ(c.diagnosis->description,
-              "`fragmentNormalWorld` is never written in the vertex shader (" + (phong / "shader.vert").string() +
-                  ": declared at line 12), so the fragment shader reads an undefined value");
+              "`fragmentNormalWorld` is never written in the vertex shader (shader.vert: declared at line 12), so the "
+              "fragment shader reads an undefined value");
     EXPECT_EQ(c.diagnosis->advice, "assign it in main() of the vertex shader");
 }
 
