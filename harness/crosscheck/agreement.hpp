@@ -2,10 +2,21 @@
 // How far two implementations' images of the same shader agree: llvmpipe's
 // (what glint judges) and Chromium's WebGL 2 on SwiftShader (what a student's
 // browser may show), both as ShaderLabWeb's canvas shows them, classified by
-// the CPU rasteriser's coverage. Edge pixels (partial coverage) may differ
-// between any two rasterisers; fully covered and background pixels may not,
-// beyond what two correct fp32 evaluations allow.
+// the CPU rasteriser's coverage. A pixel beyond the threshold counts against
+// the shader ("implementation-dependent") only where no difference two correct
+// implementations may both make explains it:
+// * edge: partial coverage, or next to it — GL lets two rasterisers give a
+//   pixel on a triangle's border (or one beside a silhouette, where the depth
+//   test picks between the front and back faces) to different primitives;
+// * shift: the value lies within the other image's 3x3 neighbourhood (per
+//   channel, both ways) — the same picture sampled a sub-pixel apart, as
+//   interpolation that a correct implementation may do in another order gives
+//   at a sharp gradient (a terminator, a highlight's rim, a sliver triangle);
+// * undefined: the case's own reference meets an operation GLSL leaves
+//   undefined there (pow(0, 0) at shininess 0): the case's matter, not the
+//   student's, which glint's verdict already excludes.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include "reference/rasteriser.hpp"
@@ -14,30 +25,37 @@
 namespace glint {
 
 struct BrowserAgreement {
-    std::string browser;            // the renderer Chromium reported, e.g. "ANGLE (Google, Vulkan ... SwiftShader ...)"
-    bool sandboxed = false;         // Chromium ran with its own sandbox (else --no-sandbox; the run says why)
-    std::string chromium_user;      // whom Chromium ran as, e.g. "nobody (uid 65534)"
-    double threshold_lsb = 2.0;     // a pixel differs beyond this (max channel difference)
-    int max_full_lsb = 0;           // largest difference on fully covered pixels
-    int max_edge_lsb = 0;           // largest difference on partial (edge) pixels
-    size_t full = 0, edge = 0, background = 0;   // pixels of each coverage class
-    size_t full_differ = 0;         // fully covered pixels beyond the threshold
-    size_t background_differ = 0;   // uncovered pixels beyond the threshold
-    size_t edge_differ = 0;         // edge pixels beyond the threshold
+    std::string browser;         // the renderer Chromium reported, e.g. "ANGLE (Google, Vulkan ... SwiftShader ...)"
+    bool sandboxed = false;      // Chromium ran with its own sandbox (else --no-sandbox; the run says why)
+    std::string chromium_user;   // whom Chromium ran as, e.g. "nobody (uid 65534)"
+    double threshold_lsb = 2.0;  // a pixel differs beyond this (max channel difference)
+    int max_full_lsb = 0;        // largest difference on fully covered pixels
+    int max_edge_lsb = 0;        // largest difference on partial (edge) pixels
+    int max_flagged_lsb = 0;     // largest difference on the pixels that count against the shader
+    size_t full = 0, edge = 0, background = 0;  // pixels of each coverage class
+    size_t full_differ = 0;                     // fully covered pixels beyond the threshold that nothing below explains
+    size_t background_differ = 0;               // uncovered pixels beyond the threshold that nothing below explains
+    size_t edge_differ = 0;                     // partial (edge) pixels beyond the threshold
+    size_t near_edge_differ = 0;                // full or background pixels beyond it, next to an edge pixel
+    size_t shift_differ = 0;                    // beyond it, but within the other image's 3x3 neighbourhood
+    size_t undefined_differ = 0;                // beyond it where the case's reference itself is undefined
     size_t off_edge_differ() const { return full_differ + background_differ; }
     bool implementation_dependent() const { return off_edge_differ() > 0; }
 };
 
 // Both images bottom-up, the same size as `coverage`. `threshold_lsb`: two
 // correct implementations may each be `tolerance` from the exact value, so the
-// check uses twice the case's tolerance.
+// check uses twice the case's tolerance. `undefined`, when given: per pixel,
+// nonzero where the case's reference meets an undefined operation.
 BrowserAgreement measure_agreement(const Rgba8Image& llvmpipe, const Rgba8Image& browser,
-                                   const Image<Coverage>& coverage, double threshold_lsb);
+                                   const Image<Coverage>& coverage, double threshold_lsb,
+                                   const Image<uint8_t>* undefined = nullptr);
 
-// Where they differ: grey context, edge pixels blue, differences beyond the
-// threshold from red (just over) to yellow (64 LSB and more).
+// Where they differ: grey context, edge pixels blue, differences that two
+// correct implementations may make cyan, the rest from red (just over the
+// threshold) to yellow (64 LSB and more).
 Rgba8Image agreement_map(const Rgba8Image& llvmpipe, const Rgba8Image& browser, const Image<Coverage>& coverage,
-                         double threshold_lsb);
+                         double threshold_lsb, const Image<uint8_t>* undefined = nullptr);
 
 // "implementation-dependent: ..." for the case's warnings.
 std::string agreement_warning(const BrowserAgreement& a);

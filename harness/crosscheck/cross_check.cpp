@@ -6,11 +6,11 @@
 
 #include <fmt/format.h>
 
+#include "case/case_scene.hpp"
 #include "compare/shown_image.hpp"
 #include "crosscheck/browser_page.hpp"
 #include "crosscheck/chromium.hpp"
 #include "reference/reference_renderer.hpp"
-#include "case/case_scene.hpp"
 #include "util/atomic_file.hpp"
 #include "util/error.hpp"
 
@@ -40,8 +40,23 @@ std::string short_renderer(const std::string& r) {
 
 struct Planned {
     const CrossCheckCase* in;
-    Image<Coverage> coverage;
+    Scene scene;
+    std::shared_ptr<const RasterResult> raster;
 };
+
+// Per pixel, nonzero where the case's own reference meets an operation GLSL
+// leaves undefined at one of the pixel's candidates (pow(0, 0) at shininess
+// 0): every correct shader meets it there, so a difference there is the case's,
+// not the student's. Shaded only for a case that differs otherwise.
+Image<uint8_t> reference_undefined(const Planned& p) {
+    const ReferenceImage ref = shade_reference(p.scene, p.raster, Formulation{});
+    const RasterResult& r = *p.raster;
+    Image<uint8_t> out(r.width, r.height);
+    for (size_t px = 0; px + 1 < r.first.size() && px < out.pixels.size(); ++px)
+        for (uint32_t c = r.first[px]; c < r.first[px + 1]; ++c)
+            if (c < ref.candidate_undefined.size() && ref.candidate_undefined[c]) out.pixels[px] = 1;
+    return out;
+}
 
 }  // namespace
 
@@ -65,8 +80,9 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
     CrossCheckSummary s;
     const auto chromium = find_chromium();
     if (!chromium) {
-        s.not_run = std::getenv("GLINT_CHROMIUM") ? "$GLINT_CHROMIUM is not an executable"
-                                                  : "no Chromium on PATH (Debian: apt-get install chromium; or set $GLINT_CHROMIUM)";
+        s.not_run = std::getenv("GLINT_CHROMIUM")
+                        ? "$GLINT_CHROMIUM is not an executable"
+                        : "no Chromium on PATH (Debian: apt-get install chromium; or set $GLINT_CHROMIUM)";
         return s;
     }
     if (!in.validation) {
@@ -91,9 +107,10 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         if (!c.file || c.llvmpipe.pixels.empty()) continue;
         try {
             const Scene scene = build_scene(*c.file, in.mesh_dir);
-            BrowserCase bc{c.file->name, scene.width, scene.height, scene.mesh, binding.attributes,
-                           evaluate_uniforms(binding, scene)};
-            planned.push_back({&c, rasterise_scene(scene, c.file->tolerance.coverage_margin)->coverage});
+            BrowserCase bc{c.file->name, scene.width,        scene.height,
+                           scene.mesh,   binding.attributes, evaluate_uniforms(binding, scene)};
+            auto raster = rasterise_scene(scene, c.file->tolerance.coverage_margin);
+            planned.push_back({&c, scene, std::move(raster)});
             page_cases.push_back(std::move(bc));
         } catch (const std::exception& e) {
             s.notes.push_back(fmt::format("{}: not cross-checked: {}", c.file->name, e.what()));
@@ -139,12 +156,15 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         const Rgba8Image& llvmpipe = p.in->llvmpipe;
         const int w = llvmpipe.width, h = llvmpipe.height;
         if (!r.ok || r.model_pass.pixels.size() != size_t(w) * size_t(h)) {
-            const std::string why = r.ok ? fmt::format("{} pixels read back, expected {}x{}", r.model_pass.pixels.size(), w, h)
-                                         : r.error.empty() ? "no result in the page" : r.error;
+            const std::string why =
+                r.ok              ? fmt::format("{} pixels read back, expected {}x{}", r.model_pass.pixels.size(), w, h)
+                : r.error.empty() ? "no result in the page"
+                                  : r.error;
             if (why.starts_with("vertex shader:") || why.starts_with("fragment shader:") || why.starts_with("link:")) {
                 program_error = why;  // the same for every case: said once, on the shaders
             } else {
-                s.cases.push_back({name, std::nullopt, "cross-check: Chromium's WebGL 2 could not draw this case: " + why, {}, {}});
+                s.cases.push_back(
+                    {name, std::nullopt, "cross-check: Chromium's WebGL 2 could not draw this case: " + why, {}, {}});
                 s.notes.push_back(fmt::format("{}: {}", name, why));
             }
             continue;
@@ -156,7 +176,13 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         const Rgba8Image browser = shown_image(model_pass);
         // Two correct fp32 implementations may each be a tolerance from the exact value.
         const double threshold = 2.0 * p.in->file->tolerance.lsb;
-        BrowserAgreement a = measure_agreement(llvmpipe, browser, p.coverage, threshold);
+        const Image<Coverage>& coverage = p.raster->coverage;
+        BrowserAgreement a = measure_agreement(llvmpipe, browser, coverage, threshold);
+        std::optional<Image<uint8_t>> undefined;
+        if (a.implementation_dependent()) {
+            undefined = reference_undefined(p);
+            a = measure_agreement(llvmpipe, browser, coverage, threshold, &*undefined);
+        }
         a.browser = short_renderer(br.renderer);
         a.sandboxed = run.no_sandbox.empty();
         a.chromium_user = run.user;
@@ -164,7 +190,8 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
             out.warning = agreement_warning(a);
             if (in.keep_images) {
                 out.browser = browser;
-                out.difference = agreement_map(llvmpipe, browser, p.coverage, threshold);
+                out.difference =
+                    agreement_map(llvmpipe, browser, coverage, threshold, undefined ? &*undefined : nullptr);
             }
         }
         out.agreement = a;
@@ -172,7 +199,8 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
     }
     if (!program_error.empty()) {
         s.shader_warning = "cross-check: Chromium's WebGL 2 rejects the shaders that llvmpipe accepted (a browser, "
-                           "ShaderLabWeb too, may not run them): " + program_error;
+                           "ShaderLabWeb too, may not run them): " +
+                           program_error;
         s.notes.push_back(s.shader_warning);
     }
     return s;
@@ -182,10 +210,10 @@ namespace {
 
 void write_sandbox_line(std::ostream& out, const CrossCheckSummary& s) {
     if (s.chromium_user.empty()) return;
-    if (s.no_sandbox.empty())
-        out << fmt::format("  Chromium ran as {}, in its sandbox\n", s.chromium_user);
+    if (s.no_sandbox.empty()) out << fmt::format("  Chromium ran as {}, in its sandbox\n", s.chromium_user);
     else
-        out << fmt::format("  Chromium ran as {} WITHOUT its sandbox (--no-sandbox): {}\n", s.chromium_user, s.no_sandbox);
+        out << fmt::format("  Chromium ran as {} WITHOUT its sandbox (--no-sandbox): {}\n", s.chromium_user,
+                           s.no_sandbox);
 }
 
 }  // namespace
@@ -199,23 +227,28 @@ void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s) {
     }
     out << fmt::format("cross-check against Chromium's WebGL 2 ({}), one launch, {:.1f} s:\n", s.renderer, s.browser_s);
     write_sandbox_line(out, s);
-    out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10}\n", "case", "full px", "max LSB", "off-edge", "edge px",
-                       "edge LSB", "edge diff");
+    out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10} {:>10} {:>6} {:>6}\n", "case", "full px",
+                       "max LSB", "off-edge", "edge px", "edge LSB", "edge diff", "near edge", "shift", "undef");
     const BrowserAgreement* first = nullptr;
     for (const auto& c : s.cases) {
         if (!c.agreement) continue;
         const BrowserAgreement& a = *c.agreement;
         if (!first) first = &a;
-        out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10}{}\n", c.name, a.full, a.max_full_lsb,
-                           a.off_edge_differ(), a.edge, a.max_edge_lsb, a.edge_differ,
+        out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10} {:>10} {:>6} {:>6}{}\n", c.name, a.full,
+                           a.max_full_lsb, a.off_edge_differ(), a.edge, a.max_edge_lsb, a.edge_differ,
+                           a.near_edge_differ, a.shift_differ, a.undefined_differ,
                            a.implementation_dependent() ? "  implementation-dependent" : "");
     }
     if (first)
-        out << fmt::format("  (off-edge / edge diff: pixels differing by more than {:g} LSB, twice the tolerance)\n",
-                           first->threshold_lsb);
+        out << fmt::format(
+            "  (pixels differing by more than {:g} LSB, twice the tolerance: off-edge, which count against "
+            "the shader; on edges, next to them, within a sub-pixel shift, or where the case's "
+            "reference is undefined, which two correct implementations may both show)\n",
+            first->threshold_lsb);
     for (const auto& n : s.notes) out << "  " << n << "\n";
-    out << fmt::format("cross-check: {} of {} cases implementation-dependent (a warning; the verdicts are llvmpipe's)\n",
-                       s.flagged(), s.compared());
+    out << fmt::format(
+        "cross-check: {} of {} cases implementation-dependent (a warning; the verdicts are llvmpipe's)\n", s.flagged(),
+        s.compared());
 }
 
 }  // namespace glint

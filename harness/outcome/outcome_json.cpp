@@ -12,8 +12,29 @@
 namespace glint {
 namespace {
 
+// --cross-check browser: Chromium's WebGL 2 against llvmpipe, per class of pixel.
+nlohmann::json cross_check_json(const BrowserAgreement& a) {
+    return {{"browser", a.browser},
+            {"sandboxed", a.sandboxed},
+            {"chromium_user", a.chromium_user},
+            {"threshold_lsb", a.threshold_lsb},
+            {"max_full_lsb", a.max_full_lsb},
+            {"max_edge_lsb", a.max_edge_lsb},
+            {"full_pixels", a.full},
+            {"edge_pixels", a.edge},
+            {"full_differ", a.full_differ},
+            {"background_differ", a.background_differ},
+            {"edge_differ", a.edge_differ},
+            {"near_edge_differ", a.near_edge_differ},
+            {"shift_differ", a.shift_differ},
+            {"undefined_differ", a.undefined_differ},
+            {"max_flagged_lsb", a.max_flagged_lsb},
+            {"implementation_dependent", a.implementation_dependent()}};
+}
+
 std::vector<std::string> edit_names(const std::vector<RepairEdit>& edits) {
     std::vector<std::string> out;
+    out.reserve(edits.size());
     for (const RepairEdit e : edits) out.emplace_back(repair_edit_name(e));
     return out;
 }
@@ -132,18 +153,7 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
                     {"inf", c.raw.inf}, {"alpha_not_one", c.raw.alpha_not_one}};
         if (c.reference_drift) j["reference_drift_pixels"] = *c.reference_drift;
         if (const auto& a = c.cross_check)
-            j["cross_check"] = {{"browser", a->browser},
-                                {"sandboxed", a->sandboxed},
-                                {"chromium_user", a->chromium_user},
-                                {"threshold_lsb", a->threshold_lsb},
-                                {"max_full_lsb", a->max_full_lsb},
-                                {"max_edge_lsb", a->max_edge_lsb},
-                                {"full_pixels", a->full},
-                                {"edge_pixels", a->edge},
-                                {"full_differ", a->full_differ},
-                                {"background_differ", a->background_differ},
-                                {"edge_differ", a->edge_differ},
-                                {"implementation_dependent", a->implementation_dependent()}};
+            j["cross_check"] = cross_check_json(*a);
         if (c.at_16_bits)
             j["at_16_bits"] = {{"passed", c.at_16_bits->passed}, {"max_error_lsb", c.at_16_bits->max_error},
                                {"failing_pixels", c.at_16_bits->failing}};
@@ -189,6 +199,7 @@ nlohmann::json shader_to_json(const ShaderReport& s) {
             {"timings_ms", {{"glslang", s.glslang_ms}, {"driver_compile_link", s.driver_ms}}}};
 }
 
+// NOLINTNEXTLINE(readability-function-size): one line per field of the case's JSON; split, the schema scatters
 CaseOutcome case_from_json(const nlohmann::json& j) {
     CaseOutcome c;
     c.name = j.value("name", "");

@@ -21,7 +21,9 @@ TEST(Base64, DecodesWithAndWithoutPadding) {
 }
 
 TEST(Base64, EncodesWithPaddingAndRoundTrips) {
-    const auto enc = [](std::string_view s) { return encode_base64(reinterpret_cast<const uint8_t*>(s.data()), s.size()); };
+    const auto enc = [](std::string_view s) {
+        return encode_base64(reinterpret_cast<const uint8_t*>(s.data()), s.size());
+    };
     EXPECT_EQ(enc("Man"), "TWFu");
     EXPECT_EQ(enc("Ma"), "TWE=");
     EXPECT_EQ(enc("M"), "TQ==");
@@ -37,10 +39,10 @@ TEST(Base64, RejectsOtherCharacters) {
 }
 
 TEST(BrowserDom, ReadsPixelsErrorsAndRenderer) {
-    const std::string dom =
-        "<html><head></head><body data-renderer=\"ANGLE (SwiftShader &amp; co)\" data-done=\"2\">"
-        "<div id=\"glint-results\"><pre id=\"glint-case-0\" data-status=\"ok\">AP8Afw==</pre>"
-        "<pre id=\"glint-case-1\" data-status=\"error\">fragment shader: 'x' : undeclared &lt;here&gt;</pre></div></body></html>";
+    const std::string dom = "<html><head></head><body data-renderer=\"ANGLE (SwiftShader &amp; co)\" data-done=\"2\">"
+                            "<div id=\"glint-results\"><pre id=\"glint-case-0\" data-status=\"ok\">AP8Afw==</pre>"
+                            "<pre id=\"glint-case-1\" data-status=\"error\">fragment shader: 'x' : undeclared "
+                            "&lt;here&gt;</pre></div></body></html>";
     const BrowserRun run = parse_browser_dom(dom, 2);
     EXPECT_EQ(run.renderer, "ANGLE (SwiftShader & co)");
     EXPECT_TRUE(run.page_error.empty());
@@ -109,9 +111,96 @@ TEST(Agreement, EdgesMayDifferFacesAndBackgroundMayNot) {
     EXPECT_TRUE(face.implementation_dependent());
     EXPECT_NE(agreement_warning(face).find("implementation-dependent"), std::string::npos);
 
-    const BrowserAgreement background = measure_agreement(row({100, 50, 0, 0}), row({100, 50, 0, 9}), cov, 2.0);
+    // Two pixels from the edge: the background must be the clear colour in both.
+    const auto wide = classes({Coverage::full, Coverage::full, Coverage::partial, Coverage::none, Coverage::none});
+    const BrowserAgreement background = measure_agreement(row({100, 50, 0, 0, 0}), row({100, 50, 0, 0, 9}), wide, 2.0);
     EXPECT_EQ(background.background_differ, 1u);
     EXPECT_TRUE(background.implementation_dependent());
+}
+
+Image<Coverage> square(int n, Coverage c) {
+    Image<Coverage> img(n, n);
+    std::fill(img.pixels.begin(), img.pixels.end(), c);
+    return img;
+}
+
+Rgba8Image grey_square(int n, uint8_t v) {
+    Rgba8Image img(n, n);
+    std::fill(img.pixels.begin(), img.pixels.end(), Rgba8{v, v, v, 255});
+    return img;
+}
+
+// A difference beside an edge pixel is the rasteriser's (the depth test at a
+// silhouette, a border pixel's owner), not the shader's; two pixels further in
+// it counts.
+TEST(Agreement, NextToAnEdgeIsTheRasterisersTwoPixelsInIsNot) {
+    auto cov = square(5, Coverage::full);
+    cov.at(0, 2) = Coverage::partial;
+    const Rgba8Image ours = grey_square(5, 100);
+    Rgba8Image theirs = ours;
+    theirs.at(1, 2) = {140, 140, 140, 255};
+    const BrowserAgreement near = measure_agreement(ours, theirs, cov, 2.0);
+    EXPECT_EQ(near.near_edge_differ, 1u);
+    EXPECT_FALSE(near.implementation_dependent());
+
+    theirs = ours;
+    theirs.at(3, 2) = {140, 140, 140, 255};
+    const BrowserAgreement inside = measure_agreement(ours, theirs, cov, 2.0);
+    EXPECT_EQ(inside.near_edge_differ, 0u);
+    EXPECT_EQ(inside.full_differ, 1u);
+    EXPECT_EQ(inside.max_flagged_lsb, 40);
+    EXPECT_TRUE(inside.implementation_dependent());
+}
+
+// A sharp step inside a face (a terminator) sampled a sub-pixel apart: the
+// browser's pixel takes its neighbour's value. Within both 3x3 ranges, so not
+// the shader's; a value outside the neighbourhood's range still is.
+TEST(Agreement, ASubPixelShiftAtAStepIsInterpolationAValueOutsideTheRangeIsNot) {
+    const auto cov = square(6, Coverage::full);
+    Rgba8Image ours(6, 6);
+    for (int y = 0; y < 6; ++y)
+        for (int x = 0; x < 6; ++x) ours.at(x, y) = x < 3 ? Rgba8{20, 20, 20, 255} : Rgba8{200, 200, 200, 255};
+    Rgba8Image theirs = ours;
+    theirs.at(3, 3) = {20, 20, 20, 255};  // the step one pixel later on this row
+    const BrowserAgreement shifted = measure_agreement(ours, theirs, cov, 2.0);
+    EXPECT_EQ(shifted.shift_differ, 1u);
+    EXPECT_FALSE(shifted.implementation_dependent());
+
+    theirs = ours;
+    theirs.at(3, 3) = {255, 255, 255, 255};  // brighter than anything near it
+    const BrowserAgreement brighter = measure_agreement(ours, theirs, cov, 2.0);
+    EXPECT_EQ(brighter.shift_differ, 0u);
+    EXPECT_EQ(brighter.full_differ, 1u);
+
+    // A whole region gone dark (an uninitialised variable read as 0) is no shift.
+    theirs = ours;
+    for (int y = 0; y < 6; ++y)
+        for (int x = 3; x < 6; ++x) theirs.at(x, y) = {0, 0, 0, 255};
+    const BrowserAgreement dark = measure_agreement(ours, theirs, cov, 2.0);
+    EXPECT_EQ(dark.full_differ, 18u);  // darker than anything near it in llvmpipe's image
+    EXPECT_TRUE(dark.implementation_dependent());
+}
+
+// Where the case's own reference is undefined (pow(0, 0)), a difference is the
+// case's; the same difference where the reference is defined is the shader's.
+TEST(Agreement, WhereTheCasesReferenceIsUndefinedTheDifferenceIsTheCases) {
+    const auto cov = square(5, Coverage::full);
+    const Rgba8Image ours = grey_square(5, 100);
+    Rgba8Image theirs = ours;
+    for (int y = 1; y < 4; ++y)
+        for (int x = 1; x < 4; ++x) theirs.at(x, y) = {180, 180, 180, 255};
+    Image<uint8_t> undefined(5, 5);
+    std::fill(undefined.pixels.begin(), undefined.pixels.end(), uint8_t(1));
+    const BrowserAgreement at_undefined = measure_agreement(ours, theirs, cov, 2.0, &undefined);
+    EXPECT_EQ(at_undefined.undefined_differ, 9u);
+    EXPECT_FALSE(at_undefined.implementation_dependent());
+
+    std::fill(undefined.pixels.begin(), undefined.pixels.end(), uint8_t(0));
+    const BrowserAgreement defined = measure_agreement(ours, theirs, cov, 2.0, &undefined);
+    EXPECT_EQ(defined.full_differ, 9u);
+    EXPECT_TRUE(defined.implementation_dependent());
+    const Image<uint8_t> wrong_size(4, 4);
+    EXPECT_THROW(measure_agreement(ours, theirs, cov, 2.0, &wrong_size), std::runtime_error);
 }
 
 TEST(Agreement, DifferentSizesAreAnError) {
