@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "cli/verbs.hpp"
+#include "crosscheck/cross_check.hpp"
 #include "grade/grade_in_workers.hpp"
 #include "grade/grade_runner.hpp"
 #include "grade/shards.hpp"
@@ -40,10 +41,19 @@ struct GradeArgs {
     std::vector<std::string> binds;
     std::string images = "failing";
     bool per_process = false;
-    std::string convention, precision, zero_init;
+    std::string convention, precision, zero_init, cross_check;
     std::string config, shard;
     std::vector<std::string> merge;
 };
+
+// The task's case files (for the cross-check's time limit, which grows with them).
+size_t case_files(const DataPaths& paths, const std::string& task) {
+    size_t n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(paths.cases() / task, ec))
+        n += e.is_regular_file() && e.path().extension() == ".toml";
+    return n;
+}
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop = true; }
@@ -173,6 +183,12 @@ ExitCode run_grade(const GradeArgs& a) {
     if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
     if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
     if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
+    if (!a.cross_check.empty()) {
+        o.extra.insert(o.extra.end(), {"--cross-check", a.cross_check});
+        // The browser's own limit (60 s + --timeout per case) comes on top of
+        // the check's: the per-process watchdog must not cut it short.
+        o.watchdog_s = 2.0 * o.timeout_s + 60.0 + browser_time_limit_s(o.timeout_s, case_files(paths, a.task));
+    }
     if (!a.binds.empty()) {
         o.extra.push_back("--bind");
         o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
@@ -202,6 +218,11 @@ ExitCode run_grade(const GradeArgs& a) {
     ::sigaction(SIGINT, &old_int, nullptr);
     ::sigaction(SIGTERM, &old_term, nullptr);
 
+    if (!a.cross_check.empty())
+        for (auto& r : results) {
+            const auto report = read_check_report(out / r.folder / "check.json");
+            r.cross_check = report && report->is_object() ? cross_check_of(*report) : "not run";
+        }
     if (course) apply_course(results, *course, a.task);
     ClassRecord record;
     record.task = a.task;
@@ -219,6 +240,13 @@ ExitCode run_grade(const GradeArgs& a) {
                              submissions.size(),
                              shard ? fmt::format(" (shard {}/{} of {})", shard->index, shard->count, listing.size()) : "",
                              tally, wall.ms() / 1000.0, a.jobs);
+    if (!a.cross_check.empty()) {
+        size_t flagged = 0;
+        for (const auto& r : results) flagged += r.cross_check && !r.cross_check->starts_with("0 of") && *r.cross_check != "not run";
+        std::cout << fmt::format("cross-check ({}): {} of {} submissions have a case the browser shows otherwise "
+                                 "(summary.csv's cross_check column)\n",
+                                 a.cross_check, flagged, results.size());
+    }
     std::cout << "summary written to " << (out / "summary.csv").string() << ", the class overview to "
               << (out / "index.html").string() << ", reports in " << out.string() << "/\n";
     if (g_stop) {
@@ -262,6 +290,10 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw | three-glsl3 for every submission, as for check");
     cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
     cmd->add_option("--zero-init", args->zero_init, "browser | as-written for every submission, as for check");
+    cmd->add_option("--cross-check", args->cross_check,
+                    "browser: each submission also in headless Chromium's WebGL 2, as for check (one browser launch "
+                    "per submission); summary.csv gains cross_check, the cases flagged implementation-dependent")
+        ->check(CLI::IsMember({"browser"}));
     cmd->add_option("--config", args->config,
                     "a course file (TOML): the task's total points, weights per case (glob patterns on case names), "
                     "which count, how n/a cases score; summary.csv gains points,max_points (docs/grading-at-scale.md)");

@@ -16,10 +16,14 @@ int max_channel_difference(const Rgba8& a, const Rgba8& b) {
     return std::max({std::abs(int(a.r) - int(b.r)), std::abs(int(a.g) - int(b.g)), std::abs(int(a.b) - int(b.b))});
 }
 
+bool other_size(const Image<uint8_t>* mask, const Rgba8Image& a) {
+    return mask && (mask->width != a.width || mask->height != a.height);
+}
+
 void require_same_size(const Rgba8Image& a, const Rgba8Image& b, const Image<Coverage>& coverage,
-                       const Image<uint8_t>* undefined) {
+                       AgreementMasks masks) {
     if (a.width != b.width || a.height != b.height || a.width != coverage.width || a.height != coverage.height ||
-        (undefined && (undefined->width != a.width || undefined->height != a.height)))
+        other_size(masks.silhouette, a) || other_size(masks.undefined, a))
         throw std::runtime_error(fmt::format("cross-check: image sizes differ ({}x{}, {}x{}, coverage {}x{})", a.width,
                                              a.height, b.width, b.height, coverage.width, coverage.height));
 }
@@ -33,13 +37,13 @@ constexpr Rgba8 kToleratedColour{0, 200, 200, 255};
 
 enum class PixelClass : uint8_t { within, edge, near_edge, shift, undefined, flagged };
 
-bool next_to_edge(const Image<Coverage>& coverage, At at) {
+bool next_to_edge(const Image<Coverage>& coverage, const Image<uint8_t>* silhouette, At at) {
     const auto [x, y] = at;
     for (int dy = -1; dy <= 1; ++dy)
         for (int dx = -1; dx <= 1; ++dx) {
             const int nx = x + dx, ny = y + dy;
             if (nx < 0 || ny < 0 || nx >= coverage.width || ny >= coverage.height) continue;
-            if (coverage.at(nx, ny) == Coverage::partial) return true;
+            if (coverage.at(nx, ny) == Coverage::partial && (!silhouette || silhouette->at(nx, ny))) return true;
         }
     return false;
 }
@@ -68,23 +72,22 @@ bool within_neighbourhood(const Rgba8Image& image, At at, const Rgba8& value, do
 
 // The first class that explains the pixel's difference `d`, in the header's order.
 PixelClass classify(const Rgba8Image& llvmpipe, const Rgba8Image& browser, const Image<Coverage>& coverage,
-                    double threshold, const Image<uint8_t>* undefined, At at, int d) {
+                    double threshold, AgreementMasks masks, At at, int d) {
     if (d <= threshold) return PixelClass::within;
     if (coverage.at(at.x, at.y) == Coverage::partial) return PixelClass::edge;
-    if (next_to_edge(coverage, at)) return PixelClass::near_edge;
+    if (next_to_edge(coverage, masks.silhouette, at)) return PixelClass::near_edge;
     if (within_neighbourhood(llvmpipe, at, browser.at(at.x, at.y), threshold) &&
         within_neighbourhood(browser, at, llvmpipe.at(at.x, at.y), threshold))
         return PixelClass::shift;
-    if (undefined && undefined->at(at.x, at.y)) return PixelClass::undefined;
+    if (masks.undefined && masks.undefined->at(at.x, at.y)) return PixelClass::undefined;
     return PixelClass::flagged;
 }
 
 }  // namespace
 
 BrowserAgreement measure_agreement(const Rgba8Image& llvmpipe, const Rgba8Image& browser,
-                                   const Image<Coverage>& coverage, double threshold_lsb,
-                                   const Image<uint8_t>* undefined) {
-    require_same_size(llvmpipe, browser, coverage, undefined);
+                                   const Image<Coverage>& coverage, double threshold_lsb, AgreementMasks masks) {
+    require_same_size(llvmpipe, browser, coverage, masks);
     BrowserAgreement a;
     a.threshold_lsb = threshold_lsb;
     for (int y = 0; y < llvmpipe.height; ++y)
@@ -100,7 +103,7 @@ BrowserAgreement measure_agreement(const Rgba8Image& llvmpipe, const Rgba8Image&
             } else {
                 ++a.background;
             }
-            switch (classify(llvmpipe, browser, coverage, threshold_lsb, undefined, {x, y}, d)) {
+            switch (classify(llvmpipe, browser, coverage, threshold_lsb, masks, {x, y}, d)) {
                 case PixelClass::within: break;
                 case PixelClass::edge: ++a.edge_differ; break;
                 case PixelClass::near_edge: ++a.near_edge_differ; break;
@@ -116,8 +119,8 @@ BrowserAgreement measure_agreement(const Rgba8Image& llvmpipe, const Rgba8Image&
 }
 
 Rgba8Image agreement_map(const Rgba8Image& llvmpipe, const Rgba8Image& browser, const Image<Coverage>& coverage,
-                         double threshold_lsb, const Image<uint8_t>* undefined) {
-    require_same_size(llvmpipe, browser, coverage, undefined);
+                         double threshold_lsb, AgreementMasks masks) {
+    require_same_size(llvmpipe, browser, coverage, masks);
     Rgba8Image out(llvmpipe.width, llvmpipe.height);
     for (int y = 0; y < llvmpipe.height; ++y)
         for (int x = 0; x < llvmpipe.width; ++x) {
@@ -125,7 +128,7 @@ Rgba8Image agreement_map(const Rgba8Image& llvmpipe, const Rgba8Image& browser, 
             const int d = max_channel_difference(s, browser.at(x, y));
             Rgba8& o = out.at(x, y);
             const auto grey = uint8_t((int(s.r) + int(s.g) + int(s.b)) / 12);
-            switch (classify(llvmpipe, browser, coverage, threshold_lsb, undefined, {x, y}, d)) {
+            switch (classify(llvmpipe, browser, coverage, threshold_lsb, masks, {x, y}, d)) {
                 case PixelClass::flagged: {
                     // 2^5 = 32 times the threshold and more is full yellow.
                     const double t = std::clamp(std::log2(d / std::max(threshold_lsb, 1.0)) / 5.0, 0.0, 1.0);

@@ -5,9 +5,11 @@
 // the CPU rasteriser's coverage. A pixel beyond the threshold counts against
 // the shader ("implementation-dependent") only where no difference two correct
 // implementations may both make explains it:
-// * edge: partial coverage, or next to it — GL lets two rasterisers give a
-//   pixel on a triangle's border (or one beside a silhouette, where the depth
-//   test picks between the front and back faces) to different primitives;
+// * edge: partial coverage — GL lets two rasterisers give a pixel on a
+//   triangle's border to different primitives; next to an edge: beside a
+//   silhouette (a partial pixel that may show the background or a surface at
+//   another depth), where the depth test and the edge's sub-pixel position
+//   decide which surface a pixel shows;
 // * shift: the value lies within the other image's 3x3 neighbourhood (per
 //   channel, both ways) — the same picture sampled a sub-pixel apart, as
 //   interpolation that a correct implementation may do in another order gives
@@ -45,17 +47,21 @@ struct BrowserAgreement {
 
 // Both images bottom-up, the same size as `coverage`. `threshold_lsb`: two
 // correct implementations may each be `tolerance` from the exact value, so the
-// check uses twice the case's tolerance. `undefined`, when given: per pixel,
-// nonzero where the case's reference meets an undefined operation.
+// check uses twice the case's tolerance. Per pixel, nonzero where:
+// `silhouette`, a partial pixel lies on a silhouette (null: every partial pixel
+// counts as one); `undefined`, the case's reference meets an undefined operation.
+struct AgreementMasks {
+    const Image<uint8_t>* silhouette = nullptr;
+    const Image<uint8_t>* undefined = nullptr;
+};
 BrowserAgreement measure_agreement(const Rgba8Image& llvmpipe, const Rgba8Image& browser,
-                                   const Image<Coverage>& coverage, double threshold_lsb,
-                                   const Image<uint8_t>* undefined = nullptr);
+                                   const Image<Coverage>& coverage, double threshold_lsb, AgreementMasks masks = {});
 
 // Where they differ: grey context, edge pixels blue, differences that two
 // correct implementations may make cyan, the rest from red (just over the
 // threshold) to yellow (64 LSB and more).
 Rgba8Image agreement_map(const Rgba8Image& llvmpipe, const Rgba8Image& browser, const Image<Coverage>& coverage,
-                         double threshold_lsb, const Image<uint8_t>* undefined = nullptr);
+                         double threshold_lsb, AgreementMasks masks = {});
 
 // "implementation-dependent: ..." for the case's warnings.
 std::string agreement_warning(const BrowserAgreement& a);

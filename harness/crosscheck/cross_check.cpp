@@ -48,6 +48,25 @@ struct Planned {
 // leaves undefined at one of the pixel's candidates (pow(0, 0) at shininess
 // 0): every correct shader meets it there, so a difference there is the case's,
 // not the student's. Shaded only for a case that differs otherwise.
+// Per pixel, nonzero where a partial pixel lies on a silhouette: the sample may
+// stay background, or its candidates lie on surfaces at different depths (a
+// sphere's front and back faces at its rim, a lid over a body) rather than on
+// two neighbouring triangles of one surface, whose shading is continuous there.
+constexpr double kSurfaceDepthGap = 1e-3;  // window z: further apart than one surface's slope across a pixel
+Image<uint8_t> silhouettes(const RasterResult& r) {
+    Image<uint8_t> out(r.width, r.height);
+    for (size_t px = 0; px + 1 < r.first.size() && px < out.pixels.size(); ++px) {
+        if (r.coverage.pixels[px] != Coverage::partial) continue;
+        double lo = 1.0, hi = 0.0;
+        for (uint32_t c = r.first[px]; c < r.first[px + 1]; ++c) {
+            lo = std::min(lo, r.candidates[c].depth);
+            hi = std::max(hi, r.candidates[c].depth);
+        }
+        out.pixels[px] = r.background_possible[px] || hi - lo > kSurfaceDepthGap;
+    }
+    return out;
+}
+
 Image<uint8_t> reference_undefined(const Planned& p) {
     const ReferenceImage ref = shade_reference(p.scene, p.raster, Formulation{});
     const RasterResult& r = *p.raster;
@@ -177,11 +196,14 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         // Two correct fp32 implementations may each be a tolerance from the exact value.
         const double threshold = 2.0 * p.in->file->tolerance.lsb;
         const Image<Coverage>& coverage = p.raster->coverage;
-        BrowserAgreement a = measure_agreement(llvmpipe, browser, coverage, threshold);
+        const Image<uint8_t> silhouette = silhouettes(*p.raster);
+        AgreementMasks masks{&silhouette, nullptr};
+        BrowserAgreement a = measure_agreement(llvmpipe, browser, coverage, threshold, masks);
         std::optional<Image<uint8_t>> undefined;
         if (a.implementation_dependent()) {
             undefined = reference_undefined(p);
-            a = measure_agreement(llvmpipe, browser, coverage, threshold, &*undefined);
+            masks.undefined = &*undefined;
+            a = measure_agreement(llvmpipe, browser, coverage, threshold, masks);
         }
         a.browser = short_renderer(br.renderer);
         a.sandboxed = run.no_sandbox.empty();
@@ -190,8 +212,7 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
             out.warning = agreement_warning(a);
             if (in.keep_images) {
                 out.browser = browser;
-                out.difference =
-                    agreement_map(llvmpipe, browser, coverage, threshold, undefined ? &*undefined : nullptr);
+                out.difference = agreement_map(llvmpipe, browser, coverage, threshold, masks);
             }
         }
         out.agreement = a;

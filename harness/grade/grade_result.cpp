@@ -103,6 +103,16 @@ std::string first_shader_error(const nlohmann::json& report) {
 
 }  // namespace
 
+std::string cross_check_of(const nlohmann::json& report) {
+    size_t checked = 0, flagged = 0;
+    for (const auto& c : report.value("cases", nlohmann::json::array())) {
+        if (!c.is_object() || !c.contains("cross_check") || !c["cross_check"].is_object()) continue;
+        ++checked;
+        flagged += c["cross_check"].value("implementation_dependent", false);
+    }
+    return checked ? fmt::format("{} of {} implementation-dependent", flagged, checked) : "not run";
+}
+
 GradeResult invalid_submission(const Submission& s) {
     GradeResult r;
     r.submission = printable(s.name);  // a folder name is the student's bytes: ESC shown, not obeyed
@@ -210,12 +220,14 @@ std::string csv_field(std::string_view text) {
 
 std::string summary_csv(const std::vector<GradeResult>& results) {
     const bool points = std::any_of(results.begin(), results.end(), [](const GradeResult& r) { return r.max_points.has_value(); });
-    std::string out = points ? "submission,verdict,cases_passed,cases_total,score,points,max_points,diagnosis\n"
-                             : "submission,verdict,cases_passed,cases_total,score,diagnosis\n";
+    const bool cross = std::any_of(results.begin(), results.end(), [](const GradeResult& r) { return r.cross_check.has_value(); });
+    std::string out = std::string("submission,verdict,cases_passed,cases_total,score,") +
+                      (points ? "points,max_points," : "") + (cross ? "cross_check," : "") + "diagnosis\n";
     for (const auto& r : results) {
         out += fmt::format("{},{},{},{},{:.3f},", csv_field(r.submission), grade_verdict_name(r.verdict), r.cases_passed,
                            r.cases_total, r.score);
         if (points) out += fmt::format("{},{},", round_points(r.points.value_or(0.0)), round_points(r.max_points.value_or(0.0)));
+        if (cross) out += csv_field(r.cross_check.value_or("")) + ",";
         out += csv_field(r.diagnosis) + "\n";
     }
     return out;

@@ -36,6 +36,8 @@ struct GradeResult {
     // Every case the check reported, with check.json's verdict word ("pass", "FAIL", "n/a", ...).
     std::vector<std::pair<std::string, std::string>> cases;
     std::optional<double> points, max_points;  // with a course file (grade --config)
+    // grade --cross-check: "2 of 27 implementation-dependent", or "not run" (output.txt says why).
+    std::optional<std::string> cross_check;
 };
 
 // The verdict from its name; nullopt for an unknown one.
@@ -46,11 +48,16 @@ std::optional<GradeVerdict> parse_grade_verdict(std::string_view name);
 GradeResult classify_check(const Submission& s, const CheckExit& exit, const std::optional<nlohmann::json>& report,
                            std::string_view output);
 
+// From the check's --json: how many of its cross-checked cases the browser
+// showed otherwise ("N of M implementation-dependent"); "not run" when none was.
+std::string cross_check_of(const nlohmann::json& report);
+
 // A submission that could not be run (no shaders, ambiguous files).
 GradeResult invalid_submission(const Submission& s);
 
 // submission,verdict,cases_passed,cases_total,score,diagnosis — one row per result, in the order given;
-// with points (a course file) also points,max_points before the diagnosis. No timing column.
+// with points (a course file) also points,max_points before the diagnosis, and with a cross-check
+// (grade --cross-check) cross_check before it. No timing column.
 std::string summary_csv(const std::vector<GradeResult>& results);
 
 // A CSV field: quoted when it has to be, newlines folded, and a leading

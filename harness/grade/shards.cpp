@@ -97,6 +97,7 @@ json result_json(const GradeResult& r) {
         j["points"] = *r.points;
         j["max_points"] = *r.max_points;
     }
+    if (r.cross_check) j["cross_check"] = *r.cross_check;
     return j;
 }
 
@@ -160,6 +161,7 @@ ClassRecord read_class_record(const fs::path& file) {
                 r.points = e.at("points").get<double>();
                 r.max_points = e.at("max_points").get<double>();
             }
+            if (e.contains("cross_check")) r.cross_check = e.at("cross_check").get<std::string>();
             rec.results.push_back(std::move(r));
         }
         return rec;

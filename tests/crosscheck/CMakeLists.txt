@@ -65,3 +65,12 @@ add_test(NAME crosscheck/undefined-operation-named
                  --root ${PROJECT_SOURCE_DIR} --no-fix --cross-check browser)
 set_tests_properties(crosscheck/undefined-operation-named PROPERTIES
   SKIP_REGULAR_EXPRESSION "cross-check browser: not run" TIMEOUT 600 RESOURCE_LOCK chromium LABELS crosscheck)
+
+# Issue 23 target 5: glint grade --cross-check browser, its result in grade's
+# reports (summary.csv, grade.json, each check.json). Two submissions of two
+# cases: two browser launches.
+add_test(NAME crosscheck/grade
+         COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/grade -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_cross_check.cmake)
+set_tests_properties(crosscheck/grade PROPERTIES
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 600 RESOURCE_LOCK chromium LABELS crosscheck)

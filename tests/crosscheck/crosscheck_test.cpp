@@ -152,6 +152,24 @@ TEST(Agreement, NextToAnEdgeIsTheRasterisersTwoPixelsInIsNot) {
     EXPECT_TRUE(inside.implementation_dependent());
 }
 
+// Beside an edge between two triangles of one surface the shading is
+// continuous: only a silhouette's edge excuses its neighbours.
+TEST(Agreement, OnlyASilhouettesEdgeExcusesItsNeighbours) {
+    auto cov = square(5, Coverage::full);
+    cov.at(0, 2) = Coverage::partial;
+    const Rgba8Image ours = grey_square(5, 100);
+    Rgba8Image theirs = ours;
+    theirs.at(1, 2) = {140, 140, 140, 255};
+    Image<uint8_t> silhouette(5, 5);
+    const BrowserAgreement interior = measure_agreement(ours, theirs, cov, 2.0, {&silhouette, nullptr});
+    EXPECT_EQ(interior.near_edge_differ, 0u);
+    EXPECT_EQ(interior.full_differ, 1u);
+    silhouette.at(0, 2) = 1;
+    const BrowserAgreement rim = measure_agreement(ours, theirs, cov, 2.0, {&silhouette, nullptr});
+    EXPECT_EQ(rim.near_edge_differ, 1u);
+    EXPECT_FALSE(rim.implementation_dependent());
+}
+
 // A sharp step inside a face (a terminator) sampled a sub-pixel apart: the
 // browser's pixel takes its neighbour's value. Within both 3x3 ranges, so not
 // the shader's; a value outside the neighbourhood's range still is.
@@ -191,16 +209,16 @@ TEST(Agreement, WhereTheCasesReferenceIsUndefinedTheDifferenceIsTheCases) {
         for (int x = 1; x < 4; ++x) theirs.at(x, y) = {180, 180, 180, 255};
     Image<uint8_t> undefined(5, 5);
     std::fill(undefined.pixels.begin(), undefined.pixels.end(), uint8_t(1));
-    const BrowserAgreement at_undefined = measure_agreement(ours, theirs, cov, 2.0, &undefined);
+    const BrowserAgreement at_undefined = measure_agreement(ours, theirs, cov, 2.0, {nullptr, &undefined});
     EXPECT_EQ(at_undefined.undefined_differ, 9u);
     EXPECT_FALSE(at_undefined.implementation_dependent());
 
     std::fill(undefined.pixels.begin(), undefined.pixels.end(), uint8_t(0));
-    const BrowserAgreement defined = measure_agreement(ours, theirs, cov, 2.0, &undefined);
+    const BrowserAgreement defined = measure_agreement(ours, theirs, cov, 2.0, {nullptr, &undefined});
     EXPECT_EQ(defined.full_differ, 9u);
     EXPECT_TRUE(defined.implementation_dependent());
     const Image<uint8_t> wrong_size(4, 4);
-    EXPECT_THROW(measure_agreement(ours, theirs, cov, 2.0, &wrong_size), std::runtime_error);
+    EXPECT_THROW(measure_agreement(ours, theirs, cov, 2.0, {nullptr, &wrong_size}), std::runtime_error);
 }
 
 TEST(Agreement, DifferentSizesAreAnError) {

@@ -209,6 +209,32 @@ TEST(SummaryCsv, HeaderRowsAndQuoting) {
     EXPECT_EQ(csv_field("plain"), "plain");
 }
 
+// grade --cross-check: a cross_check column only when asked, before the diagnosis.
+TEST(SummaryCsv, CrossCheckColumnOnlyWhenAsked) {
+    GradeResult a;
+    a.submission = "ann";
+    a.verdict = GradeVerdict::pass;
+    a.cases_passed = a.cases_total = 2;
+    a.score = 1.0;
+    const std::string plain = summary_csv({a});
+    EXPECT_EQ(plain.find("cross_check"), std::string::npos);
+    a.cross_check = "1 of 2 implementation-dependent";
+    EXPECT_EQ(summary_csv({a}),
+              "submission,verdict,cases_passed,cases_total,score,cross_check,diagnosis\n"
+              "ann,pass,2,2,1.000,1 of 2 implementation-dependent,\n");
+}
+
+// What the check's JSON says per case, counted; no cross-checked case is "not run", not "0 of 0".
+TEST(CrossCheckOf, CountsFlaggedCasesAndSaysWhenNoneRan) {
+    const auto report = nlohmann::json::parse(R"({"cases": [
+        {"name": "a", "verdict": "pass", "cross_check": {"implementation_dependent": true}},
+        {"name": "b", "verdict": "pass", "cross_check": {"implementation_dependent": false}},
+        {"name": "c", "verdict": "n/a"}]})");
+    EXPECT_EQ(cross_check_of(report), "1 of 2 implementation-dependent");
+    EXPECT_EQ(cross_check_of(nlohmann::json::parse(R"({"cases": [{"name": "a", "verdict": "pass"}]})")), "not run");
+    EXPECT_EQ(cross_check_of(nlohmann::json::parse(R"({"cases": 3})")), "not run");
+}
+
 TEST(CheckArguments, TheCheckFindsTheFilesItselfAndFlagsPassThrough) {
     GradeOptions o;
     o.task = "lambert";
