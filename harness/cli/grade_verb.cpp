@@ -55,6 +55,32 @@ size_t case_files(const DataPaths& paths, const std::string& task) {
     return n;
 }
 
+// grade --cross-check: each check gets it, and the per-process watchdog (2 x
+// --timeout + 60 s) the browser's own limit on top, so it never cuts a browser
+// that is still within its time.
+constexpr double kWatchdogAllowance_s = 60.0;
+void add_cross_check(GradeOptions& o, const std::string& kind, size_t cases) {
+    o.extra.insert(o.extra.end(), {"--cross-check", kind});
+    o.watchdog_s = 2.0 * o.timeout_s + kWatchdogAllowance_s + browser_time_limit_s(o.timeout_s, cases);
+}
+
+// Each submission's cross-check, as its check.json counts it.
+void record_cross_check(std::vector<GradeResult>& results, const fs::path& out) {
+    for (auto& r : results) {
+        const auto report = read_check_report(out / r.folder / "check.json");
+        r.cross_check = report && report->is_object() ? cross_check_of(*report) : "not run";
+    }
+}
+
+void print_cross_check(std::ostream& out, const std::vector<GradeResult>& results, const std::string& kind) {
+    size_t flagged = 0;
+    for (const auto& r : results)
+        flagged += r.cross_check && !r.cross_check->starts_with("0 of") && *r.cross_check != "not run";
+    out << fmt::format("cross-check ({}): {} of {} submissions have a case the browser shows otherwise "
+                       "(summary.csv's cross_check column)\n",
+                       kind, flagged, results.size());
+}
+
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop = true; }
 
@@ -183,12 +209,7 @@ ExitCode run_grade(const GradeArgs& a) {
     if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
     if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
     if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
-    if (!a.cross_check.empty()) {
-        o.extra.insert(o.extra.end(), {"--cross-check", a.cross_check});
-        // The browser's own limit (60 s + --timeout per case) comes on top of
-        // the check's: the per-process watchdog must not cut it short.
-        o.watchdog_s = 2.0 * o.timeout_s + 60.0 + browser_time_limit_s(o.timeout_s, case_files(paths, a.task));
-    }
+    if (!a.cross_check.empty()) add_cross_check(o, a.cross_check, case_files(paths, a.task));
     if (!a.binds.empty()) {
         o.extra.push_back("--bind");
         o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
@@ -218,11 +239,7 @@ ExitCode run_grade(const GradeArgs& a) {
     ::sigaction(SIGINT, &old_int, nullptr);
     ::sigaction(SIGTERM, &old_term, nullptr);
 
-    if (!a.cross_check.empty())
-        for (auto& r : results) {
-            const auto report = read_check_report(out / r.folder / "check.json");
-            r.cross_check = report && report->is_object() ? cross_check_of(*report) : "not run";
-        }
+    if (!a.cross_check.empty()) record_cross_check(results, out);
     if (course) apply_course(results, *course, a.task);
     ClassRecord record;
     record.task = a.task;
@@ -240,13 +257,7 @@ ExitCode run_grade(const GradeArgs& a) {
                              submissions.size(),
                              shard ? fmt::format(" (shard {}/{} of {})", shard->index, shard->count, listing.size()) : "",
                              tally, wall.ms() / 1000.0, a.jobs);
-    if (!a.cross_check.empty()) {
-        size_t flagged = 0;
-        for (const auto& r : results) flagged += r.cross_check && !r.cross_check->starts_with("0 of") && *r.cross_check != "not run";
-        std::cout << fmt::format("cross-check ({}): {} of {} submissions have a case the browser shows otherwise "
-                                 "(summary.csv's cross_check column)\n",
-                                 a.cross_check, flagged, results.size());
-    }
+    if (!a.cross_check.empty()) print_cross_check(std::cout, results, a.cross_check);
     std::cout << "summary written to " << (out / "summary.csv").string() << ", the class overview to "
               << (out / "index.html").string() << ", reports in " << out.string() << "/\n";
     if (g_stop) {
