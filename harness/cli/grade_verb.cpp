@@ -153,6 +153,33 @@ void print_table(std::ostream& out, const std::vector<GradeResult>& results, boo
     }
 }
 
+// What every submission's check gets: the grade's own limits and the check
+// flags it passes through.
+GradeOptions grade_options(const GradeArgs& a, const DataPaths& paths, const fs::path& out) {
+    GradeOptions o;
+    o.task = a.task;
+    o.out_dir = out;
+    o.jobs = a.jobs;
+    o.timeout_s = a.timeout_s;
+    o.images = a.images;
+    o.extra = {"--root", fs::absolute(paths.root).string()};
+    if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
+    if (!a.assets.empty()) {
+        if (!fs::is_directory(a.assets)) throw InputError(fmt::format("--assets {}: not a directory", a.assets));
+        o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
+    }
+    if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
+    if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
+    if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
+    if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
+    if (!a.cross_check.empty()) add_cross_check(o, a.cross_check, case_files(paths, a.task));
+    if (!a.binds.empty()) {
+        o.extra.push_back("--bind");
+        o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
+    }
+    return o;
+}
+
 ExitCode run_merge(const GradeArgs& a) {
     if (!a.dir.empty() || !a.task.empty() || !a.shard.empty() || !a.config.empty())
         throw InputError("--merge takes only shard folders and --out (the shards already know their DIR, --task and --config)");
@@ -193,27 +220,7 @@ ExitCode run_grade(const GradeArgs& a) {
     if (d_end == dir.end())
         throw InputError(fmt::format("--out {}: must not lie inside the submissions folder {}", out.string(), dir.string()));
 
-    GradeOptions o;
-    o.task = a.task;
-    o.out_dir = out;
-    o.jobs = a.jobs;
-    o.timeout_s = a.timeout_s;
-    o.images = a.images;
-    o.extra = {"--root", fs::absolute(paths.root).string()};
-    if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
-    if (!a.assets.empty()) {
-        if (!fs::is_directory(a.assets)) throw InputError(fmt::format("--assets {}: not a directory", a.assets));
-        o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
-    }
-    if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
-    if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
-    if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
-    if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
-    if (!a.cross_check.empty()) add_cross_check(o, a.cross_check, case_files(paths, a.task));
-    if (!a.binds.empty()) {
-        o.extra.push_back("--bind");
-        o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
-    }
+    const GradeOptions o = grade_options(a, paths, out);
 
     const auto listing = find_submissions(dir);
     if (listing.empty()) throw InputError(fmt::format("{}: no submission folders in it", dir.string()));
