@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "cli/verbs.hpp"
+#include "crosscheck/cross_check.hpp"
 #include "grade/grade_in_workers.hpp"
 #include "grade/grade_runner.hpp"
 #include "grade/shards.hpp"
@@ -40,10 +41,45 @@ struct GradeArgs {
     std::vector<std::string> binds;
     std::string images = "failing";
     bool per_process = false;
-    std::string convention, precision, zero_init;
+    std::string convention, precision, zero_init, cross_check;
     std::string config, shard;
     std::vector<std::string> merge;
 };
+
+// The task's case files (for the cross-check's time limit, which grows with them).
+size_t case_files(const DataPaths& paths, const std::string& task) {
+    size_t n = 0;
+    std::error_code ec;
+    for (const auto& e : fs::recursive_directory_iterator(paths.cases() / task, ec))
+        n += e.is_regular_file() && e.path().extension() == ".toml";
+    return n;
+}
+
+// grade --cross-check: each check gets it, and the per-process watchdog (2 x
+// --timeout + 60 s) the browser's own limit on top, so it never cuts a browser
+// that is still within its time.
+constexpr double kWatchdogAllowance_s = 60.0;
+void add_cross_check(GradeOptions& o, const std::string& kind, size_t cases) {
+    o.extra.insert(o.extra.end(), {"--cross-check", kind});
+    o.watchdog_s = 2.0 * o.timeout_s + kWatchdogAllowance_s + browser_time_limit_s(o.timeout_s, cases);
+}
+
+// Each submission's cross-check, as its check.json counts it.
+void record_cross_check(std::vector<GradeResult>& results, const fs::path& out) {
+    for (auto& r : results) {
+        const auto report = read_check_report(out / r.folder / "check.json");
+        r.cross_check = report && report->is_object() ? cross_check_of(*report) : "not run";
+    }
+}
+
+void print_cross_check(std::ostream& out, const std::vector<GradeResult>& results, const std::string& kind) {
+    size_t flagged = 0;
+    for (const auto& r : results)
+        flagged += r.cross_check && !r.cross_check->starts_with("0 of") && *r.cross_check != "not run";
+    out << fmt::format("cross-check ({}): {} of {} submissions have a case the browser shows otherwise "
+                       "(summary.csv's cross_check column)\n",
+                       kind, flagged, results.size());
+}
 
 std::atomic<bool> g_stop{false};
 extern "C" void on_stop_signal(int) { g_stop = true; }
@@ -117,6 +153,33 @@ void print_table(std::ostream& out, const std::vector<GradeResult>& results, boo
     }
 }
 
+// What every submission's check gets: the grade's own limits and the check
+// flags it passes through.
+GradeOptions grade_options(const GradeArgs& a, const DataPaths& paths, const fs::path& out) {
+    GradeOptions o;
+    o.task = a.task;
+    o.out_dir = out;
+    o.jobs = a.jobs;
+    o.timeout_s = a.timeout_s;
+    o.images = a.images;
+    o.extra = {"--root", fs::absolute(paths.root).string()};
+    if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
+    if (!a.assets.empty()) {
+        if (!fs::is_directory(a.assets)) throw InputError(fmt::format("--assets {}: not a directory", a.assets));
+        o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
+    }
+    if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
+    if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
+    if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
+    if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
+    if (!a.cross_check.empty()) add_cross_check(o, a.cross_check, case_files(paths, a.task));
+    if (!a.binds.empty()) {
+        o.extra.push_back("--bind");
+        o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
+    }
+    return o;
+}
+
 ExitCode run_merge(const GradeArgs& a) {
     if (!a.dir.empty() || !a.task.empty() || !a.shard.empty() || !a.config.empty())
         throw InputError("--merge takes only shard folders and --out (the shards already know their DIR, --task and --config)");
@@ -157,26 +220,7 @@ ExitCode run_grade(const GradeArgs& a) {
     if (d_end == dir.end())
         throw InputError(fmt::format("--out {}: must not lie inside the submissions folder {}", out.string(), dir.string()));
 
-    GradeOptions o;
-    o.task = a.task;
-    o.out_dir = out;
-    o.jobs = a.jobs;
-    o.timeout_s = a.timeout_s;
-    o.images = a.images;
-    o.extra = {"--root", fs::absolute(paths.root).string()};
-    if (!paths.meshes.empty()) o.extra.insert(o.extra.end(), {"--meshes", fs::absolute(paths.meshes).string()});
-    if (!a.assets.empty()) {
-        if (!fs::is_directory(a.assets)) throw InputError(fmt::format("--assets {}: not a directory", a.assets));
-        o.extra.insert(o.extra.end(), {"--assets", fs::absolute(a.assets).string()});
-    }
-    if (a.memory_limit_mib >= 0) o.extra.insert(o.extra.end(), {"--memory-limit", fmt::format("{}", a.memory_limit_mib)});
-    if (!a.convention.empty()) o.extra.insert(o.extra.end(), {"--convention", a.convention});
-    if (!a.precision.empty()) o.extra.insert(o.extra.end(), {"--precision", a.precision});
-    if (!a.zero_init.empty()) o.extra.insert(o.extra.end(), {"--zero-init", a.zero_init});
-    if (!a.binds.empty()) {
-        o.extra.push_back("--bind");
-        o.extra.insert(o.extra.end(), a.binds.begin(), a.binds.end());
-    }
+    const GradeOptions o = grade_options(a, paths, out);
 
     const auto listing = find_submissions(dir);
     if (listing.empty()) throw InputError(fmt::format("{}: no submission folders in it", dir.string()));
@@ -202,6 +246,7 @@ ExitCode run_grade(const GradeArgs& a) {
     ::sigaction(SIGINT, &old_int, nullptr);
     ::sigaction(SIGTERM, &old_term, nullptr);
 
+    if (!a.cross_check.empty()) record_cross_check(results, out);
     if (course) apply_course(results, *course, a.task);
     ClassRecord record;
     record.task = a.task;
@@ -219,6 +264,7 @@ ExitCode run_grade(const GradeArgs& a) {
                              submissions.size(),
                              shard ? fmt::format(" (shard {}/{} of {})", shard->index, shard->count, listing.size()) : "",
                              tally, wall.ms() / 1000.0, a.jobs);
+    if (!a.cross_check.empty()) print_cross_check(std::cout, results, a.cross_check);
     std::cout << "summary written to " << (out / "summary.csv").string() << ", the class overview to "
               << (out / "index.html").string() << ", reports in " << out.string() << "/\n";
     if (g_stop) {
@@ -262,6 +308,10 @@ Verb add_grade_verb(CLI::App& app) {
     cmd->add_option("--convention", args->convention, "shaderlab | three | three-raw | three-glsl3 for every submission, as for check");
     cmd->add_option("--precision", args->precision, "browser | as-written for every submission, as for check");
     cmd->add_option("--zero-init", args->zero_init, "browser | as-written for every submission, as for check");
+    cmd->add_option("--cross-check", args->cross_check,
+                    "browser: each submission also in headless Chromium's WebGL 2, as for check (one browser launch "
+                    "per submission); summary.csv gains cross_check, the cases flagged implementation-dependent")
+        ->check(CLI::IsMember({"browser"}));
     cmd->add_option("--config", args->config,
                     "a course file (TOML): the task's total points, weights per case (glob patterns on case names), "
                     "which count, how n/a cases score; summary.csv gains points,max_points (docs/grading-at-scale.md)");
