@@ -132,16 +132,19 @@ foreach(dir IN LISTS glint_corpus_dirs)
   # result and checked again by corpus-fix/<task>/... (exit 0 expected).
   set(fixed_dir "${corpus_results}/${rel}.fixed")
   # Without a pinned fix.txt the search's answer is asserted nowhere: skip it
-  # (a failing check's search costs seconds, and the corpus has ~300 of them).
-  if(NOT EXISTS "${dir}/fix.txt")
+  # (a failing check's search costs seconds). A valid shader keeps it on and
+  # must come back with no search at all (NO_FIX): never a fix for a correct shader.
+  if(category STREQUAL "valid")
+    list(APPEND expect_args "-DNO_FIX=1")
+  elseif(NOT EXISTS "${dir}/fix.txt")
     list(APPEND extra --no-fix)
   endif()
   if(category STREQUAL "buggy" AND EXISTS "${dir}/fix.txt")
     list(APPEND expect_args "-DFIX_FILE=${dir}/fix.txt")
     set(fix_args --task ${task} "${fixed_dir}/shader.vert" "${fixed_dir}/shader.frag" ${extra} --timeout 60 --no-fix
                  ${glint_root_args} ${glint_mesh_args})
-    # A pinned outcome must not depend on the load: the search gets the whole CPU limit.
-    list(APPEND extra --fix-out "${fixed_dir}" --fix-budget 50)
+    # The default budget counts case renders, not time: the pinned outcome does not depend on the load.
+    list(APPEND extra --fix-out "${fixed_dir}")
     file(STRINGS "${dir}/fix.txt" fix_first LIMIT_COUNT 1)
     if(NOT fix_first STREQUAL "none")
       set(fix_json_args)
@@ -207,6 +210,12 @@ foreach(contract "outputs-written-first;is read before it is written" "accumulat
                    -DWARNS_GIVEN=1 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
   set_tests_properties("corpus-contract/warns-${name}" PROPERTIES FIXTURES_REQUIRED "corpus-gouraud" WILL_FAIL TRUE)
 endforeach()
+# NO_FIX can fail: a pinned buggy shader's check searched (its fix.txt holds a fix).
+add_test(NAME "corpus-contract/no-fix-on-a-searched-check"
+         COMMAND ${CMAKE_COMMAND} -DEXPECT=1 -DRESULT=${corpus_results}/lambert/buggy/normal-not-renormalised -DNO_FIX=1
+                 -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
+set_tests_properties("corpus-contract/no-fix-on-a-searched-check" PROPERTIES FIXTURES_REQUIRED "corpus-lambert"
+                     WILL_FAIL TRUE)
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)
   string(REPLACE "-" "_" var "${task}")

@@ -9,6 +9,8 @@
 #              case's, median over the failing cases) must lie in [MIN, MAX]
 #   FIX_FILE   a corpus shader's fix.txt: the report's verified fix, one
 #              `FILE:LINE: BEFORE → AFTER` per change (FILE: shader.vert or shader.frag), or `none` (no fix found)
+#   NO_FIX     the report has no repair search at all (`repair_search` absent): a
+#              correct shader's check never searches, so it never gets a fix
 #   WARNS      shader warnings, "|"-separated, each a part of one of shaders[].warnings;
 #              with WARNS_GIVEN and WARNS empty: no shader warning at all
 #   PASSES     a case whose verdict must be pass or n/a, no shader rejected
@@ -21,7 +23,7 @@ function(glint_check_expectations rc output)
     message(FATAL_ERROR "output does not match: ${MATCH}")
   endif()
   if(NOT DEFINED FAILS AND NOT DEFINED DIAGNOSIS AND NOT DEFINED FIT AND NOT DEFINED PASSES AND NOT DEFINED FIX_FILE
-     AND NOT DEFINED WARNS_GIVEN)
+     AND NOT DEFINED WARNS_GIVEN AND NOT DEFINED NO_FIX)
     return()
   endif()
   if(NOT EXISTS "${JSON}")
@@ -91,6 +93,12 @@ function(glint_check_expectations rc output)
     endif()
     if(NOT got STREQUAL want)
       message(FATAL_ERROR "expected the fix\n${want}\ngot\n${got}")
+    endif()
+  endif()
+  if(DEFINED NO_FIX)
+    string(JSON search_type ERROR_VARIABLE no_search TYPE "${report}" repair_search)
+    if(NOT no_search AND search_type STREQUAL "OBJECT")
+      message(FATAL_ERROR "a repair search ran; it must not for this shader")
     endif()
   endif()
   if(DEFINED WARNS_GIVEN)

@@ -94,9 +94,11 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                   "no repair search: by default a failing pair's small edits (normalize a read, swap reflect's "
                   "arguments, reverse a difference, ...) are rendered and judged again against the same references, "
                   "and an edit with which every case passes is shown as a fix");
-    cmd->add_option("--fix-budget", args.fix_budget_s,
-                    "seconds of wall time the repair search may take before it stops trying candidates (default 8; "
-                    "it also stops at 80% of --timeout's CPU time): a pinned outcome on a loaded machine needs more")
+    cmd->add_option("--fix-budget", args.fix_budget,
+                    "case renders the repair search makes at most (default 150; each candidate edit is rendered and "
+                    "judged on 2 or 3 failing cases, then on every case): a count, not a time, so its answer does "
+                    "not depend on the machine's load. As a safety net it also stops at 80% of --timeout's CPU time "
+                    "or after --timeout seconds of wall time, and then says so")
         ->check(CLI::PositiveNumber);
     cmd->add_option("--fix-out", args.fix_out,
                     "write the repaired shader pair (a verified fix) to DIR, with the student's file names");

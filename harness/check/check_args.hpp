@@ -44,7 +44,7 @@ struct CheckArgs {
     std::vector<std::string> binds, params;
     bool no_fix = false;     // --no-fix: no repair search after a failing check
     std::string fix_out;     // --fix-out DIR: the repaired pair, with the student's file names
-    double fix_budget_s = 8.0;  // --fix-budget: the search's wall time before it stops trying candidates
+    size_t fix_budget = 150;  // --fix-budget: case renders the repair search makes at most (RepairOptions::max_renders)
 };
 
 // check's options and positional arguments.

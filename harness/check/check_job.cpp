@@ -310,9 +310,12 @@ SuiteJob CheckJob::suite() const {
     }
     if (!s_->a.no_fix) {
         RepairOptions repair;
-        // The search shares the child's CPU limit with the cases: it stops before it.
+        // The budget is work (case renders); the search shares the child's CPU
+        // limit with the cases and stops before it, and never runs longer in
+        // wall time than --timeout (the child's wall backstop is twice that).
+        repair.max_renders = s_->a.fix_budget;
         repair.cpu_limit_s = s_->a.common.no_isolation ? 0.0 : s_->a.common.timeout_s;
-        repair.wall_budget_s = s_->a.fix_budget_s;
+        repair.wall_cap_s = s_->a.common.timeout_s;
         options.after_failing_group = [repair](const GroupRun& run) { return repair_search(run, repair); };
     }
     return {{s_->group}, std::move(options), s_->a.common.limits()};

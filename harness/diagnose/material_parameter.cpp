@@ -78,14 +78,14 @@ MistakeWords words_of(Deviation d) {
                     {E::add_ambient}};
         case Deviation::ambient_scaled:
             return {"the ambient term has the wrong strength", "multiply the ambient term by ka, and by nothing else",
-                    {E::swap_uniform, E::add_factor, E::remove_factor}};
+                    {E::remove_ambient, E::remove_factor, E::swap_uniform, E::add_factor}};
         case Deviation::diffuse_missing:
             return {"the diffuse term is missing",
                     "add the diffuse term kd * max(dot(n, l), 0.0) * lightColor * objectColor to the colour",
                     {E::add_factor}};
         case Deviation::diffuse_scaled:
             return {"the diffuse term has the wrong strength", "multiply the diffuse term by kd, and by nothing else",
-                    {E::swap_uniform, E::add_factor, E::remove_factor}};
+                    {E::remove_ambient, E::remove_factor, E::swap_uniform, E::add_factor}};
         case Deviation::kd_ks_swapped:
             return {"kd and ks are swapped: the diffuse term is weighted by ks and the specular term by kd",
                     "multiply the diffuse term by kd and the specular term by ks", {E::swap_uniform}};
@@ -102,7 +102,7 @@ MistakeWords words_of(Deviation d) {
                     {E::add_factor}};
         case Deviation::specular_scaled:
             return {"the specular term has the wrong strength", "multiply the specular term by ks, and by nothing else",
-                    {E::swap_uniform, E::add_factor, E::remove_factor}};
+                    {E::remove_ambient, E::remove_factor, E::swap_uniform, E::add_factor}};
         case Deviation::specular_tinted:
             return {"the highlight has the wrong colour", "colour the specular term by lightColor only",
                     {E::remove_factor}};

@@ -345,7 +345,7 @@ std::optional<RepairCandidate> candidate_from_json(const nlohmann::json& j) {
 
 nlohmann::json search_json(const RepairResult& r) {
     return {{"candidates", r.candidates}, {"compiled", r.compiled}, {"renders", r.renders}, {"ms", r.ms},
-            {"stopped", r.stopped}};
+            {"cpu_ms", r.cpu_ms}, {"stopped", r.stopped}, {"capped", r.capped}};
 }
 
 }  // namespace
@@ -366,7 +366,9 @@ RepairResult repair_from_json(const nlohmann::json& j) {
     r.compiled = j.value("compiled", size_t(0));
     r.renders = j.value("renders", size_t(0));
     r.ms = j.value("ms", 0.0);
+    r.cpu_ms = j.value("cpu_ms", 0.0);
     r.stopped = j.value("stopped", "");
+    r.capped = j.value("capped", false);
     return r;
 }
 

@@ -31,8 +31,12 @@ struct RepairResult {
     size_t candidates = 0;                  // edits generated (single and two-edit)
     size_t compiled = 0;                    // those both compilers accepted
     size_t renders = 0;                     // case renders the search made
-    double ms = 0.0;
+    double ms = 0.0;      // the search's wall time
+    double cpu_ms = 0.0;  // its CPU time, all of the child's threads
     std::string stopped;  // why the search ended before trying every candidate; "" when it did not
+    // Stopped by a time cap (--timeout's CPU or wall seconds), not by its work
+    // budget: the answer may then depend on the machine's load.
+    bool capped = false;
 };
 
 }  // namespace glint

@@ -4,6 +4,8 @@
 // ahead of any guess from the failing images; a check with no failing case
 // gets none, whatever its text says.
 #include <optional>
+#include <span>
+#include <vector>
 
 #include "diagnose/diagnosis.hpp"
 #include "outcome/run_report.hpp"
@@ -11,5 +13,8 @@
 namespace glint {
 
 std::optional<Diagnosis> run_diagnosis(const RunReport& report);
+// The same, of some shaders and their cases: one group's, in the child that
+// judged it, where the repair search orders its edits by it (issue 20).
+std::optional<Diagnosis> run_diagnosis(std::span<const ShaderReport> shaders, const std::vector<CaseOutcome>& cases);
 
 }  // namespace glint

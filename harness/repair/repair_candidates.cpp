@@ -1,6 +1,7 @@
 #include "repair/repair_candidates.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -348,13 +349,211 @@ void alpha_and_gamma(const Stream& s, Builder& b) {
     }
 }
 
+// The ambient term (add_ambient, remove_ambient). Its coefficient is a float
+// uniform named ka (or *ambient*); the handout's term is ka * objectColor *
+// lightColor (the reference: (ka + I_d) * objectColor * lightColor + ...).
+bool lower_has(std::string_view name, std::string_view part) {
+    std::string low(name);
+    std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return low.find(part) != std::string::npos;
+}
+
+// `uniform [precision] TYPE a, b;` of this stage: an inactive uniform (a ka
+// never read) is not in glslang's reflection, but the student declared it.
+std::vector<std::pair<std::string, std::string>> declared_uniforms(const Stream& s) {
+    std::vector<std::pair<std::string, std::string>> out;  // (type, name)
+    for (size_t i = 0; i + 2 < s.size(); ++i) {
+        if (!s.is(i, "uniform")) continue;
+        size_t k = i + 1;
+        if (s.is(k, "highp") || s.is(k, "mediump") || s.is(k, "lowp")) ++k;
+        if (!s.ident(k)) continue;
+        const std::string type(s.at(k).spelling);
+        for (++k; s.ident(k); k += 2) {
+            out.emplace_back(type, std::string(s.at(k).spelling));
+            if (!s.is(k + 1, ",")) break;
+        }
+    }
+    return out;
+}
+
+struct AmbientNames {
+    std::string coefficient, object_colour, light_colour;  // "" where the stage declares none
+    std::vector<std::string> reads;  // the coefficient and locals that hold only the ambient term
+};
+
+AmbientNames ambient_names(const Stream& s) {
+    AmbientNames a;
+    for (const auto& [type, name] : declared_uniforms(s)) {
+        if (type == "float" && a.coefficient.empty() && (name == "ka" || name == "Ka" || lower_has(name, "ambient")))
+            a.coefficient = name;
+        if (type == "vec3" && lower_has(name, "color") && !lower_has(name, "ambient")) {
+            if (lower_has(name, "light")) {
+                if (a.light_colour.empty()) a.light_colour = name;
+            } else if (a.object_colour.empty()) {
+                a.object_colour = name;
+            }
+        }
+    }
+    if (a.coefficient.empty()) return a;
+    a.reads.push_back(a.coefficient);
+    // `float Ia = ka;`, `vec3 ambient = ka * objectColor;`: a product holding an ambient read, no sum.
+    for (size_t i = 0; i + 3 < s.size(); ++i) {
+        if (!(s.is(i, "float") || s.is(i, "vec3")) || !s.ident(i + 1) || !s.is(i + 2, "=")) continue;
+        bool ambient = false, sum = false;
+        size_t e = i + 3;
+        for (; e < s.size() && !s.is(e, ";"); ++e) {
+            if (s.is(e, "+") || s.is(e, "-") || s.is(e, "?")) sum = true;
+            if (s.ident(e) && std::find(a.reads.begin(), a.reads.end(), s.at(e).spelling) != a.reads.end()) ambient = true;
+        }
+        if (ambient && !sum) a.reads.emplace_back(s.at(i + 1).spelling);
+    }
+    return a;
+}
+
+bool term_stop(const Stream& s, size_t k) {
+    for (std::string_view t : {"(", ")", "[", "]", ",", "=", ";", "?", ":", "+", "-", "{", "}", "+=", "-=", "*=", "/=", "return"})
+        if (s.is(k, t)) return true;
+    return false;
+}
+
+// The product term that ends right before the operator at i: its first token.
+size_t term_before(const Stream& s, size_t i) {
+    size_t k = i;
+    while (k > 0) {
+        const size_t p = k - 1;
+        if ((s.is(p, ")") || s.is(p, "]")) && s.partner(p) != npos) {
+            k = s.partner(p);
+            if (k > 0 && s.ident(k - 1)) --k;
+            continue;
+        }
+        if (term_stop(s, p)) break;
+        k = p;
+    }
+    return k < i ? k : npos;
+}
+
+// The product term that starts right after the operator at i: its last token.
+size_t term_after(const Stream& s, size_t i) {
+    size_t k = i;
+    while (k + 1 < s.size()) {
+        const size_t n = k + 1;
+        if (s.ident(n) && s.is(n + 1, "(") && s.partner(n + 1) != npos) {
+            k = s.partner(n + 1);
+            continue;
+        }
+        if (s.is(n, "(") && s.partner(n) != npos) {
+            k = s.partner(n);
+            continue;
+        }
+        if (term_stop(s, n) && !s.is(n, "[")) break;
+        if (s.is(n, "[") && s.partner(n) != npos) {
+            k = s.partner(n);
+            continue;
+        }
+        k = n;
+    }
+    return k > i ? k : npos;
+}
+
+bool reads_any(const Stream& s, size_t a, size_t b, const std::vector<std::string>& names) {
+    for (size_t k = a; k <= b && k < s.size(); ++k)
+        if (s.ident(k) && is_read(s, k) && std::find(names.begin(), names.end(), s.at(k).spelling) != names.end())
+            return true;
+    return false;
+}
+
+bool has_top_level(const Stream& s, size_t a, size_t b, std::string_view op) {
+    for (size_t k = a; k <= b && k < s.size(); ++k) {
+        if ((s.is(k, "(") || s.is(k, "[")) && s.partner(k) != npos) {
+            k = s.partner(k);
+            continue;
+        }
+        if (s.is(k, op)) return true;
+    }
+    return false;
+}
+
+void remove_ambient(const Stream& s, const AmbientNames& a, Builder& b) {
+    if (a.reads.empty()) return;
+    for (size_t i = 1; i + 1 < s.size(); ++i) {
+        // `color += Ia * objectColor * lightColor;`: the whole statement.
+        if (s.is(i, "+=")) {
+            const size_t end = term_after(s, i);
+            const size_t lhs = primary_start(s, i - 1);
+            if (end != npos && lhs != npos && s.is(end + 1, ";") && reads_any(s, i + 1, end, a.reads))
+                b.add(s, RepairEdit::remove_ambient, {Builder::replace(lhs, end + 1, "")});
+            continue;
+        }
+        if (!s.is(i, "+")) continue;
+        // `ambient + diffuse` -> `diffuse`; `diffuse + ambient` -> `diffuse`.
+        const size_t left = term_before(s, i);
+        if (left != npos && reads_any(s, left, i - 1, a.reads) && !(left > 0 && s.is(left - 1, "-")))
+            b.add(s, RepairEdit::remove_ambient, {Builder::replace(left, i, "")});
+        const size_t right = term_after(s, i);
+        if (right != npos && reads_any(s, i + 1, right, a.reads))
+            b.add(s, RepairEdit::remove_ambient, {Builder::replace(i, right, "")});
+    }
+}
+
+void add_ambient(const Stream& s, const AmbientNames& a, Builder& b) {
+    if (a.coefficient.empty()) return;
+    std::vector<std::string> terms;
+    if (!a.object_colour.empty() && !a.light_colour.empty())
+        terms.push_back(a.coefficient + " * " + a.object_colour + " * " + a.light_colour);
+    if (!a.object_colour.empty()) terms.push_back(a.coefficient + " * " + a.object_colour);
+    if (terms.empty()) return;
+    std::vector<std::string> outs;  // the stage's vec3 outputs (a per-vertex colour)
+    for (size_t i = 0; i + 2 < s.size(); ++i)
+        if (s.is(i, "out") && s.is(i + 1, "vec3") && s.ident(i + 2)) outs.emplace_back(s.at(i + 2).spelling);
+    // The value appended to: `E` -> `E + term` (in parentheses where E has a `?:`).
+    const auto append = [&](size_t first, size_t last, const std::string& term) {
+        const bool wrap = has_top_level(s, first, last, "?");
+        b.add(s, RepairEdit::add_ambient, {Builder::wrap(first, last, wrap ? "(" : "", (wrap ? ") + " : " + ") + term)});
+    };
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        // A parenthesised sum: `(diffuse + specular) * lightColor` -> `(ka * objectColor + diffuse + specular) * ...`.
+        if (s.is(i, "(") && !(i > 0 && (s.ident(i - 1) || s.is(i - 1, "if") || s.is(i - 1, "while") || s.is(i - 1, "for"))) &&
+            s.partner(i) != npos &&
+            has_top_level(s, i + 1, s.partner(i) - 1, "+"))
+            for (const auto& t : terms) b.add(s, RepairEdit::add_ambient, {Builder::wrap(i + 1, i + 1, t + " + ", "")});
+        // The colour of the output: `vec4(result, 1.0)` -> `vec4(result + ka * objectColor * lightColor, 1.0)`.
+        if (s.stage == Stage::fragment && s.is(i, "vec4") && s.is(i + 1, "(") && i > 0 && s.is(i - 1, "=")) {
+            const auto args = arguments(s, i + 1);
+            if (args.size() == 2) append(args[0].first, args[0].second, terms.front());
+        }
+        // A per-vertex colour output: `color = diffuse + specular;`.
+        if (s.ident(i) && s.is(i + 1, "=") && std::find(outs.begin(), outs.end(), s.at(i).spelling) != outs.end()) {
+            size_t e = i + 2;
+            while (e < s.size() && !s.is(e, ";")) e = (s.is(e, "(") && s.partner(e) != npos) ? s.partner(e) + 1 : e + 1;
+            if (e < s.size() && e > i + 2) append(i + 2, e - 1, terms.front());
+        }
+        // `diffuse * objectColor` -> `(ka + diffuse) * objectColor`.
+        if (!a.object_colour.empty() && s.is(i, "*") && i > 0 && s.is(i + 1, a.object_colour)) {
+            const size_t ls = primary_start(s, i - 1);
+            if (ls != npos && binary_left_context(s, ls))
+                b.add(s, RepairEdit::add_ambient, {Builder::wrap(ls, i - 1, "(" + a.coefficient + " + ", ")")});
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<CandidateEdit> repair_candidates(const ShaderPair& student, const Reflection& reflection) {
     Builder b;
+    // The ambient term is added only where neither stage reads its coefficient.
+    bool ambient_read = false;
     for (const Stage stage : {Stage::fragment, Stage::vertex}) {
         const TokenizedSource src = tokenize_glsl(student[stage].text);
         const Stream s = make_stream(stage, src);
+        const AmbientNames a = ambient_names(s);
+        if (!a.coefficient.empty()) ambient_read = ambient_read || reads_any(s, 0, s.size() - 1, {a.coefficient});
+    }
+    for (const Stage stage : {Stage::fragment, Stage::vertex}) {
+        const TokenizedSource src = tokenize_glsl(student[stage].text);
+        const Stream s = make_stream(stage, src);
+        const AmbientNames ambient = ambient_names(s);
+        remove_ambient(s, ambient, b);
+        if (!ambient_read) add_ambient(s, ambient, b);
         normalize_reads(s, b);
         reflect_edits(s, b);
         reverse_differences(s, reflection, b);
@@ -382,7 +581,7 @@ ShaderPair apply_edits(const ShaderPair& student, const std::vector<const Candid
                 if (op.replace && op.with.empty()) {
                     // A dropped factor takes the blank between it and its neighbour on the same line.
                     size_t from = a.offset, to = z.end();
-                    if (a.is("*") && op.first > 0 && src.tokens[op.first - 1].line == a.line)
+                    if ((a.is("*") || a.is("+")) && op.first > 0 && src.tokens[op.first - 1].line == a.line)
                         from = src.tokens[op.first - 1].end();
                     else if (op.last + 1 < src.tokens.size() && src.tokens[op.last + 1].line == z.line && !z.spliced)
                         to = src.tokens[op.last + 1].offset;

@@ -18,14 +18,15 @@ namespace {
 
 // The kinds to try first: what the diagnosis says undoes its mistake, then
 // what undoes the fit's deviations, then the rest.
-std::vector<RepairEdit> kind_order(const std::vector<CaseOutcome>& outcomes) {
+// `diagnosis`: the run's own (GroupRun::diagnosis), never a second one.
+std::vector<RepairEdit> kind_order(const std::optional<Diagnosis>& diagnosis, const std::vector<CaseOutcome>& outcomes) {
     std::vector<RepairEdit> order;
     const auto add = [&](RepairEdit e) {
         if (std::find(order.begin(), order.end(), e) == order.end()) order.push_back(e);
     };
-    if (const auto d = combined_diagnosis(evidence_of(outcomes))) {
-        for (RepairEdit e : d->undone_by) add(e);
-        for (const auto& [p, ratio] : d->fit_ratios)
+    if (diagnosis) {
+        for (RepairEdit e : diagnosis->undone_by) add(e);
+        for (const auto& [p, ratio] : diagnosis->fit_ratios)
             for (RepairEdit e : words_of(deviation_of(p, ratio)).undone_by) add(e);
     }
     // An undefined operation of the student's own that decides pixels (the
@@ -40,7 +41,8 @@ std::vector<RepairEdit> kind_order(const std::vector<CaseOutcome>& outcomes) {
     for (RepairEdit e : {RepairEdit::normalize_read, RepairEdit::reverse_difference, RepairEdit::swap_reflect_arguments,
                          RepairEdit::negate_reflect_incident, RepairEdit::inverse_transpose_normal, RepairEdit::clamp_dot,
                          RepairEdit::drop_gamma_pow, RepairEdit::alpha_one, RepairEdit::remove_factor,
-                         RepairEdit::literal_to_uniform, RepairEdit::add_factor, RepairEdit::swap_uniform})
+                         RepairEdit::literal_to_uniform, RepairEdit::add_ambient, RepairEdit::remove_ambient,
+                         RepairEdit::add_factor, RepairEdit::swap_uniform})
         add(e);
     for (int k = 0; k <= int(RepairEdit::drop_gamma_pow); ++k) add(RepairEdit(k));
     return order;
@@ -50,6 +52,7 @@ struct Trial {
     bool compiled = false;
     size_t screen_passing = 0;
     size_t screen_failing_px = 0;
+    size_t student_screen_px = 0;  // the student's failing pixels on the screen cases this candidate was rendered on
     bool full = false;      // ran on every applicable case
     size_t passing = 0;     // of them, when full
     ShaderPair pair;
@@ -89,19 +92,31 @@ public:
             }
             return true;
         };
+        // The second, where one fails, has another light type: the screen stops
+        // after it, and a shader's light branches are its usual halves.
+        if (!failing.empty()) screen_.push_back(failing.front());
         for (size_t k : failing)
-            if (screen_.size() < options.screen_cases && (screen_.empty() || differs(k))) screen_.push_back(k);
+            if (screen_.size() == 1 && options.screen_cases > 1 &&
+                run.group.cases[k]->scene.light.type != run.group.cases[screen_[0]]->scene.light.type)
+                screen_.push_back(k);
+        for (size_t k : failing)
+            if (screen_.size() < options.screen_cases && differs(k)) screen_.push_back(k);
         for (size_t k : failing)
             if (screen_.size() < options.screen_cases && std::find(screen_.begin(), screen_.end(), k) == screen_.end())
                 screen_.push_back(k);
-        for (size_t k : screen_) student_screen_px_ += run.outcomes[k].metrics.failing;
     }
 
-    std::optional<std::string> out_of_budget() const {
-        if (wall_.ms() > 1000.0 * options_.wall_budget_s)
-            return fmt::format("its time budget ({:g} s) ran out", options_.wall_budget_s);
+    // Why the search must stop before the next candidate, if it must; `capped`
+    // when a time cap (the safety net) says so rather than the work budget.
+    std::optional<std::string> out_of_budget(bool& capped) const {
+        if (renders_ >= options_.max_renders)
+            return fmt::format("it made its budget of {} case renders (--fix-budget)", options_.max_renders);
+        capped = true;
         if (options_.cpu_limit_s > 0 && process_cpu_now() - run_.cpu_at_start_s > 0.8 * options_.cpu_limit_s)
             return "the check's CPU time limit (--timeout) was near";
+        if (options_.wall_cap_s > 0 && wall_.ms() > 1000.0 * options_.wall_cap_s)
+            return fmt::format("it ran for --timeout's {:g} s of wall time", options_.wall_cap_s);
+        capped = false;
         return std::nullopt;
     }
 
@@ -133,10 +148,21 @@ public:
                 return o;
             }
         };
-        for (size_t k : screen_) {
+        // The screen stops at a failing case from its second one on: the first
+        // two are of different light types or meshes where the failures allow,
+        // so an edit that repairs one branch of the shader (a two-edit fix's
+        // half) still shows it improved something, and a candidate costs two
+        // renders, not three.
+        for (size_t i = 0; i < screen_.size(); ++i) {
+            const size_t k = screen_[i];
             const CaseOutcome o = passes(k);
-            if (o.verdict == Verdict::passed) ++t.screen_passing;
-            else t.screen_failing_px += o.verdict == Verdict::failed ? o.metrics.failing : run_.outcomes[k].metrics.failing * 2;
+            t.student_screen_px += run_.outcomes[k].metrics.failing;
+            if (o.verdict == Verdict::passed) {
+                ++t.screen_passing;
+                continue;
+            }
+            t.screen_failing_px += o.verdict == Verdict::failed ? o.metrics.failing : run_.outcomes[k].metrics.failing * 2;
+            if (i >= 1) break;
         }
         if (t.screen_passing < screen_.size()) return t;
         t.full = true;
@@ -168,7 +194,7 @@ public:
     RepairResult run() {
         RepairResult r;
         std::vector<CandidateEdit> candidates = repair_candidates(run_.group.shaders, run_.shader.validation.reflection);
-        const std::vector<RepairEdit> order = kind_order(run_.outcomes);
+        const std::vector<RepairEdit> order = kind_order(run_.diagnosis, run_.outcomes);
         const auto rank = [&](RepairEdit e) { return std::find(order.begin(), order.end(), e) - order.begin(); };
         std::stable_sort(candidates.begin(), candidates.end(),
                          [&](const auto& a, const auto& b) { return rank(a.kind) < rank(b.kind); });
@@ -184,7 +210,7 @@ public:
         };
         size_t compiled = 0;
         for (const CandidateEdit& e : candidates) {
-            if (const auto why = out_of_budget()) {
+            if (const auto why = out_of_budget(r.capped)) {
                 r.stopped = *why;
                 break;
             }
@@ -200,7 +226,7 @@ public:
                 break;
             }
             consider_closer({&e}, t);
-            if (t.screen_passing > 0 || 2 * t.screen_failing_px < student_screen_px_)
+            if (t.screen_passing > 0 || 2 * t.screen_failing_px < t.student_screen_px)
                 improved.push_back({&e, t.screen_passing, t.screen_failing_px});
         }
         // Two edits, only among single edits that improved something, best first.
@@ -213,7 +239,7 @@ public:
             size_t pairs = 0;
             for (size_t a = 0; a < improved.size() && !r.fix && r.stopped.empty(); ++a)
                 for (size_t b = a + 1; b < improved.size(); ++b) {
-                    if (const auto why = out_of_budget()) {
+                    if (const auto why = out_of_budget(r.capped)) {
                         r.stopped = *why;
                         break;
                     }
@@ -235,6 +261,7 @@ public:
         r.compiled = compiled;
         r.renders = renders_;
         r.ms = wall_.ms();
+        r.cpu_ms = 1000.0 * (process_cpu_now() - cpu_at_start_);
         return r;
     }
 
@@ -243,9 +270,10 @@ private:
     RepairOptions options_;
     RunOptions o_;
     std::vector<size_t> applicable_, screen_;
-    size_t student_passing_ = 0, student_screen_px_ = 0, renders_ = 0;
+    size_t student_passing_ = 0, renders_ = 0;
     std::set<std::string> seen_;
     Stopwatch wall_;
+    double cpu_at_start_ = process_cpu_now();
 };
 
 }  // namespace

@@ -20,12 +20,18 @@
 
 namespace glint {
 
+// The budget counts work, not time, so that the answer (fix, closer or
+// none) is the same on an idle machine and a loaded one: a case render (one
+// candidate rendered and judged on one case) is the unit. The time caps are
+// only the safety net under --timeout: a search they stop says so
+// (RepairResult::capped), and its answer may then depend on the load.
 struct RepairOptions {
-    double wall_budget_s = 8.0;  // the search stops trying new candidates after this
-    double cpu_limit_s = 0.0;    // the child's CPU limit (--timeout): the search stops at 80 % of it; 0 = none
-    size_t max_compiled = 200;   // single edits compiled at most
-    size_t max_pairs = 30;       // two-edit repairs tried at most
-    size_t screen_cases = 3;     // failing cases a candidate must pass before it runs on every case
+    size_t max_renders = 150;   // case renders the search makes at most (--fix-budget)
+    size_t max_compiled = 200;  // single edits compiled at most
+    size_t max_pairs = 30;      // two-edit repairs tried at most
+    size_t screen_cases = 3;    // failing cases a candidate must pass before it runs on every case
+    double cpu_limit_s = 0.0;   // the child's CPU limit (--timeout): the search stops at 80 % of it; 0 = none
+    double wall_cap_s = 0.0;    // wall seconds of search at most (--timeout's seconds); 0 = none
 };
 
 std::optional<RepairResult> repair_search(const GroupRun& run, const RepairOptions& options = {});

@@ -27,9 +27,13 @@ std::string fix_text(const RunReport& r) {
     if (r.repair->fix)
         return fmt::format("fix: {} — with {} all {} cases pass", changes_text(*r.repair->fix), change,
                            r.repair->fix->cases_total);
+    // A time cap (the safety net under --timeout) ended the search, not its
+    // work budget: a fix may exist that it did not reach, and the load decided.
+    const std::string capped = r.repair->capped ? fmt::format(" (the search stopped early: {})", r.repair->stopped) : "";
     if (r.repair->closer)
-        return fmt::format("closer: {} — with {} {} of {} cases pass (not yet a fix)", changes_text(*r.repair->closer),
-                           change, r.repair->closer->cases_passing, r.repair->closer->cases_total);
+        return fmt::format("closer: {} — with {} {} of {} cases pass (not yet a fix){}", changes_text(*r.repair->closer),
+                           change, r.repair->closer->cases_passing, r.repair->closer->cases_total, capped);
+    if (r.repair->capped) return "fix: none found" + capped;
     return "";
 }
 

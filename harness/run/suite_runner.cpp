@@ -119,7 +119,9 @@ void run_group(const SuiteGroup& g, const RunOptions& options, RunReport& report
     };
     const bool failed = std::any_of(outcomes.begin(), outcomes.end(), [](const auto& o) { return o.verdict == Verdict::failed; });
     if (!failed || !std::all_of(outcomes.begin(), outcomes.end(), judged) || outcomes.size() != g.cases.size()) return;
-    std::optional<RepairResult> repair = options.after_failing_group(GroupRun{g, *shader, outcomes, memos, renderer, options, cpu_at_start});
+    const std::optional<Diagnosis> diagnosis = run_diagnosis(std::span(&report.shaders.back(), 1), outcomes);
+    std::optional<RepairResult> repair =
+        options.after_failing_group(GroupRun{g, *shader, outcomes, memos, renderer, options, diagnosis, cpu_at_start});
     if (!repair) return;
     emit(options, {{"event", "repair"}, {"repair", repair_to_json(*repair, true)}});
     report.repair = std::move(repair);
@@ -205,6 +207,7 @@ void collect_group(const SuiteGroup& g, const ChildOutcome& child, RunReport& re
         RepairResult stopped = report.repair.value_or(RepairResult{});
         if (!report.repair || stopped.stopped.empty())
             stopped.stopped = fmt::format("the search was stopped: {}", child.describe());
+        stopped.capped = true;  // a limit, not the work budget, ended it
         report.repair = std::move(stopped);
         return;
     }

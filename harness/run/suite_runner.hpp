@@ -32,6 +32,9 @@ struct GroupRun {
     std::vector<JudgeMemo>& memos;             // parallel to group.cases
     GlRenderer& renderer;
     const RunOptions& options;  // the options the cases ran with
+    // The group's diagnosis, as the report's (run_diagnosis): the search tries
+    // the edits it names first, and never computes one of its own.
+    const std::optional<Diagnosis>& diagnosis;
     // This process's CPU seconds when the group started: a long-lived worker's
     // CPU limit is counted from there (isolate/worker_pool.cpp).
     double cpu_at_start_s = 0.0;

@@ -145,5 +145,46 @@ TEST(RepairCandidates, OverlappingEditsAreRefused) {
     EXPECT_THROW(apply_edits(pair(f), {swap, negate}), std::invalid_argument);
 }
 
+// The fragment head of the ambient tests: ka, objectColor and lightColor declared.
+const std::string kAmbientHead = "#version 300 es\nprecision highp float;\nuniform float ka;\nuniform float kd;\n"
+                                 "uniform vec3 objectColor;\nuniform vec3 lightColor;\nin float d;\nout vec4 c;\n";
+
+TEST(RepairCandidates, AddAmbientWhereNoStageReadsKa) {
+    const std::string f = kAmbientHead + "void main() {\n  vec3 r = (kd * d + 0.5) * lightColor;\n  c = vec4(r, 1.0);\n}\n";
+    const auto out = results(pair(f), {}, RepairEdit::add_ambient);
+    // Into the parenthesised sum, and onto the output's colour.
+    EXPECT_TRUE(has(out, kAmbientHead + "void main() {\n  vec3 r = (ka * objectColor + kd * d + 0.5) * lightColor;\n"
+                                        "  c = vec4(r, 1.0);\n}\n"));
+    EXPECT_TRUE(has(out, kAmbientHead + "void main() {\n  vec3 r = (kd * d + 0.5) * lightColor;\n"
+                                        "  c = vec4(r + ka * objectColor * lightColor, 1.0);\n}\n"));
+    // A shader that reads ka already has an ambient term: none is added.
+    const std::string g = kAmbientHead + "void main() { c = vec4((ka + kd * d) * objectColor * lightColor, 1.0); }\n";
+    EXPECT_TRUE(results(pair(g), {}, RepairEdit::add_ambient).empty());
+    // Nor where the shader declares no ambient coefficient (Lambert's uniforms).
+    const std::string h = "#version 300 es\nprecision highp float;\nuniform vec3 objectColor;\nin float d;\nout vec4 c;\n"
+                          "void main() { c = vec4((d + 0.5) * objectColor, 1.0); }\n";
+    EXPECT_TRUE(results(pair(h), {}, RepairEdit::add_ambient).empty());
+}
+
+TEST(RepairCandidates, AddAmbientInsideTheDiffuseFactor) {
+    const std::string f = kAmbientHead + "void main() { c = vec4(d * objectColor * lightColor, 1.0); }\n";
+    const auto out = results(pair(f), {}, RepairEdit::add_ambient);
+    EXPECT_TRUE(has(out, kAmbientHead + "void main() { c = vec4((ka + d) * objectColor * lightColor, 1.0); }\n"));
+}
+
+TEST(RepairCandidates, RemoveAmbientTermAndStatement) {
+    const std::string f = kAmbientHead + "void main() {\n  float Ia = ka;\n  vec3 r = (Ia + kd * d) * objectColor;\n"
+                                         "  r += Ia * objectColor * lightColor;\n  c = vec4(r, 1.0);\n}\n";
+    const auto out = results(pair(f), {}, RepairEdit::remove_ambient);
+    // The second ambient statement dropped, its line kept.
+    EXPECT_TRUE(has(out, kAmbientHead + "void main() {\n  float Ia = ka;\n  vec3 r = (Ia + kd * d) * objectColor;\n"
+                                        "  \n  c = vec4(r, 1.0);\n}\n"));
+    // The term of the sum dropped with its `+`.
+    EXPECT_TRUE(has(out, kAmbientHead + "void main() {\n  float Ia = ka;\n  vec3 r = (kd * d) * objectColor;\n"
+                                        "  r += Ia * objectColor * lightColor;\n  c = vec4(r, 1.0);\n}\n"));
+    // A term without an ambient read is never dropped.
+    for (const auto& s : out) EXPECT_NE(s.find("kd * d"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace glint
