@@ -44,7 +44,9 @@ struct CheckArgs {
     std::vector<std::string> binds, params;
     bool no_fix = false;     // --no-fix: no repair search after a failing check
     std::string fix_out;     // --fix-out DIR: the repaired pair, with the student's file names
-    size_t fix_budget = 150;  // --fix-budget: case renders the repair search makes at most (RepairOptions::max_renders)
+    // --fix-budget: case renders the repair search makes at most; kDefaultFixRenders
+    // (repair_search.hpp), repeated so that this light header need not include the search.
+    size_t fix_budget = 150;  // NOLINT(readability-magic-numbers): kDefaultFixRenders, see above
 };
 
 // check's options and positional arguments.

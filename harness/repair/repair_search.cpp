@@ -112,7 +112,8 @@ public:
         if (renders_ >= options_.max_renders)
             return fmt::format("it made its budget of {} case renders (--fix-budget)", options_.max_renders);
         capped = true;
-        if (options_.cpu_limit_s > 0 && process_cpu_now() - run_.cpu_at_start_s > 0.8 * options_.cpu_limit_s)
+        constexpr double kCpuShare = 0.8;  // of the child's CPU limit: the rest is left for writing the result
+        if (options_.cpu_limit_s > 0 && process_cpu_now() - run_.cpu_at_start_s > kCpuShare * options_.cpu_limit_s)
             return "the check's CPU time limit (--timeout) was near";
         if (options_.wall_cap_s > 0 && wall_.ms() > 1000.0 * options_.wall_cap_s)
             return fmt::format("it ran for --timeout's {:g} s of wall time", options_.wall_cap_s);

@@ -25,13 +25,19 @@ namespace glint {
 // candidate rendered and judged on one case) is the unit. The time caps are
 // only the safety net under --timeout: a search they stop says so
 // (RepairResult::capped), and its answer may then depend on the load.
+// The defaults: 150 renders keep every corpus fix (the latest found needed 155
+// renders, its last candidate begun under the budget) at ~6 s of CPU a search.
+constexpr size_t kDefaultFixRenders = 150;
+constexpr size_t kMaxCompiledEdits = 200;
+constexpr size_t kMaxEditPairs = 30;
+
 struct RepairOptions {
-    size_t max_renders = 150;   // case renders the search makes at most (--fix-budget)
-    size_t max_compiled = 200;  // single edits compiled at most
-    size_t max_pairs = 30;      // two-edit repairs tried at most
-    size_t screen_cases = 3;    // failing cases a candidate must pass before it runs on every case
-    double cpu_limit_s = 0.0;   // the child's CPU limit (--timeout): the search stops at 80 % of it; 0 = none
-    double wall_cap_s = 0.0;    // wall seconds of search at most (--timeout's seconds); 0 = none
+    size_t max_renders = kDefaultFixRenders;  // case renders the search makes at most (--fix-budget)
+    size_t max_compiled = kMaxCompiledEdits;  // single edits compiled at most
+    size_t max_pairs = kMaxEditPairs;         // two-edit repairs tried at most
+    size_t screen_cases = 3;                  // failing cases a candidate must pass before it runs on every case
+    double cpu_limit_s = 0.0;  // the child's CPU limit (--timeout): the search stops at 80 % of it; 0 = none
+    double wall_cap_s = 0.0;   // wall seconds of search at most (--timeout's seconds); 0 = none
 };
 
 std::optional<RepairResult> repair_search(const GroupRun& run, const RepairOptions& options = {});
