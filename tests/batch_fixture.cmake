@@ -10,7 +10,7 @@
 # ENTRIES (written by tests/cases.cmake) calls, once per entry,
 #   glint_entry(<verdict file> [RESULT <DIR/NAME>] [JSON <report>] [KEY VALUE]...)
 # with the keys of expectations.cmake (EXPECT, MATCH, DIAGNOSIS, FAILS, FIT,
-# FIX_FILE, WARNS, WARNS_GIVEN, WORDS_FILE, NO_DIAGNOSIS, PASSES). RESULT: a `glint batch` entry's
+# FIX_FILE, WARNS, WARNS_GIVEN, WORDS_FILE, NO_DIAGNOSIS, NO_FIX, PASSES). RESULT: a `glint batch` entry's
 # DIR/NAME.{exit,out,json}; without it, JSON is a report whose exit code is
 # the fixture's (PASSES).
 # The fixture fails only when the command's exit code is not EXPECT_RUN, or an
@@ -48,7 +48,7 @@ endif()
 set(GLINT_COLLECT_FAILURE TRUE)
 set(entries_failed 0)
 function(glint_entry verdict)
-  set(keys RESULT JSON EXPECT MATCH DIAGNOSIS FAILS FIT FIX_FILE WARNS WARNS_GIVEN WORDS_FILE NO_DIAGNOSIS PASSES)
+  set(keys RESULT JSON EXPECT MATCH DIAGNOSIS FAILS FIT FIX_FILE WARNS WARNS_GIVEN WORDS_FILE NO_DIAGNOSIS NO_FIX PASSES)
   # PARSE_ARGV keeps each value whole (a regex, a path), empty ones included.
   cmake_parse_arguments(PARSE_ARGV 1 E "" "${keys}" "")
   foreach(key IN LISTS keys)

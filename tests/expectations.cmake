@@ -9,6 +9,8 @@
 #              case's, median over the failing cases) must lie in [MIN, MAX]
 #   FIX_FILE   a corpus shader's fix.txt: the report's verified fix, one
 #              `FILE:LINE: BEFORE → AFTER` per change (FILE: shader.vert or shader.frag), or `none` (no fix found)
+#   NO_FIX     the report has no repair search at all (`repair_search` absent): a
+#              correct shader's check never searches, so it never gets a fix
 #   WARNS      shader warnings, "|"-separated, each a part of one of shaders[].warnings;
 #              with WARNS_GIVEN and WARNS empty: no shader warning at all
 #   WORDS_FILE a corpus shader's words.txt: the text output's `diagnosis:` and `change:` lines, exactly, in order
@@ -77,7 +79,7 @@ function(glint_check_expectations rc output)
     _glint_expectation_failed()
   endif()
   if(NOT DEFINED FAILS AND NOT DEFINED DIAGNOSIS AND NOT DEFINED FIT AND NOT DEFINED PASSES AND NOT DEFINED FIX_FILE
-     AND NOT DEFINED WARNS_GIVEN AND NOT DEFINED NO_DIAGNOSIS)
+     AND NOT DEFINED WARNS_GIVEN AND NOT DEFINED NO_DIAGNOSIS AND NOT DEFINED NO_FIX)
     return()
   endif()
   if(NOT EXISTS "${JSON}")
@@ -151,6 +153,13 @@ function(glint_check_expectations rc output)
     endif()
     if(NOT got STREQUAL want)
       set(_glint_failure "expected the fix\n${want}\ngot\n${got}")
+      _glint_expectation_failed()
+    endif()
+  endif()
+  if(DEFINED NO_FIX)
+    string(JSON search_type ERROR_VARIABLE no_search TYPE "${report}" repair_search)
+    if(NOT no_search AND search_type STREQUAL "OBJECT")
+      set(_glint_failure "a repair search ran; it must not for this shader")
       _glint_expectation_failed()
     endif()
   endif()
