@@ -36,7 +36,7 @@ const char* coverage_name(Coverage c) {
 
 std::string undefined_ops_text(uint8_t ops) {
     std::string out;
-    for (UndefinedOp op : {kNormalizeZero, kPowUndefined})
+    for (UndefinedOp op : {kNormalizeZero, kPowUndefined, kRoundingDecides})
         if (ops & op) out += (out.empty() ? "" : ", ") + undefined_op_name(op);
     return out;
 }

@@ -41,6 +41,7 @@ double median(std::vector<double> v) {
 std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, const Evidence& counts, size_t failing) {
     struct Tally {
         size_t cases = 0;
+        size_t unpredicted = 0;  // failing cases the mistake predicts too little of to be held to
         double worst_rmse = 0.0, closest = 0.0;
         double total_rmse = 0.0;
         std::string description, advice;
@@ -49,6 +50,7 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
     std::map<std::string, Tally> tally;
     for (const auto& c : cases) {
         if (!counts(c)) continue;
+        for (const auto& name : c.unpredicting) ++tally[name].unpredicted;
         for (const auto& m : c.explaining) {
             Tally& t = tally[m.name];
             ++t.cases;
@@ -63,8 +65,14 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
         }
     }
     std::vector<std::pair<std::string, Tally>> all;
-    for (auto& [name, t] : tally)
-        if (t.cases >= needed(failing)) all.emplace_back(name, t);
+    // A case a mistake cannot predict (fp32 rounding decides its image) is no
+    // evidence for or against it: the mistake needs three quarters of the rest,
+    // and, having left cases out, two cases at least.
+    for (auto& [name, t] : tally) {
+        const size_t judged = failing - std::min(failing, t.unpredicted);
+        const bool enough = t.unpredicted == 0 || t.cases >= 2;
+        if (judged > 0 && t.cases >= needed(judged) && enough) all.emplace_back(name, t);
+    }
     if (all.empty()) return std::nullopt;
     // The most cases explained first, then the closest match.
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {

@@ -40,6 +40,7 @@ struct CaseEvidence {
     // Of the covered pixels, the fraction whose raw output has alpha != 1
     // (ShaderLabWeb's canvas multiplies the colour by it three times).
     double alpha_not_one_fraction = 0.0;
+    std::vector<std::string> unpredicting;        // mistakes this case is no evidence for or against (judge.hpp)
 };
 
 std::optional<Diagnosis> combined_diagnosis(const std::vector<CaseEvidence>& cases);

@@ -11,6 +11,7 @@
 #include <glm/vector_relational.hpp>
 
 #include "diagnose/compact_sample.hpp"
+#include "reference/undefined_ops.hpp"
 #include "util/stopwatch.hpp"
 
 namespace glint {
@@ -48,6 +49,39 @@ std::vector<uint8_t> failing_candidates(const CompareResult& cmp, const RasterRe
         std::fill(mask.begin() + r.first[p], mask.begin() + r.first[p + 1], uint8_t(1));
     }
     return mask;
+}
+
+// A mistake's image is judged where the reference's is: the reference
+// decides where GLSL leaves a result undefined. The mistake keeps only its own
+// kRoundingDecides, where fp32 rounding, not the shader's formula, decides
+// its value (reference/undefined_ops.hpp): there it predicts nothing.
+void take_reference_undefined(ReferenceImage& shaded, const std::vector<uint8_t>& reference_undefined) {
+    std::vector<uint8_t> own = std::move(shaded.candidate_undefined);
+    shaded.candidate_undefined = reference_undefined;
+    const size_t n = std::min(own.size(), shaded.candidate_undefined.size());
+    for (size_t c = 0; c < n; ++c) shaded.candidate_undefined[c] |= uint8_t(own[c] & kRoundingDecides);
+}
+
+// A mistake that predicts only part of the image explains nothing: what it
+// leaves out could be anything. Past this fraction of the judged and
+// the object's pixels, it is not held to the image at all.
+constexpr double kMaxUnpredicted = 0.1;
+
+size_t unpredicted(const CompareMetrics& m, size_t reference_undefined) {
+    return m.undefined > reference_undefined ? m.undefined - reference_undefined : 0;
+}
+
+bool predicts_enough(const CompareMetrics& m, size_t reference_undefined) {
+    const size_t covered = m.full + m.partial;  // the background is no prediction of the object
+    return covered > 0 && double(unpredicted(m, reference_undefined)) <= kMaxUnpredicted * double(covered);
+}
+
+// The pixels a mistake leaves unpredicted are where its image is most
+// fragile, which may be just where the student's differs (a highlight): they
+// count as failing ones when the mistake is held to explains().
+void count_unpredicted_as_failing(MistakeMatch& match, const CompareMetrics& m, size_t reference_undefined) {
+    if (m.pixels == 0) return;
+    match.failing_fraction += double(unpredicted(m, reference_undefined)) / double(m.pixels);
 }
 
 bool closer(const CompareMetrics& a, const CompareMetrics& b) {
@@ -131,7 +165,7 @@ std::vector<Screened> screen(const Scene& scene, const RasterResult& raster, std
     const std::vector<uint8_t> undefined = undefined_from ? compact.gather(*undefined_from) : std::vector<uint8_t>{};
     std::vector<Screened> out(fs.size());
     for_each_shaded(scene, compact.raster, fs, nullptr, [&](size_t i, ReferenceImage&& shaded) {
-        if (undefined_from) shaded.candidate_undefined = undefined;
+        if (undefined_from) take_reference_undefined(shaded, undefined);
         out[i].all = compare_images(compact.student, shaded, tolerance, spread_here, nan_output, &compact.all).metrics;
         if (on_grid)
             out[i].grid = compare_images(compact.student, shaded, tolerance, spread_here, nan_output, &grid).metrics;
@@ -404,12 +438,23 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
         if (worth_a_full_look(screened[i].all, closest_on_sample)) promising.push_back(mistakes[i]);
     std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
     for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
-        shaded.candidate_undefined = ref0.candidate_undefined;
+        take_reference_undefined(shaded, ref0.candidate_undefined);
         // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
         const CompareResult mc = compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan);
+        if (!predicts_enough(mc.metrics, cmp[0].metrics.undefined)) {
+            if (std::find(j.unpredicting.begin(), j.unpredicting.end(), promising[i].name) == j.unpredicting.end())
+                j.unpredicting.push_back(promising[i].name);
+            return;
+        }
         MistakeMatch match{promising[i].name, promising[i].description, mc.metrics.rmse, mc.metrics.failing_fraction,
                            promising[i].advice, promising[i].undone_by};
+        count_unpredicted_as_failing(match, mc.metrics, cmp[0].metrics.undefined);
         if (!explains(match, j.closest_variant)) return;
+        // Unpredicted pixels are not judged, so the RMSE cannot see them: a
+        // mistake leaving some out must also be closer by its failing pixels.
+        if (unpredicted(mc.metrics, cmp[0].metrics.undefined) > 0 &&
+            !(match.failing_fraction <= kExplainRatio * j.closest_variant.failing_fraction))
+            return;
         auto it = best.find(match.name);
         if (it == best.end() || match.rmse < it->second.rmse) best[match.name] = match;
     }, &vertices);

@@ -38,6 +38,9 @@ struct Judgement {
     ReferenceImage reference;       // the image `result` is against
     CompareMetrics closest_variant; // failed: the closest accepted formulation's own figures
     std::vector<MistakeMatch> explaining;  // mistakes that explain the image, best first (failed cases only)
+    // Mistakes that predict too little of this image to be held to it (fp32
+    // rounding decides the rest: reference/undefined_ops.hpp): no evidence either way.
+    std::vector<std::string> unpredicting;
     std::optional<ParameterFit> fit;       // failed cases only
     double reference_ms = 0.0;      // rasterising and shading the accepted formulations
     double compare_ms = 0.0;        // comparing against them

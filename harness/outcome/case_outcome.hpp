@@ -47,6 +47,7 @@ struct CaseOutcome {
     double closest_variant_rmse = 0.0;            // failed: the closest accepted formulation's own figures
     double closest_variant_failing_fraction = 0.0;
     std::vector<MistakeMatch> explaining;  // known mistakes that explain a failing image
+    std::vector<std::string> unpredicting; // mistakes that predict too little of it to be judged (judge.hpp)
     std::optional<ParameterFit> fit;       // failed: the material parameters that explain the image best
     Tolerance tolerance;
     CompareMetrics metrics;          // passed: against the matched formulation; failed: against the reference

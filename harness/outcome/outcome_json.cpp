@@ -107,6 +107,7 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
                                   {"undone_by", edit_names(m.undone_by)}, {"rmse_lsb", m.rmse},
                                   {"failing_fraction", m.failing_fraction}});
         j["explained_by"] = explaining;
+        if (!c.unpredicting.empty()) j["unpredicted_by"] = c.unpredicting;
         j["tolerance"] = {{"lsb", c.tolerance.lsb}, {"max_failing_pixels", c.tolerance.max_failing_pixels},
                           {"coverage_margin_px", c.tolerance.coverage_margin}};
         j["metrics"] = {{"pixels", m.pixels},
@@ -266,6 +267,7 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
         c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
                                 e.value("failing_fraction", 0.0), e.value("advice", ""),
                                 edits_from_names(e.value("undone_by", std::vector<std::string>{}))});
+    c.unpredicting = j.value("unpredicted_by", std::vector<std::string>{});
     if (const auto it = j.find("shown_rgba8"); it != j.end() && it->is_object()) {
         const int w = it->value("width", 0), h = it->value("height", 0);
         const std::vector<uint8_t> bytes = decode_base64(it->value("base64", ""));

@@ -371,6 +371,17 @@ std::vector<Formulation> mistake_catalogue(Task task) {
              "take the derivatives of the world-space position passed from the vertex shader",
              {E::swap_variable}},
             [](Formulation& f) { f.geometry.face_normal = FaceNormal::window_derivative; });
+        // Both ways the vertex stage may pass the normal: normalised or not
+        // (they differ under a non-uniform scale, where M^-T n is not unit).
+        for (const bool normalised : {false, true})
+            add("face-normal-from-normal-derivatives",
+                {"the face normal comes from the derivatives of the interpolated normal, cross(dFdx(normal), dFdy(normal)), instead of the position's: it points the right way only where the surface curves like a sphere",
+                 "take the derivatives of the world-space position instead: normalize(cross(dFdx(position), dFdy(position)))",
+                 {E::swap_variable}},
+                [normalised](Formulation& f) {
+                    f.geometry.face_normal = FaceNormal::normal_derivative;
+                    f.geometry.normal_normalised_per_vertex = normalised;
+                });
         add("face-normal-not-normalised",
             {"the face normal cross(dFdx(p), dFdy(p)) is not normalised, and its length is tiny",
              "normalise it: normalize(cross(dFdx(p), dFdy(p)))",

@@ -33,6 +33,7 @@ enum class FaceNormal {
     interpolated,      // the smooth vertex normal, as Phong would use it
     provoking_vertex,  // the last vertex's normal through a `flat` varying
     window_derivative, // cross(dFdx(gl_FragCoord.xyz), dFdy(...)): the window-space plane's normal, used as a world one
+    normal_derivative, // cross(dFdx(vNormal), dFdy(vNormal)): the derivatives of the interpolated vertex normal
 };
 
 // Which way the flat task's face normal points; one of these, as a shader

@@ -1,5 +1,9 @@
 #include "reference/shading_samples.hpp"
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -12,6 +16,13 @@ namespace {
 // Candidates per chunk of work at least: below a few thousand, a second
 // thread costs more than it saves.
 constexpr size_t kGrain = 4096;
+// The flat task's face normal from the derivatives of the normal varying
+// (normal_derivative_turn): the ulps of |N| a quad's fp32 difference of the
+// interpolated normal may be off by (each of its two values a rounding or
+// two of the interpolation and the perspective divide), and the shown error
+// (LSB) that turn may cause before the mistake declines to predict the face.
+constexpr int kInterpolationUlps = 4;
+constexpr double kRoundingLsb = 0.25;
 }  // namespace
 
 template <typename T>
@@ -54,6 +65,11 @@ ShadingSamples<T>::ShadingSamples(const Scene& scene, const RasterResult& raster
     eye_ = Vec3<T>(scene.camera_position());
     perspective_ = scene.camera.projection == Projection::perspective;
     view_ = glm::mat<4, 4, T>(scene.view_matrix());
+    // A channel's slope in the normal's angle: kd for I_d, and at most about
+    // sqrt(s) for cos^s (s sin cos^(s-1), largest near 1/sqrt(s) off the peak).
+    const T light = std::max({in_.light_color.x, in_.light_color.y, in_.light_color.z, T(0)});
+    const T object = std::max({in_.object_color.x, in_.object_color.y, in_.object_color.z, T(0)});
+    colour_per_radian_ = T(255) * light * (in_.kd * object + in_.ks * std::sqrt(std::max(in_.shininess, T(1))));
     colour_flat_ = stage_ == EvaluationStage::per_vertex && g_.colour_flat;
     evaluate_vertices(scene, cache);
     if (stage_ != EvaluationStage::per_vertex) evaluate_candidates(only, samples_, undefined_);
@@ -107,8 +123,7 @@ VertexData<T> ShadingSamples<T>::transform_vertices(const Scene& scene) const {
             }
         }
         if (g_.normal_in_view_space) v.normal[i] = view_rotation_ * v.normal[i];
-        if (g_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment)
-            v.normal[i] = glsl_normalize(v.normal[i]);
+        if (normalise_vertex_normals()) v.normal[i] = glsl_normalize(v.normal[i]);
         v.undefined[i] = scope.ops();
     }
     return v;
@@ -116,8 +131,7 @@ VertexData<T> ShadingSamples<T>::transform_vertices(const Scene& scene) const {
 
 template <typename T>
 void ShadingSamples<T>::evaluate_vertices(const Scene& scene, VertexCache<T>* cache) {
-    const typename VertexCache<T>::Key key{g_.normal_transform, g_.normal_in_view_space,
-                                           g_.normal_normalised_per_vertex && stage_ == EvaluationStage::per_fragment,
+    const typename VertexCache<T>::Key key{g_.normal_transform, g_.normal_in_view_space, normalise_vertex_normals(),
                                            jitter_.k};
     const auto make = [&] { return transform_vertices(scene); };
     vertices_ = cache ? cache->get(key, make) : std::make_shared<const VertexData<T>>(make());
@@ -160,6 +174,7 @@ Vec3<T> ShadingSamples<T>::face_normal(uint32_t triangle, const Vec3<T>& p, cons
         case FaceNormal::interpolated: n = glsl_normalize(smooth); break;
         case FaceNormal::provoking_vertex: n = glsl_normalize(vertices_->normal[tri[2]]); break;
         case FaceNormal::window_derivative: n = window_face_normal(tri); break;
+        case FaceNormal::normal_derivative: n = normal_derivative_face_normal(tri, p); break;
         case FaceNormal::derivative: {
             n = glsl_normalize(glm::cross(vertices_->world[tri[1]] - vertices_->world[tri[0]], vertices_->world[tri[2]] - vertices_->world[tri[0]]));
             // The side the viewer sees is geometry: the real eye, whatever camera the shader believes in.
@@ -209,6 +224,71 @@ Vec3<T> ShadingSamples<T>::window_face_normal(const uint32_t* tri) const {
     Vec3<T> n = glm::cross(window[1] - window[0], window[2] - window[0]);
     if (n.z < T(0)) n = -n;
     return glsl_normalize(n);
+}
+
+// Whether the vertex stage normalises the normal it passes on: a per-fragment
+// task's variant, or the flat task's face normal taken from that varying's derivatives.
+template <typename T>
+bool ShadingSamples<T>::normalise_vertex_normals() const {
+    if (!g_.normal_normalised_per_vertex) return false;
+    return stage_ == EvaluationStage::per_fragment ||
+           (stage_ == EvaluationStage::per_face && g_.face_normal == FaceNormal::normal_derivative);
+}
+
+// cross(dFdx(N), dFdy(N)) of the interpolated vertex normal N = sum w_i n_i.
+// A quad's difference of a perspective-correct varying is that of its
+// barycentric weights, dN = sum dw_i n_i with sum dw_i = 0, on whichever pixel
+// pair the GPU differences (coarse or fine, a covered pixel or a helper past
+// the edge, where the same plane equations extrapolate). So
+//   cross(dN_x, dN_y) = det(dw_x, dw_y) cross(n1 - n0, n2 - n0),
+// and the same determinant makes cross(dFdx(p), dFdy(p)) =
+// det(dw_x, dw_y) cross(p1 - p0, p2 - p0) face the viewer: the mistake's
+// normal is one direction per triangle, cross(n1 - n0, n2 - n0) on the side
+// the position's cross product takes. (On a sphere, n = p / r and it is the
+// right face normal; on a saddle it flips; where the normals do not vary,
+// it is normalize(0).) Where the GPU's fp32 differences decide the direction
+// instead (normal_derivative_turn), the triangle's pixels get kRoundingDecides.
+template <typename T>
+Vec3<T> ShadingSamples<T>::normal_derivative_face_normal(const uint32_t* tri, const Vec3<T>& p) const {
+    const std::vector<Vec3<T>>& w = vertices_->world;
+    const std::vector<Vec3<T>>& n = vertices_->normal;
+    const Vec3<T> geometric = glm::cross(w[tri[1]] - w[tri[0]], w[tri[2]] - w[tri[0]]);
+    const Vec3<T> towards = perspective_ ? eye_ - p : towards_viewer_;
+    const Vec3<T> c = glm::cross(n[tri[1]] - n[tri[0]], n[tri[2]] - n[tri[0]]);
+    if (normal_derivative_turn(tri) * colour_per_radian_ > T(kRoundingLsb)) {
+        UndefinedScope::record(kRoundingDecides);
+        return Vec3<T>(0, 0, 1);  // any unit vector: the pixel is not judged against it
+    }
+    return glsl_normalize(glm::dot(geometric, towards) < T(0) ? -c : c);
+}
+
+// About how far (radians) fp32 rounding may turn the GPU's cross(dFdx(N),
+// dFdy(N)) away from its exact direction. The GPU interpolates N per pixel in
+// fp32 (under perspective, N/w over 1/w), so each component of a quad's
+// difference carries a few ulps of |N| of error, against differences that
+// are only |n_k - n_0| over the triangle's size in pixels: the error turns
+// the cross product by about delta (|dN_x| + |dN_y|) / |dN_x x dN_y|. The
+// barycentric gradients are taken on screen (affine), which under perspective
+// is the triangle's mean; kRoundingLsb's margin covers the difference.
+template <typename T>
+T ShadingSamples<T>::normal_derivative_turn(const uint32_t* tri) const {
+    const std::vector<Vec3<T>>& n = vertices_->normal;
+    glm::vec<2, T> screen[3];
+    for (int k = 0; k < 3; ++k) {
+        const glm::vec<4, T> clip = clip_from_world_ * glm::vec<4, T>(vertices_->world[tri[k]], T(1));
+        if (!(clip.w > T(0))) return std::numeric_limits<T>::infinity();
+        screen[k] = {clip.x / clip.w * T(0.5) * viewport_.x, clip.y / clip.w * T(0.5) * viewport_.y};
+    }
+    const glm::vec<2, T> e1 = screen[1] - screen[0], e2 = screen[2] - screen[0];
+    const T area2 = e1.x * e2.y - e1.y * e2.x;  // twice the signed screen area, in pixels
+    const Vec3<T> dn1 = n[tri[1]] - n[tri[0]], dn2 = n[tri[2]] - n[tri[0]];
+    const T cross_length = glm::length(glm::cross(dn1, dn2)) / std::abs(area2);
+    if (!(cross_length > T(0))) return std::numeric_limits<T>::infinity();
+    // d(w1, w2)/dx and /dy of the screen-affine barycentrics.
+    const Vec3<T> dx = (e2.y * dn1 - e1.y * dn2) / area2, dy = (e1.x * dn2 - e2.x * dn1) / area2;
+    const T largest = std::max({glm::length(n[tri[0]]), glm::length(n[tri[1]]), glm::length(n[tri[2]])});
+    const T delta = T(kInterpolationUlps) * T(std::numeric_limits<float>::epsilon()) * largest;
+    return delta * (glm::length(dx) + glm::length(dy)) / cross_length;
 }
 
 template <typename T>

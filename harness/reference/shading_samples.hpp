@@ -113,6 +113,9 @@ private:
                              std::vector<uint8_t>& undefined) const;
     const std::vector<Vec3<T>>& lighting_positions() const;  // the vertex positions l and v are measured from
     Vec3<T> window_face_normal(const uint32_t* tri) const;
+    Vec3<T> normal_derivative_face_normal(const uint32_t* tri, const Vec3<T>& p) const;
+    T normal_derivative_turn(const uint32_t* tri) const;
+    bool normalise_vertex_normals() const;
     SurfacePoint<T> fragment_point(const Candidate& c) const;
     Vec3<T> face_normal(uint32_t triangle, const Vec3<T>& p, const Vec3<T>& smooth) const;
     T derivative_cross_length(const uint32_t* tri) const;
@@ -131,6 +134,7 @@ private:
     glm::mat<4, 4, T> view_{1};
     Mat3<T> view_rotation_{1}, model_transpose_{1};
     bool model_mirrors_ = false;
+    T colour_per_radian_ = 0;  // about the most a shown channel moves (LSB) as the normal turns by a radian
     glm::mat<4, 4, T> clip_from_world_{1};
     glm::vec<2, T> viewport_{0};
     std::shared_ptr<const VertexData<T>> vertices_;

@@ -11,6 +11,11 @@ namespace glint {
 enum UndefinedOp : uint8_t {
     kNormalizeZero = 1 << 0,   // normalize() of a zero vector (incl. a zero-area face normal, l + v = 0)
     kPowUndefined = 1 << 1,    // pow(x, y) with x < 0, or x = 0 and y <= 0
+    // Not GLSL's but a formulation's own: fp32 rounding decides the value (the
+    // derivatives of a varying that hardly varies across the face), so the
+    // formulation predicts nothing there. Only a mistake sets it; the judge
+    // keeps it for that mistake (diagnose/judge.cpp).
+    kRoundingDecides = 1 << 2,
 };
 
 std::string undefined_op_name(UndefinedOp op);

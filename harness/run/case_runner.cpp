@@ -182,6 +182,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
         out.closest_variant_rmse = j.closest_variant.rmse;
         out.closest_variant_failing_fraction = j.closest_variant.failing_fraction;
         out.explaining = j.explaining;
+        out.unpredicting = j.unpredicting;
         out.fit = j.fit;
         out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (undrawn > size_t(c.tolerance.max_failing_pixels)) {

@@ -16,6 +16,7 @@ add_executable(glint_unit_tests
   explains_test.cpp
   compact_sample_test.cpp
   combined_diagnosis_test.cpp
+  normal_derivative_test.cpp
   catalogue_words_test.cpp
   parameter_fit_test.cpp
   parallel_test.cpp

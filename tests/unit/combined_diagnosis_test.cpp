@@ -162,5 +162,34 @@ TEST(CombinedDiagnosis, AStructuralMistakeBeatsTheFit) {
     EXPECT_EQ(d->fit_text, "");
 }
 
+// A case a mistake predicts too little of (judge.hpp's unpredicting: fp32
+// rounding decides its image) is no evidence for or against that mistake, and
+// only that mistake: three quarters of the rest, and two cases at least.
+TEST(CombinedDiagnosis, CasesAMistakeCannotPredictAreLeftOutForItAlone) {
+    std::vector<CaseEvidence> cases = cases_explained_by("normal-derivatives", 3, 6);
+    EXPECT_FALSE(combined_diagnosis(cases));  // 3 of 6
+    for (size_t i = 3; i < 6; ++i) cases[i].unpredicting = {"normal-derivatives"};
+    const auto d = combined_diagnosis(cases);  // 3 of the 3 it predicts
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->name, "normal-derivatives");
+    // Left out for another mistake, they still count against this one.
+    for (size_t i = 3; i < 6; ++i) cases[i].unpredicting = {"something-else"};
+    EXPECT_FALSE(combined_diagnosis(cases));
+}
+
+TEST(CombinedDiagnosis, AMistakeThatPredictsOneCaseOnlyIsNotNamed) {
+    std::vector<CaseEvidence> cases = cases_explained_by("normal-derivatives", 1, 4);
+    for (size_t i = 1; i < 4; ++i) cases[i].unpredicting = {"normal-derivatives"};
+    EXPECT_FALSE(combined_diagnosis(cases));
+    // Predicting none of them, it explains nothing.
+    cases[0].explaining.clear();
+    cases[0].unpredicting = {"normal-derivatives"};
+    EXPECT_FALSE(combined_diagnosis(cases));
+    // Two predicted and explained, two left out: named.
+    std::vector<CaseEvidence> two = cases_explained_by("normal-derivatives", 2, 4);
+    for (size_t i = 2; i < 4; ++i) two[i].unpredicting = {"normal-derivatives"};
+    EXPECT_TRUE(combined_diagnosis(two));
+}
+
 }  // namespace
 }  // namespace glint
