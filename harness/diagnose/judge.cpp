@@ -72,8 +72,9 @@ size_t unpredicted(const CompareMetrics& m, size_t reference_undefined) {
 }
 
 bool predicts_enough(const CompareMetrics& m, size_t reference_undefined) {
+    const size_t left_out = unpredicted(m, reference_undefined);
     const size_t covered = m.full + m.partial;  // the background is no prediction of the object
-    return covered > 0 && double(unpredicted(m, reference_undefined)) <= kMaxUnpredicted * double(covered);
+    return left_out == 0 || double(left_out) <= kMaxUnpredicted * double(covered);
 }
 
 // The pixels a mistake leaves unpredicted are where its image is most
