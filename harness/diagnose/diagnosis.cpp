@@ -118,15 +118,20 @@ struct FitSummary {
     double ambient = 0.0;    // ambient_added: the fitted ambient coefficient (median)
 };
 
-// Within 15 % of the median: the same number from case to case.
-bool agrees(double x, double m) { return std::abs(x - m) <= 0.15 * std::max(std::abs(m), 0.1); }
+// Within 15 % of the median (of 0.1 at least, for a median near 0): the same number from case to case.
+constexpr double kAgreeing = 0.15;
+constexpr double kAgreeingFloor = 0.1;
+bool agrees(double x, double m) { return std::abs(x - m) <= kAgreeing * std::max(std::abs(m), kAgreeingFloor); }
+
+// The cases' shininess varies when the largest is half as large again as the smallest.
+constexpr double kShininessVaries = 1.5;
 
 // A hard-coded exponent: the cases' shininess varies (by half or more) but the
 // fitted exponent is one absolute number in three quarters of them.
 std::optional<double> hard_coded_exponent(const std::vector<double>& fitted, const std::vector<double>& expected) {
     if (fitted.size() < 2) return std::nullopt;
     const auto [lo, hi] = std::minmax_element(expected.begin(), expected.end());
-    if (*hi < 1.5 * *lo) return std::nullopt;
+    if (*hi < kShininessVaries * *lo) return std::nullopt;
     const double m = median(fitted);
     const size_t agreeing = size_t(std::count_if(fitted.begin(), fitted.end(), [&](double f) { return agrees(f, m); }));
     if (agreeing < needed(fitted.size())) return std::nullopt;

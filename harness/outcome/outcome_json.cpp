@@ -14,6 +14,7 @@ namespace {
 
 std::vector<std::string> edit_names(const std::vector<RepairEdit>& edits) {
     std::vector<std::string> out;
+    out.reserve(edits.size());
     for (const RepairEdit e : edits) out.emplace_back(repair_edit_name(e));
     return out;
 }
@@ -23,6 +24,26 @@ std::vector<RepairEdit> edits_from_names(const std::vector<std::string>& names) 
     for (const auto& n : names)
         if (const auto e = parse_repair_edit(n)) out.push_back(*e);
     return out;
+}
+
+// The catalogue's mistakes a failing case met: those explaining it, and those
+// predicting too little of it to be held to it (written only when there are any).
+void write_mistakes(const CaseOutcome& c, nlohmann::json& j) {
+    nlohmann::json explaining = nlohmann::json::array();
+    for (const auto& m : c.explaining)
+        explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"advice", m.advice},
+                              {"undone_by", edit_names(m.undone_by)}, {"rmse_lsb", m.rmse},
+                              {"failing_fraction", m.failing_fraction}});
+    j["explained_by"] = explaining;
+    if (!c.unpredicting.empty()) j["unpredicted_by"] = c.unpredicting;
+}
+
+void read_mistakes(const nlohmann::json& j, CaseOutcome& c) {
+    for (const auto& e : j.value("explained_by", nlohmann::json::array()))
+        c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
+                                e.value("failing_fraction", 0.0), e.value("advice", ""),
+                                edits_from_names(e.value("undone_by", std::vector<std::string>{}))});
+    c.unpredicting = j.value("unpredicted_by", std::vector<std::string>{});
 }
 
 static_assert(sizeof(Rgba8) == 4, "the shown image crosses the pipe as packed RGBA8");
@@ -101,13 +122,7 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
         j["closest_variant_rmse_lsb"] = c.closest_variant_rmse;
         j["closest_variant_failing_fraction"] = c.closest_variant_failing_fraction;
         if (c.fit) j["fit"] = fit_json(*c.fit);
-        nlohmann::json explaining = nlohmann::json::array();
-        for (const auto& m : c.explaining)
-            explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"advice", m.advice},
-                                  {"undone_by", edit_names(m.undone_by)}, {"rmse_lsb", m.rmse},
-                                  {"failing_fraction", m.failing_fraction}});
-        j["explained_by"] = explaining;
-        if (!c.unpredicting.empty()) j["unpredicted_by"] = c.unpredicting;
+        write_mistakes(c, j);
         j["tolerance"] = {{"lsb", c.tolerance.lsb}, {"max_failing_pixels", c.tolerance.max_failing_pixels},
                           {"coverage_margin_px", c.tolerance.coverage_margin}};
         j["metrics"] = {{"pixels", m.pixels},
@@ -263,11 +278,7 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
             c.metrics.first_failures.push_back(r);
         }
     }
-    for (const auto& e : j.value("explained_by", nlohmann::json::array()))
-        c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
-                                e.value("failing_fraction", 0.0), e.value("advice", ""),
-                                edits_from_names(e.value("undone_by", std::vector<std::string>{}))});
-    c.unpredicting = j.value("unpredicted_by", std::vector<std::string>{});
+    read_mistakes(j, c);
     if (const auto it = j.find("shown_rgba8"); it != j.end() && it->is_object()) {
         const int w = it->value("width", 0), h = it->value("height", 0);
         const std::vector<uint8_t> bytes = decode_base64(it->value("base64", ""));

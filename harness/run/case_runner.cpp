@@ -152,6 +152,21 @@ RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRen
     return rc;
 }
 
+// What the judgement says of the case, as the outcome records it (its figures
+// come later, against the reference the judgement names).
+static void take_judgement(CaseOutcome& out, const Judgement& j) {
+    out.times.reference_ms = j.reference_ms;
+    out.times.compare_ms = j.compare_ms;
+    out.times.diagnose_ms = j.diagnose_ms;
+    out.variant = j.variant;
+    out.closest_variant_rmse = j.closest_variant.rmse;
+    out.closest_variant_failing_fraction = j.closest_variant.failing_fraction;
+    out.explaining = j.explaining;
+    out.unpredicting = j.unpredicting;
+    out.fit = j.fit;
+    out.verdict = j.passed ? Verdict::passed : Verdict::failed;
+}
+
 CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& options, JudgeMemo* memo) {
     CaseOutcome out = std::move(rc.outcome);
     if (!rc.scene) return out;
@@ -163,9 +178,7 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
         out.raw = scan_raw(student.raw);
         const ParallelScope reference_threads(unsigned(options.reference_threads));
         Judgement j = judge(scene, student, c.tolerance, {options.diagnose, options.estimate_spread}, memo);
-        out.times.reference_ms = j.reference_ms;
-        out.times.compare_ms = j.compare_ms;
-        out.times.diagnose_ms = j.diagnose_ms;
+        take_judgement(out, j);
         const ReferenceImage& ref = j.reference;
         CompareResult& cmp = j.result;
 
@@ -178,13 +191,6 @@ CaseOutcome judge_case(RenderedCase&& rc, const CaseFile& c, const RunOptions& o
         const size_t undrawn = undrawn_pixels(*ref.raster, rendered.drawn);
 
         out.metrics = cmp.metrics;
-        out.variant = j.variant;
-        out.closest_variant_rmse = j.closest_variant.rmse;
-        out.closest_variant_failing_fraction = j.closest_variant.failing_fraction;
-        out.explaining = j.explaining;
-        out.unpredicting = j.unpredicting;
-        out.fit = j.fit;
-        out.verdict = j.passed ? Verdict::passed : Verdict::failed;
         if (undrawn > size_t(c.tolerance.max_failing_pixels)) {
             const std::string why = fmt::format("the object is not drawn at {} px it certainly covers (does the shader "
                                                 "discard, or put gl_Position where nothing is drawn?)", undrawn);

@@ -37,8 +37,10 @@ ParameterFit kd_fit(double kd_ratio) {
     return f;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): every call reads (name, explained, of failing), as the rule says it
 std::vector<CaseEvidence> cases_explained_by(const char* name, size_t explained, size_t failing) {
     std::vector<CaseEvidence> cases;
+    cases.reserve(failing);
     for (size_t i = 0; i < failing; ++i) cases.push_back(failing_case(i < explained ? std::vector{match(name)} : std::vector<MistakeMatch>{}));
     return cases;
 }
@@ -80,6 +82,7 @@ TEST(CombinedDiagnosis, CountsOnlyDecisiveCasesWhenThereAreAny) {
 TEST(CombinedDiagnosis, TwoMistakesExplainingAsWellLeaveOnlyCandidates) {
     const auto two = [](double a_rmse, double b_rmse) {
         std::vector<CaseEvidence> cases;
+        cases.reserve(2);
         for (int i = 0; i < 2; ++i) cases.push_back(failing_case({match("a", a_rmse), match("b", b_rmse)}));
         return combined_diagnosis(cases);
     };
@@ -96,6 +99,7 @@ TEST(CombinedDiagnosis, TwoMistakesExplainingAsWellLeaveOnlyCandidates) {
 
 TEST(CombinedDiagnosis, MoreCasesExplainedBeatsACloserMatch) {
     std::vector<CaseEvidence> cases;
+    cases.reserve(4);
     for (int i = 0; i < 4; ++i) cases.push_back(failing_case(i < 3 ? std::vector{match("a", 0.1), match("b", 2.0)} : std::vector{match("b", 2.0)}));
     const auto d = combined_diagnosis(cases);
     ASSERT_TRUE(d);
