@@ -38,6 +38,19 @@ void write_mistakes(const CaseOutcome& c, nlohmann::json& j) {
     if (!c.unpredicting.empty()) j["unpredicted_by"] = c.unpredicting;
 }
 
+PixelReport pixel_report_from_json(const nlohmann::json& p) {
+    PixelReport r;
+    r.x = p.value("x", 0);
+    r.y = p.value("y", 0);
+    r.coverage = p.value("coverage", "");
+    r.error = p.value("error_lsb", 0.0);
+    const auto e = p.value("expected", std::vector<double>{0, 0, 0});
+    const auto a = p.value("actual", std::vector<double>{0, 0, 0});
+    if (e.size() == 3) r.expected = {e[0], e[1], e[2]};
+    if (a.size() == 3) r.actual = {a[0], a[1], a[2]};
+    return r;
+}
+
 void read_mistakes(const nlohmann::json& j, CaseOutcome& c) {
     for (const auto& e : j.value("explained_by", nlohmann::json::array()))
         c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
@@ -265,18 +278,8 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
             c.metrics.none = m["coverage"].value("none", size_t(0));
         }
         c.metrics.passed = c.verdict == Verdict::passed;
-        for (const auto& p : m.value("first_failures", nlohmann::json::array())) {
-            PixelReport r;
-            r.x = p.value("x", 0);
-            r.y = p.value("y", 0);
-            r.coverage = p.value("coverage", "");
-            r.error = p.value("error_lsb", 0.0);
-            const auto e = p.value("expected", std::vector<double>{0, 0, 0});
-            const auto a = p.value("actual", std::vector<double>{0, 0, 0});
-            if (e.size() == 3) r.expected = {e[0], e[1], e[2]};
-            if (a.size() == 3) r.actual = {a[0], a[1], a[2]};
-            c.metrics.first_failures.push_back(r);
-        }
+        for (const auto& p : m.value("first_failures", nlohmann::json::array()))
+            c.metrics.first_failures.push_back(pixel_report_from_json(p));
     }
     read_mistakes(j, c);
     if (const auto it = j.find("shown_rgba8"); it != j.end() && it->is_object()) {
