@@ -41,6 +41,7 @@ double median(std::vector<double> v) {
 std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, const Evidence& counts, size_t failing) {
     struct Tally {
         size_t cases = 0;
+        size_t unpredicted = 0;  // failing cases the mistake predicts too little of to be held to
         double worst_rmse = 0.0, closest = 0.0;
         double total_rmse = 0.0;
         std::string description, advice;
@@ -49,6 +50,7 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
     std::map<std::string, Tally> tally;
     for (const auto& c : cases) {
         if (!counts(c)) continue;
+        for (const auto& name : c.unpredicting) ++tally[name].unpredicted;
         for (const auto& m : c.explaining) {
             Tally& t = tally[m.name];
             ++t.cases;
@@ -63,8 +65,14 @@ std::optional<Diagnosis> structural(const std::vector<CaseEvidence>& cases, cons
         }
     }
     std::vector<std::pair<std::string, Tally>> all;
-    for (auto& [name, t] : tally)
-        if (t.cases >= needed(failing)) all.emplace_back(name, t);
+    // A case a mistake cannot predict (fp32 rounding decides its image) is no
+    // evidence for or against it: the mistake needs three quarters of the rest,
+    // and, having left cases out, two cases at least.
+    for (auto& [name, t] : tally) {
+        const size_t judged = failing - std::min(failing, t.unpredicted);
+        const bool enough = t.unpredicted == 0 || t.cases >= 2;
+        if (judged > 0 && t.cases >= needed(judged) && enough) all.emplace_back(name, t);
+    }
     if (all.empty()) return std::nullopt;
     // The most cases explained first, then the closest match.
     std::sort(all.begin(), all.end(), [](const auto& a, const auto& b) {
@@ -110,18 +118,20 @@ struct FitSummary {
     double ambient = 0.0;    // ambient_added: the fitted ambient coefficient (median)
 };
 
-constexpr double kAgreeing = 0.15;   // within 15 % of the median: the same number from case to case
-constexpr double kAgreeFloor = 0.1;  // below this the median's 15 % is measured against 0.1
-constexpr double kVaryingBy = 1.5;   // the cases' shininess varies when the largest is 1.5 times the smallest
+// Within 15 % of the median (of 0.1 at least, for a median near 0): the same number from case to case.
+constexpr double kAgreeing = 0.15;
+constexpr double kAgreeingFloor = 0.1;
+bool agrees(double x, double m) { return std::abs(x - m) <= kAgreeing * std::max(std::abs(m), kAgreeingFloor); }
 
-bool agrees(double x, double m) { return std::abs(x - m) <= kAgreeing * std::max(std::abs(m), kAgreeFloor); }
+// The cases' shininess varies when the largest is half as large again as the smallest.
+constexpr double kShininessVaries = 1.5;
 
 // A hard-coded exponent: the cases' shininess varies (by half or more) but the
 // fitted exponent is one absolute number in three quarters of them.
 std::optional<double> hard_coded_exponent(const std::vector<double>& fitted, const std::vector<double>& expected) {
     if (fitted.size() < 2) return std::nullopt;
     const auto [lo, hi] = std::minmax_element(expected.begin(), expected.end());
-    if (*hi < kVaryingBy * *lo) return std::nullopt;
+    if (*hi < kShininessVaries * *lo) return std::nullopt;
     const double m = median(fitted);
     const size_t agreeing = size_t(std::count_if(fitted.begin(), fitted.end(), [&](double f) { return agrees(f, m); }));
     if (agreeing < needed(fitted.size())) return std::nullopt;

@@ -46,6 +46,39 @@ std::vector<RepairEdit> edits_from_names(const std::vector<std::string>& names) 
     return out;
 }
 
+// The catalogue's mistakes a failing case met: those explaining it, and those
+// predicting too little of it to be held to it (written only when there are any).
+void write_mistakes(const CaseOutcome& c, nlohmann::json& j) {
+    nlohmann::json explaining = nlohmann::json::array();
+    for (const auto& m : c.explaining)
+        explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"advice", m.advice},
+                              {"undone_by", edit_names(m.undone_by)}, {"rmse_lsb", m.rmse},
+                              {"failing_fraction", m.failing_fraction}});
+    j["explained_by"] = explaining;
+    if (!c.unpredicting.empty()) j["unpredicted_by"] = c.unpredicting;
+}
+
+PixelReport pixel_report_from_json(const nlohmann::json& p) {
+    PixelReport r;
+    r.x = p.value("x", 0);
+    r.y = p.value("y", 0);
+    r.coverage = p.value("coverage", "");
+    r.error = p.value("error_lsb", 0.0);
+    const auto e = p.value("expected", std::vector<double>{0, 0, 0});
+    const auto a = p.value("actual", std::vector<double>{0, 0, 0});
+    if (e.size() == 3) r.expected = {e[0], e[1], e[2]};
+    if (a.size() == 3) r.actual = {a[0], a[1], a[2]};
+    return r;
+}
+
+void read_mistakes(const nlohmann::json& j, CaseOutcome& c) {
+    for (const auto& e : j.value("explained_by", nlohmann::json::array()))
+        c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
+                                e.value("failing_fraction", 0.0), e.value("advice", ""),
+                                edits_from_names(e.value("undone_by", std::vector<std::string>{}))});
+    c.unpredicting = j.value("unpredicted_by", std::vector<std::string>{});
+}
+
 static_assert(sizeof(Rgba8) == 4, "the shown image crosses the pipe as packed RGBA8");
 
 nlohmann::json fit_json(const ParameterFit& f) {
@@ -122,12 +155,7 @@ nlohmann::json case_to_json(const CaseOutcome& c, bool with_shown) {
         j["closest_variant_rmse_lsb"] = c.closest_variant_rmse;
         j["closest_variant_failing_fraction"] = c.closest_variant_failing_fraction;
         if (c.fit) j["fit"] = fit_json(*c.fit);
-        nlohmann::json explaining = nlohmann::json::array();
-        for (const auto& m : c.explaining)
-            explaining.push_back({{"mistake", m.name}, {"description", m.description}, {"advice", m.advice},
-                                  {"undone_by", edit_names(m.undone_by)}, {"rmse_lsb", m.rmse},
-                                  {"failing_fraction", m.failing_fraction}});
-        j["explained_by"] = explaining;
+        write_mistakes(c, j);
         j["tolerance"] = {{"lsb", c.tolerance.lsb}, {"max_failing_pixels", c.tolerance.max_failing_pixels},
                           {"coverage_margin_px", c.tolerance.coverage_margin}};
         j["metrics"] = {{"pixels", m.pixels},
@@ -260,23 +288,10 @@ CaseOutcome case_from_json(const nlohmann::json& j) {
             c.metrics.none = m["coverage"].value("none", size_t(0));
         }
         c.metrics.passed = c.verdict == Verdict::passed;
-        for (const auto& p : m.value("first_failures", nlohmann::json::array())) {
-            PixelReport r;
-            r.x = p.value("x", 0);
-            r.y = p.value("y", 0);
-            r.coverage = p.value("coverage", "");
-            r.error = p.value("error_lsb", 0.0);
-            const auto e = p.value("expected", std::vector<double>{0, 0, 0});
-            const auto a = p.value("actual", std::vector<double>{0, 0, 0});
-            if (e.size() == 3) r.expected = {e[0], e[1], e[2]};
-            if (a.size() == 3) r.actual = {a[0], a[1], a[2]};
-            c.metrics.first_failures.push_back(r);
-        }
+        for (const auto& p : m.value("first_failures", nlohmann::json::array()))
+            c.metrics.first_failures.push_back(pixel_report_from_json(p));
     }
-    for (const auto& e : j.value("explained_by", nlohmann::json::array()))
-        c.explaining.push_back({e.value("mistake", ""), e.value("description", ""), e.value("rmse_lsb", 0.0),
-                                e.value("failing_fraction", 0.0), e.value("advice", ""),
-                                edits_from_names(e.value("undone_by", std::vector<std::string>{}))});
+    read_mistakes(j, c);
     if (const auto it = j.find("shown_rgba8"); it != j.end() && it->is_object()) {
         const int w = it->value("width", 0), h = it->value("height", 0);
         const std::vector<uint8_t> bytes = decode_base64(it->value("base64", ""));

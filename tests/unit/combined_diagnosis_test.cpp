@@ -37,8 +37,10 @@ ParameterFit kd_fit(double kd_ratio) {
     return f;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): every call reads (name, explained, of failing), as the rule says it
 std::vector<CaseEvidence> cases_explained_by(const char* name, size_t explained, size_t failing) {
     std::vector<CaseEvidence> cases;
+    cases.reserve(failing);
     for (size_t i = 0; i < failing; ++i) cases.push_back(failing_case(i < explained ? std::vector{match(name)} : std::vector<MistakeMatch>{}));
     return cases;
 }
@@ -80,6 +82,7 @@ TEST(CombinedDiagnosis, CountsOnlyDecisiveCasesWhenThereAreAny) {
 TEST(CombinedDiagnosis, TwoMistakesExplainingAsWellLeaveOnlyCandidates) {
     const auto two = [](double a_rmse, double b_rmse) {
         std::vector<CaseEvidence> cases;
+        cases.reserve(2);
         for (int i = 0; i < 2; ++i) cases.push_back(failing_case({match("a", a_rmse), match("b", b_rmse)}));
         return combined_diagnosis(cases);
     };
@@ -96,6 +99,7 @@ TEST(CombinedDiagnosis, TwoMistakesExplainingAsWellLeaveOnlyCandidates) {
 
 TEST(CombinedDiagnosis, MoreCasesExplainedBeatsACloserMatch) {
     std::vector<CaseEvidence> cases;
+    cases.reserve(4);
     for (int i = 0; i < 4; ++i) cases.push_back(failing_case(i < 3 ? std::vector{match("a", 0.1), match("b", 2.0)} : std::vector{match("b", 2.0)}));
     const auto d = combined_diagnosis(cases);
     ASSERT_TRUE(d);
@@ -160,6 +164,35 @@ TEST(CombinedDiagnosis, AStructuralMistakeBeatsTheFit) {
     // cause: neither JSON's diagnosis.fit nor the text carries them (issue 19).
     EXPECT_TRUE(d->fit_ratios.empty());
     EXPECT_EQ(d->fit_text, "");
+}
+
+// A case a mistake predicts too little of (judge.hpp's unpredicting: fp32
+// rounding decides its image) is no evidence for or against that mistake, and
+// only that mistake: three quarters of the rest, and two cases at least.
+TEST(CombinedDiagnosis, CasesAMistakeCannotPredictAreLeftOutForItAlone) {
+    std::vector<CaseEvidence> cases = cases_explained_by("normal-derivatives", 3, 6);
+    EXPECT_FALSE(combined_diagnosis(cases));  // 3 of 6
+    for (size_t i = 3; i < 6; ++i) cases[i].unpredicting = {"normal-derivatives"};
+    const auto d = combined_diagnosis(cases);  // 3 of the 3 it predicts
+    ASSERT_TRUE(d);
+    EXPECT_EQ(d->name, "normal-derivatives");
+    // Left out for another mistake, they still count against this one.
+    for (size_t i = 3; i < 6; ++i) cases[i].unpredicting = {"something-else"};
+    EXPECT_FALSE(combined_diagnosis(cases));
+}
+
+TEST(CombinedDiagnosis, AMistakeThatPredictsOneCaseOnlyIsNotNamed) {
+    std::vector<CaseEvidence> cases = cases_explained_by("normal-derivatives", 1, 4);
+    for (size_t i = 1; i < 4; ++i) cases[i].unpredicting = {"normal-derivatives"};
+    EXPECT_FALSE(combined_diagnosis(cases));
+    // Predicting none of them, it explains nothing.
+    cases[0].explaining.clear();
+    cases[0].unpredicting = {"normal-derivatives"};
+    EXPECT_FALSE(combined_diagnosis(cases));
+    // Two predicted and explained, two left out: named.
+    std::vector<CaseEvidence> two = cases_explained_by("normal-derivatives", 2, 4);
+    for (size_t i = 2; i < 4; ++i) two[i].unpredicting = {"normal-derivatives"};
+    EXPECT_TRUE(combined_diagnosis(two));
 }
 
 }  // namespace
