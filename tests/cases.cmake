@@ -443,6 +443,6 @@ set_property(TEST ${glint_sanitize_sample} APPEND PROPERTY LABELS sanitize-sampl
 # after pow, not before, passes on llvmpipe but its pow(negative, s) decides
 # judged pixels; the case fails with the operation, the line and the change.
 glint_cli_test(sanitizer-pow-verdict 1
-               "pow\\(x, y\\) with x < 0, or x = 0 and y <= 0 \\([^)]*pow-clamped-after/shader.vert:35\\) decides [0-9]+ px: undefined in GLSL, so a browser or GPU may show them otherwise — clamp the dot product before pow, as the handout hints"
+               "pow\\(x, y\\) with x < 0, or x = 0 and y <= 0 \\(shader.vert:35\\) decides [0-9]+ px: undefined in GLSL, so a browser or GPU may show them otherwise — clamp the dot product before pow, as the handout hints"
                check --task gouraud "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gouraud/buggy/pow-clamped-after/shader.vert"
                "${CMAKE_CURRENT_SOURCE_DIR}/corpus/gouraud/buggy/pow-clamped-after/shader.frag" --timeout 60 ${glint_root_args})

@@ -98,7 +98,10 @@ MistakeWords words_of(Deviation d) {
                     "make the exponent of pow the shininess uniform itself: not scaled, not another uniform",
                     {E::literal_to_uniform, E::swap_uniform}};
         case Deviation::specular_missing:
-            return {"the specular term is missing", "add the specular term ks * pow(max(dot(r, v), 0.0), shininess) * lightColor",
+            // words_of knows no task: the advice names both dot products.
+            return {"the specular term is missing",
+                    "add the specular term ks * pow(max(dot(r, v), 0.0), shininess) * lightColor (for Blinn-Phong, "
+                    "dot(n, h) with h = normalize(l + v))",
                     {E::add_factor}};
         case Deviation::specular_scaled:
             return {"the specular term has the wrong strength", "multiply the specular term by ks, and by nothing else",

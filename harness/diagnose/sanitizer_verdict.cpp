@@ -49,7 +49,8 @@ std::vector<SanitizerFinding> sanitizer_findings(const InstrumentedPair& instrum
 }
 
 std::string sanitizer_advice(const std::string& operation) {
-    if (operation == "pow") return "clamp the dot product before pow, as the handout hints (max(dot(r, v), 0.0))";
+    // Not dot(r, v): the same words serve Phong's and Blinn-Phong's dot product.
+    if (operation == "pow") return "clamp the dot product before pow, as the handout hints: pow(max(dot(...), 0.0), ...)";
     if (operation == "normalize") return "make sure the vector cannot be zero before normalize";
     if (operation == "inversesqrt") return "keep inversesqrt's argument above 0";
     if (operation == "sqrt") return "keep sqrt's argument at or above 0";

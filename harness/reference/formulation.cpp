@@ -327,7 +327,8 @@ std::vector<Formulation> mistake_catalogue(Task task) {
             [](Formulation& f) { f.composition.light_color_ignored = true; });
         add("pow-negative-base",
             {"pow() gets a negative base: the specular cosine is not clamped before the power, which GLSL leaves undefined (NaN)",
-             "clamp the cosine before the power: pow(max(dot(r, v), 0.0), shininess)",
+             half ? "clamp the cosine before the power: pow(max(dot(n, h), 0.0), shininess)"
+                  : "clamp the cosine before the power: pow(max(dot(r, v), 0.0), shininess)",
              {E::clamp_dot}},
             [](Formulation& f) { f.composition.unclamped_pow_base = true; });
     }
