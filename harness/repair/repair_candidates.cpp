@@ -352,6 +352,7 @@ void alpha_and_gamma(const Stream& s, Builder& b) {
 // The ambient term (add_ambient, remove_ambient). Its coefficient is a float
 // uniform named ka (or *ambient*); the handout's term is ka * objectColor *
 // lightColor (the reference: (ka + I_d) * objectColor * lightColor + ...).
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): reads as 'name has part', like string::find
 bool lower_has(std::string_view name, std::string_view part) {
     std::string low(name);
     std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return char(std::tolower(c)); });
@@ -455,6 +456,7 @@ size_t term_after(const Stream& s, size_t i) {
     return k > i ? k : npos;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a token range [a, b], first then last
 bool reads_any(const Stream& s, size_t a, size_t b, const std::vector<std::string>& names) {
     for (size_t k = a; k <= b && k < s.size(); ++k)
         if (s.ident(k) && is_read(s, k) && std::find(names.begin(), names.end(), s.at(k).spelling) != names.end())
@@ -462,6 +464,7 @@ bool reads_any(const Stream& s, size_t a, size_t b, const std::vector<std::strin
     return false;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a token range [a, b], first then last
 bool has_top_level(const Stream& s, size_t a, size_t b, std::string_view op) {
     for (size_t k = a; k <= b && k < s.size(); ++k) {
         if ((s.is(k, "(") || s.is(k, "[")) && s.partner(k) != npos) {
