@@ -111,6 +111,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
                 }
                 break;
             case 2: case 3: {
+                // Never open what is already there: a FIFO made earlier blocks the open
+                // for ever (libFuzzer's timeout), and a link would write through.
+                if (fs::exists(fs::symlink_status(at, ec))) break;
                 std::ofstream f(at, std::ios::binary);
                 const uint8_t content = r.byte();
                 if (content & 1) f << "#version 300 es\nvoid main() {}\n";
