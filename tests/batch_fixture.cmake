@@ -17,18 +17,7 @@
 # entry cannot be judged at all (an error of this script): an entry that
 # fails its expectations fails its own test, not the fixture.
 include("${CMAKE_CURRENT_LIST_DIR}/expectations.cmake")
-set(cmd)
-set(after_dashes FALSE)
-foreach(i RANGE 1 ${CMAKE_ARGC})
-  if(i EQUAL CMAKE_ARGC)
-    break()
-  endif()
-  if(after_dashes)
-    list(APPEND cmd "${CMAKE_ARGV${i}}")
-  elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
-    set(after_dashes TRUE)
-  endif()
-endforeach()
+glint_command_after_dashes(cmd)
 
 # First every verdict of an earlier run goes, so none can outlive a run that fails.
 function(glint_entry verdict)

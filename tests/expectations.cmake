@@ -53,6 +53,25 @@ function(glint_answer_lines text out)
   set(${out} "${joined}" PARENT_SCOPE)
 endfunction()
 
+# The command a `cmake -P script.cmake -- <command> <args>...` run was given:
+# every argument after the first "--", into `out` (expect_exit.cmake and
+# batch_fixture.cmake both take their command so).
+function(glint_command_after_dashes out)
+  set(cmd)
+  set(after_dashes FALSE)
+  foreach(i RANGE 1 ${CMAKE_ARGC})
+    if(i EQUAL CMAKE_ARGC)
+      break()
+    endif()
+    if(after_dashes)
+      list(APPEND cmd "${CMAKE_ARGV${i}}")
+    elseif("${CMAKE_ARGV${i}}" STREQUAL "--")
+      set(after_dashes TRUE)
+    endif()
+  endforeach()
+  set(${out} "${cmd}" PARENT_SCOPE)
+endfunction()
+
 function(glint_check_expectations rc output)
   if(DEFINED EXPECT AND NOT "${rc}" MATCHES "^(${EXPECT})$")
     set(_glint_failure "expected exit code ${EXPECT}, got ${rc}")
