@@ -8,12 +8,7 @@ include("${CMAKE_CURRENT_LIST_DIR}/require_chromium.cmake")
 if(chromium_missing)
   return()
 endif()
-file(REMOVE_RECURSE "${WORK}")
-set(root "${WORK}/root")
-file(COPY "${SOURCE}/shaders" DESTINATION "${root}")
-foreach(c sphere-point cube-offaxis-close)
-  file(COPY "${SOURCE}/cases/lambert/${c}.toml" DESTINATION "${root}/cases/lambert")
-endforeach()
+include("${CMAKE_CURRENT_LIST_DIR}/two_case_root.cmake")
 string(TIMESTAMP t0 "%s")
 execute_process(COMMAND "${GLINT}" check --task lambert "${root}/shaders/lambert.vert"
                         "${SOURCE}/tests/crosscheck/shaders/browser-endless.frag" --root "${root}" --timeout 5
