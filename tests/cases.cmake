@@ -114,8 +114,28 @@ function(json_string out value)
 endfunction()
 set(corpus_results "${CMAKE_CURRENT_BINARY_DIR}/corpus-results")
 file(GLOB glint_corpus_dirs LIST_DIRECTORIES true CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/corpus/*/*/*")
+# Each task's corpus runs as several shards, one `glint batch` each
+# (corpus-batch/<task>/<k>): one batch of a whole task was the longest test of
+# the suite (phong and blinn-phong 100-130 s idle, the repair searches most of
+# it), the floor of ctest's wall time at any -j, and the only work left while
+# the other core idled. A shader goes to shard (its index in the task mod the
+# shard count): the glob is sorted by category, so every shard gets its share
+# of the buggy shaders, which cost seconds each (the rest cost ~0.2 s).
+set(GLINT_CORPUS_SHARD_ENTRIES 32 CACHE STRING "corpus shaders per corpus-batch shard (a task gets ceil(n / this) shards)")
 set(corpus_tasks)
 set(corpus_fix_tasks)
+foreach(dir IN LISTS glint_corpus_dirs)
+  if(IS_DIRECTORY "${dir}")
+    file(RELATIVE_PATH rel "${CMAKE_CURRENT_SOURCE_DIR}/corpus" "${dir}")
+    string(REGEX REPLACE "/.*" "" task "${rel}")
+    string(REPLACE "-" "_" var "${task}")
+    if(NOT DEFINED corpus_count_${var})
+      set(corpus_count_${var} 0)
+      set(corpus_index_${var} 0)
+    endif()
+    math(EXPR corpus_count_${var} "${corpus_count_${var}} + 1")
+  endif()
+endforeach()
 foreach(dir IN LISTS glint_corpus_dirs)
   if(NOT IS_DIRECTORY "${dir}")
     continue()
@@ -124,6 +144,10 @@ foreach(dir IN LISTS glint_corpus_dirs)
   string(REPLACE "/" ";" parts "${rel}")
   list(GET parts 0 task)
   list(GET parts 1 category)
+  string(REPLACE "-" "_" var "${task}")
+  math(EXPR shards_${var} "(${corpus_count_${var}} + ${GLINT_CORPUS_SHARD_ENTRIES} - 1) / ${GLINT_CORPUS_SHARD_ENTRIES}")
+  math(EXPR shard "${corpus_index_${var}} % ${shards_${var}} + 1")
+  math(EXPR corpus_index_${var} "${corpus_index_${var}} + 1")
   if(category STREQUAL "valid")
     set(code 0)
   elseif(category STREQUAL "buggy")
@@ -199,14 +223,15 @@ foreach(dir IN LISTS glint_corpus_dirs)
       endforeach()
       string(JOIN ", " fix_json_args ${fix_json_args})
       json_string(quoted_fix_name "${rel}")
-      string(REPLACE "-" "_" fix_var "${task}")
-      list(APPEND corpus_fix_tasks "${task}")
+      # The repaired pair is written by this shader's shard: its recheck is in the same shard's fix batch.
+      set(fix_var "${var}_${shard}")
+      list(APPEND corpus_fix_tasks "${task}/${shard}")
       list(APPEND corpus_fix_entries_${fix_var} "{\"name\": ${quoted_fix_name}, \"args\": [${fix_json_args}]}")
       set(fixed_result "${corpus_results}-fixed/${rel}")
       glint_entry_line(line "${fixed_result}.verdict" RESULT "${fixed_result}" EXPECT 0)
       list(APPEND corpus_fix_verdicts_${fix_var} "${line}")
       add_test(NAME "corpus-fix/${rel}" COMMAND ${entry_verdict} "${fixed_result}.verdict" "${fixed_result}.out")
-      set_tests_properties("corpus-fix/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-fix-${task}")
+      set_tests_properties("corpus-fix/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-fix-${task}-${shard}")
     endif()
   endif()
   if(EXISTS "${dir}/warns.txt")
@@ -246,13 +271,14 @@ foreach(dir IN LISTS glint_corpus_dirs)
   string(JOIN ", " json_args ${json_args})
   json_string(quoted_name "${rel}")
   list(APPEND corpus_tasks "${task}")
-  string(REPLACE "-" "_" var "${task}")
   list(APPEND corpus_entries_${var} "{\"name\": ${quoted_name}, \"args\": [${json_args}]}")
+  list(APPEND corpus_entries_${var}_${shard} "{\"name\": ${quoted_name}, \"args\": [${json_args}]}")
   set(result "${corpus_results}/${rel}")
   glint_entry_line(line "${result}.verdict" RESULT "${result}" EXPECT ${code} ${expect_args})
-  list(APPEND corpus_verdicts_${var} "${line}")
+  list(APPEND corpus_verdicts_${var}_${shard} "${line}")
   add_test(NAME "corpus/${rel}" COMMAND ${entry_verdict} "${result}.verdict" "${result}.out")
-  set_tests_properties("corpus/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-${task}")
+  # Its own shard only: `ctest -R corpus/<task>/<category>/<name>` runs one shard, not the task.
+  set_tests_properties("corpus/${rel}" PROPERTIES FIXTURES_REQUIRED "corpus-${task}-${shard}")
 endforeach()
 # warns.txt's contract can fail: a warning the shader does not get, and "none" for one that gets two.
 foreach(contract "outputs-written-first;is read before it is written" "accumulate-uninitialised-outputs;")
@@ -319,38 +345,50 @@ set_tests_properties("corpus-contract/no-fix-on-a-searched-check" PROPERTIES FIX
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)
   string(REPLACE "-" "_" var "${task}")
+  # The whole task's list as well, for a rerun by hand (`glint batch corpus-lists/<task>.json --out DIR`)
+  # and the scripts that compare or pin a task's results; ctest runs the shards' lists.
   string(JOIN ",\n " entries ${corpus_entries_${var}})
-  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.json")
-  glint_write_if_changed("${list_file}" "[${entries}]\n")
-  string(JOIN "\n" verdicts ${corpus_verdicts_${var}})
-  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.entries.cmake")
-  glint_write_if_changed("${entries_file}" "${verdicts}\n")
-  add_test(NAME "corpus-batch/${task}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
-                   $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
-  # A task's whole corpus, diagnoses included, in one process: past the preset's per-test limit.
-  set_tests_properties("corpus-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-${task}" TIMEOUT 3600)
+  glint_write_if_changed("${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.json" "[${entries}]\n")
+  foreach(shard RANGE 1 ${shards_${var}})
+    string(JOIN ",\n " entries ${corpus_entries_${var}_${shard}})
+    set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}.json")
+    glint_write_if_changed("${list_file}" "[${entries}]\n")
+    string(JOIN "\n" verdicts ${corpus_verdicts_${var}_${shard}})
+    set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}.entries.cmake")
+    glint_write_if_changed("${entries_file}" "${verdicts}\n")
+    add_test(NAME "corpus-batch/${task}/${shard}"
+             COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
+                     -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
+                     $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
+    # corpus-<task> is the whole task (every shard), corpus-<task>-<k> one shard.
+    # COST: without ctest's cost data (a fresh clone, CI) the longest tests start first.
+    # TIMEOUT: diagnoses and repair searches of ~30 shaders in one process, past the preset's per-test limit.
+    set_tests_properties("corpus-batch/${task}/${shard}" PROPERTIES FIXTURES_SETUP "corpus-${task};corpus-${task}-${shard}"
+                         COST 30 TIMEOUT 1800)
+  endforeach()
 endforeach()
-# Every pinned fix, its repaired pair (written by corpus-batch/<task> with
-# --fix-out) checked again in one batch per task: each must pass.
+# Every pinned fix, its repaired pair (written by corpus-batch/<task>/<k> with
+# --fix-out) checked again in one batch per shard: each must pass.
 if(corpus_fix_tasks)
   list(REMOVE_DUPLICATES corpus_fix_tasks)
 endif()
-foreach(task IN LISTS corpus_fix_tasks)
-  string(REPLACE "-" "_" var "${task}")
+foreach(task_shard IN LISTS corpus_fix_tasks)
+  string(REPLACE "/" ";" parts "${task_shard}")
+  list(GET parts 0 task)
+  list(GET parts 1 shard)
+  string(REPLACE "-" "_" var "${task}_${shard}")
   string(JOIN ",\n " entries ${corpus_fix_entries_${var}})
-  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-fixed.json")
+  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}-fixed.json")
   glint_write_if_changed("${list_file}" "[${entries}]\n")
   string(JOIN "\n" verdicts ${corpus_fix_verdicts_${var}})
-  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-fixed.entries.cmake")
+  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}-fixed.entries.cmake")
   glint_write_if_changed("${entries_file}" "${verdicts}\n")
-  add_test(NAME "corpus-fix-batch/${task}"
+  add_test(NAME "corpus-fix-batch/${task}/${shard}"
            COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
                    -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
                    $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}-fixed")
-  set_tests_properties("corpus-fix-batch/${task}" PROPERTIES FIXTURES_SETUP "corpus-fix-${task}"
-                       FIXTURES_REQUIRED "corpus-${task}" TIMEOUT 3600)
+  set_tests_properties("corpus-fix-batch/${task}/${shard}" PROPERTIES FIXTURES_SETUP "corpus-fix-${task}-${shard}"
+                       FIXTURES_REQUIRED "corpus-${task}-${shard}" COST 5 TIMEOUT 1800)
 endforeach()
 
 # 3. The CLI's contract.
