@@ -1,7 +1,7 @@
 # Exports TASK's cases for a shader pair (SHADERS/shader.{vert,frag}, or the
 # task's reference solution) and runs them under piglit's shader_runner.
 # Solution (or a correct pair with -DCORRECT=ON): every file passes (one
-# batch-mode run). Buggy pair: each file in its own run; at least one fails
+# batch-mode run). Buggy pair: each file's own result; at least one fails
 # (fails, not skips: a skip is no verdict), and every case piglit fails glint
 # fails too.
 #   cmake -DGLINT=... -DRUNNER=... -DTASK=... -DROOT=... -DWORK=... [-DMESH_ARGS=...] [-DSHADERS=dir [-DCORRECT=ON]]
@@ -41,20 +41,53 @@ if(NOT DEFINED SHADERS OR CORRECT)
   message("piglit passes all ${n} exported cases of the ${TASK} solution")
   return()
 endif()
-execute_process(COMMAND "${GLINT}" check --task ${TASK} ${pair} ${bind_args} --json "${WORK}/glint.json" --root "${ROOT}" ${MESH_ARGS}
+# --no-fix: only the cases' verdicts are compared; the repair search (seconds of a
+# failing check, asserted by the corpus's fix.txt pins) decides none of them.
+execute_process(COMMAND "${GLINT}" check --task ${TASK} ${pair} ${bind_args} --no-fix --json "${WORK}/glint.json" --root "${ROOT}" ${MESH_ARGS}
                 RESULT_VARIABLE rc OUTPUT_QUIET ERROR_QUIET)
 file(READ "${WORK}/glint.json" report)
 string(JSON count LENGTH "${report}" cases)
 math(EXPR last "${count} - 1")
+# One batch-mode run of every file first (one driver start instead of one per
+# file: about half the CPU): it goes on past a failing file and reports each
+# file as a subtest named by its file name. A file it gives no result for (the
+# run crashed before it, or two files share a name) is run alone, as before.
+execute_process(COMMAND "${RUNNER}" ${files} -auto -fbo OUTPUT_VARIABLE batch_out ERROR_VARIABLE batch_err)
+string(REGEX MATCHALL "PIGLIT: {\"subtest\": {\"[^\"]+\" : \"[a-z]+\"}}" subtests "${batch_out}${batch_err}")
+set(basenames)
+foreach(f IN LISTS files)
+  get_filename_component(base "${f}" NAME_WE)
+  list(APPEND basenames "${base}")
+endforeach()
 set(piglit_failed 0)
 foreach(f IN LISTS files)
   file(RELATIVE_PATH rel "${WORK}/piglit" "${f}")
   string(REGEX REPLACE "\\.shader_test$" "" name "${rel}")
-  execute_process(COMMAND "${RUNNER}" "${f}" -auto -fbo OUTPUT_VARIABLE out ERROR_VARIABLE err)
-  if("${out}${err}" MATCHES "\"result\": \"pass\"")
+  get_filename_component(base "${f}" NAME_WE)
+  set(same_name ${basenames})
+  list(FILTER same_name INCLUDE REGEX "^${base}$")
+  list(LENGTH same_name same_name)
+  set(result "")
+  if(same_name EQUAL 1)
+    foreach(line IN LISTS subtests)
+      if(line MATCHES "{\"([^\"]+)\" : \"([a-z]+)\"}" AND CMAKE_MATCH_1 STREQUAL base)
+        set(result "${CMAKE_MATCH_2}")
+      endif()
+    endforeach()
+  endif()
+  if(result STREQUAL "")
+    execute_process(COMMAND "${RUNNER}" "${f}" -auto -fbo OUTPUT_VARIABLE out ERROR_VARIABLE err)
+    if("${out}${err}" MATCHES "\"result\": \"(pass|fail)\"")
+      set(result "${CMAKE_MATCH_1}")
+    endif()
+  else()
+    set(out "${batch_out}")
+    set(err "${batch_err}")
+  endif()
+  if(result STREQUAL "pass")
     continue()
   endif()
-  if(NOT "${out}${err}" MATCHES "\"result\": \"fail\"")
+  if(NOT result STREQUAL "fail")
     message("${out}${err}")
     message(FATAL_ERROR "piglit does not fail ${f} (glint's pair is buggy): it must say fail, not skip or crash")
   endif()
