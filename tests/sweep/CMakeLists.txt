@@ -5,7 +5,8 @@ add_executable(glint_sweep_tests
   knob_test.cpp
   sweep_end_to_end_test.cpp
 )
-target_compile_definitions(glint_sweep_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The tree's absolute path only where it is read (a define ccache cannot make relative).
+set_source_files_properties(sweep_end_to_end_test.cpp PROPERTIES COMPILE_DEFINITIONS "GLINT_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 target_link_libraries(glint_sweep_tests PRIVATE glint_core GTest::gtest_main)
 gtest_discover_tests(glint_sweep_tests
   WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}

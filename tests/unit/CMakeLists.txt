@@ -30,8 +30,12 @@ add_executable(glint_unit_tests
   sanitizer_instrument_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-# The bundled shaders and the corpus, which the hint and fact tests read.
-target_compile_definitions(glint_unit_tests PRIVATE GLINT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The bundled shaders and the corpus, which the hint and fact tests read: the
+# tree's absolute path only on the units that read it, since ccache cannot make
+# a define relative and each unit given it misses the cache in any other clone
+# (CI's). A new test that reads GLINT_SOURCE_DIR goes on this list.
+set_source_files_properties(compile_hints_test.cpp fact_diagnosis_test.cpp
+                            PROPERTIES COMPILE_DEFINITIONS "GLINT_SOURCE_DIR=\"${PROJECT_SOURCE_DIR}\"")
 find_package(rapidcheck REQUIRED CONFIG)
 target_link_libraries(glint_unit_tests PRIVATE glint_core GTest::gtest_main rapidcheck)
 gtest_discover_tests(glint_unit_tests
