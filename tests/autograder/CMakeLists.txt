@@ -42,4 +42,5 @@ set_tests_properties(autograder/hostile-submission PROPERTIES TIMEOUT 600 LABELS
 add_test(NAME autograder/isolated-root
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/isolated_root.sh $<TARGET_FILE:glint> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/isolated "${GLINT_TEST_MESHES}")
-set_tests_properties(autograder/isolated-root PROPERTIES TIMEOUT 900 LABELS autograder SKIP_RETURN_CODE 77)
+# COST: its last idle time (a fresh tree's ctest starts the long tests first).
+set_tests_properties(autograder/isolated-root PROPERTIES TIMEOUT 900 LABELS autograder SKIP_RETURN_CODE 77 COST 80)

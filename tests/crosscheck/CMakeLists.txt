@@ -23,8 +23,11 @@ add_test(NAME crosscheck/browser
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_cross_check.cmake)
+# COST (here and on the other long tests): seconds of the last idle run, so that
+# ctest without cost data of its own (a fresh clone, CI) starts the long tests,
+# and the chromium lock's chain of ~3 minutes, first instead of last.
 set_tests_properties(crosscheck/browser PROPERTIES
-  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 1200 RESOURCE_LOCK chromium LABELS crosscheck)
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 1200 RESOURCE_LOCK chromium LABELS crosscheck COST 60)
 
 add_test(NAME crosscheck/no-chromium
          COMMAND ${CMAKE_COMMAND} -E env GLINT_CHROMIUM=/nonexistent/chromium
@@ -50,7 +53,7 @@ add_test(NAME crosscheck/browser-endless-loop
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser-endless -P ${CMAKE_CURRENT_SOURCE_DIR}/browser_timeout.cmake)
 set_tests_properties(crosscheck/browser-endless-loop PROPERTIES
-  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 400 RESOURCE_LOCK chromium LABELS crosscheck)
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 400 RESOURCE_LOCK chromium LABELS crosscheck COST 70)
 
 # Issue 24: where Chromium and llvmpipe differ on a case in which the shader
 # itself meets an undefined operation (pow of a negative base, clamped only
@@ -64,7 +67,8 @@ add_test(NAME crosscheck/undefined-operation-named
                  ${PROJECT_SOURCE_DIR}/tests/corpus/gouraud/buggy/pow-clamped-after/shader.frag
                  --root ${PROJECT_SOURCE_DIR} --no-fix --cross-check browser)
 set_tests_properties(crosscheck/undefined-operation-named PROPERTIES
-  SKIP_REGULAR_EXPRESSION "cross-check browser: not run" TIMEOUT 600 RESOURCE_LOCK chromium LABELS crosscheck)
+  SKIP_REGULAR_EXPRESSION "cross-check browser: not run" TIMEOUT 600 RESOURCE_LOCK chromium LABELS crosscheck
+  COST 15)
 
 # Issue 23 target 5: glint grade --cross-check browser, its result in grade's
 # reports (summary.csv, grade.json, each check.json). Two submissions of two

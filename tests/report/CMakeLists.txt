@@ -26,7 +26,7 @@ add_test(NAME report/html-in-chromium
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/html -DMESHES=${GLINT_TEST_MESHES}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/html_in_chromium.cmake)
 set_tests_properties(report/html-in-chromium PROPERTIES
-  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 600 RESOURCE_LOCK chromium LABELS report)
+  SKIP_REGULAR_EXPRESSION "GLINT_SKIP:" TIMEOUT 600 RESOURCE_LOCK chromium LABELS report COST 30)
 
 # Issue 19: the default text of a failing check (a buggy corpus shader with a
 # pinned diagnosis) and of a passing one (the bundled solution), per task:
