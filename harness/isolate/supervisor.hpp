@@ -16,10 +16,15 @@ struct IsolationLimits {
     // machine does not stretch, so a verdict does not depend on what else runs.
     double timeout_s = 10.0;
     size_t address_space_bytes = size_t(8) << 30; // RLIMIT_AS; 0 = unlimited
+    // The fixed part of the wall-clock backstop below: 30 s everywhere glint
+    // runs a shader; a test of the backstop itself sets ~1 s so that it does not
+    // hold a ctest slot for half a minute doing nothing.
+    static constexpr double kDefaultBackstopSlack_s = 30.0;
+    double backstop_slack_s = kDefaultBackstopSlack_s;
     // Wall time after which the child is killed whatever its CPU time says: one
     // that blocks, or is starved far beyond any ordinary load. Kept below glint
     // grade's per-process watchdog (2 x timeout + 60 s).
-    double wall_backstop_s() const { return 2.0 * timeout_s + 30.0; }
+    double wall_backstop_s() const { return 2.0 * timeout_s + backstop_slack_s; }
 };
 
 struct ChildOutcome {

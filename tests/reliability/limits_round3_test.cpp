@@ -201,14 +201,20 @@ TEST(CpuTimeLimit, AWorkersJobsEachHaveTheirOwnBudget) {
 }
 
 TEST(CpuTimeLimit, TheWallClockBackstopStillEndsAChildThatBlocks) {
+    // The default rule: twice the CPU limit plus 30 s.
+    EXPECT_DOUBLE_EQ((IsolationLimits{0.05, 0}.wall_backstop_s()), 30.1);
+    // The same path with a 1 s fixed part (the default's 30 s would hold a ctest slot for
+    // half a minute): a child that blocks, using no CPU, is ended by the wall clock alone.
     IsolationLimits limits{0.05, 0};
-    EXPECT_DOUBLE_EQ(limits.wall_backstop_s(), 30.1);
-    // A shorter backstop would make this test long; the rule is tested through the formula above,
-    // and here through a child that blocks past it at the smallest limit.
+    limits.backstop_slack_s = 1.0;
+    EXPECT_DOUBLE_EQ(limits.wall_backstop_s(), 1.1);
     const auto start = std::chrono::steady_clock::now();
     const ChildOutcome out = run_isolated([](int) { ::pause(); return 0; }, limits);
+    const double wall = seconds_since(start);
     EXPECT_EQ(out.kind, ChildOutcome::Kind::timed_out);
     EXPECT_TRUE(out.wall_backstop);
-    EXPECT_GE(seconds_since(start), 30.0);
+    EXPECT_GE(wall, 1.1);
+    // Not the default's 30 s (a generous bound: the machine may be loaded).
+    EXPECT_LT(wall, 10.0);
     EXPECT_NE(out.describe().find("of wall time (the backstop"), std::string::npos) << out.describe();
 }
