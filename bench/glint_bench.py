@@ -158,14 +158,15 @@ def main():
         out = os.path.join(work, "stages.json")
         run([gbench, "--task", task, "--root", root] + (["--meshes", meshes] if os.path.isdir(meshes) else []) + [f"--benchmark_out={out}",
              "--benchmark_out_format=json", "--benchmark_min_time=0.2",
-             f"--benchmark_filter=^(rasterise|shade|reference)/{task}/[a-z-]+/"])
+             f"--benchmark_filter=^(rasterise|shade|shade32|reference)/{task}/[a-z-]+/"])
         stages = {}
         for b in json.load(open(out))["benchmarks"]:
             stage, *_, size, threads = b["name"].split("/")
             stages.setdefault((stage, size, threads), []).append(b["real_time"])
         for size in ("128", "256", "512"):
             for threads in ("threads:1", "threads:2"):
-                cells = [f"{st} {statistics.median(stages[(st, size, threads)]):.2f}" for st in ("rasterise", "shade", "reference")
+                # shade32: the same shading in fp32, the most an fp32 path could save (not what glint judges by).
+                cells = [f"{st} {statistics.median(stages[(st, size, threads)]):.2f}" for st in ("rasterise", "shade", "shade32", "reference")
                          if (st, size, threads) in stages]
                 say(f"{size}x{size} reference stages, {threads}, median ms", statistics.median(stages[("reference", size, threads)]),
                     "ms", ", ".join(cells))

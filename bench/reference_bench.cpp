@@ -1,6 +1,6 @@
 // The CPU reference's stages per case, in one process and without GL:
 // rasterising the scene, shading the reference formulation over the
-// rasterisation, both together (what a passing case's reference costs), and
+// rasterisation (in fp64, and in fp32 for scale), both together (what a passing case's reference costs), and
 // the plain comparison with an image equal to the reference. Every case of a
 // task at 128², 256² and 512²; the reference's stages on one thread and on two
 // (threads:N), as glint gives them when it judges one case at a time.
@@ -21,6 +21,7 @@
 #include "mesh/mesh_spec.hpp"
 #include "reference/formulation.hpp"
 #include "reference/reference_renderer.hpp"
+#include "reference/shading_samples.hpp"
 #include "scene/task.hpp"
 #include "util/allocator_tuning.hpp"
 #include "util/parallel.hpp"
@@ -71,6 +72,17 @@ void register_case(const glint::CaseFile& c, const glint::Scene& scene) {
         const glint::ParallelScope threads(unsigned(st.range(0)));
         const auto raster = glint::rasterise_scene(scene, margin);
         for (auto _ : st) benchmark::DoNotOptimize(glint::shade_reference(scene, raster, reference));
+    })->Unit(benchmark::kMillisecond)->ArgName("threads")->Arg(1)->Arg(2);
+    // The same shading in fp32 (ShadingSamples<float>, the term functions the
+    // conditioning estimate runs): the most an fp32 shading path could save
+    // before any fp64 re-evaluation. Not what glint judges by (docs/performance.md).
+    benchmark::RegisterBenchmark(("shade32" + suffix).c_str(), [=](benchmark::State& st) {
+        const glint::ParallelScope threads(unsigned(st.range(0)));
+        const auto raster = glint::rasterise_scene(scene, margin);
+        for (auto _ : st) {
+            const glint::ShadingSamples<float> samples(scene, *raster, reference);
+            benchmark::DoNotOptimize(samples.shade(reference.composition));
+        }
     })->Unit(benchmark::kMillisecond)->ArgName("threads")->Arg(1)->Arg(2);
     benchmark::RegisterBenchmark(("reference" + suffix).c_str(), [=](benchmark::State& st) {
         const glint::ParallelScope threads(unsigned(st.range(0)));

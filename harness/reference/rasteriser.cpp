@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 #include <glm/vec3.hpp>
 
@@ -392,6 +393,10 @@ struct Scratch {
     std::vector<uint32_t> end;    // per pixel: one past its last fragment in `order`
     std::vector<uint32_t> order;  // fragment indices grouped by pixel
     std::vector<const Fragment*> set, group;
+    // A pixel's fragments with their depth beside them: the depth sort then
+    // reads this array alone, not each fragment through its pointer (those
+    // loads were an eighth of the rasteriser's time, docs/performance.md).
+    std::vector<std::pair<uint32_t, const Fragment*>> keyed;
     std::vector<std::vector<uint32_t>> tiles;  // per tile of rows: the triangles reaching it, in draw order
 };
 
@@ -424,10 +429,17 @@ void resolve_rows(const Setup& s, int W, int row_begin, int row_end, Scratch& sc
         const uint32_t i = end[q], j = q + 1 < band_pixels ? end[q + 1] : uint32_t(frags.size());
         if (j == i) continue;
         group.clear();
-        for (uint32_t f = i; f < j; ++f) group.push_back(&frags[order[f]]);
-        // Insertion sort: a handful per pixel, and stable, as draw order breaks ties.
-        for (size_t a = 1; a < group.size(); ++a)
-            for (size_t b = a; b > 0 && group[b]->depth24 < group[b - 1]->depth24; --b) std::swap(group[b], group[b - 1]);
+        if (j - i == 1) {
+            group.push_back(&frags[order[i]]);  // most pixels: one fragment, nothing to sort
+        } else {
+            std::vector<std::pair<uint32_t, const Fragment*>>& keyed = scratch.keyed;
+            keyed.clear();
+            for (uint32_t f = i; f < j; ++f) keyed.emplace_back(frags[order[f]].depth24, &frags[order[f]]);
+            // Insertion sort: a handful per pixel, and stable, as draw order breaks ties.
+            for (size_t a = 1; a < keyed.size(); ++a)
+                for (size_t b = a; b > 0 && keyed[b].first < keyed[b - 1].first; --b) std::swap(keyed[b], keyed[b - 1]);
+            for (const auto& k : keyed) group.push_back(k.second);
+        }
         // The sample goes to the nearest fragment that covers it (first in order).
         const Fragment* winner = nullptr;
         for (const Fragment* f : group)

@@ -20,6 +20,7 @@ add_executable(glint_unit_tests
   catalogue_words_test.cpp
   parameter_fit_test.cpp
   parallel_test.cpp
+  rasteriser_depth_test.cpp
   glsl_tokens_test.cpp
   shader_rewrites_test.cpp
   shader_facts_test.cpp
