@@ -10,6 +10,8 @@
 // bench/run.sh runs it beside the whole-process bench (docs/performance.md).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -25,8 +27,12 @@
 #include "scene/task.hpp"
 #include "util/allocator_tuning.hpp"
 #include "util/parallel.hpp"
+#include "util/unorm8.hpp"
 
 namespace {
+
+// A deviation of the fp32 shading counted as more than rounding noise, in shown LSB.
+constexpr double kSmallLsb = 1e-3;
 
 struct Options {
     std::string task = "phong";
@@ -83,6 +89,20 @@ void register_case(const glint::CaseFile& c, const glint::Scene& scene) {
             const glint::ShadingSamples<float> samples(scene, *raster, reference);
             benchmark::DoNotOptimize(samples.shade(reference.composition));
         }
+        // How far the fp32 colours land from fp64's (shown LSB, worst channel): the
+        // error bound an fp32 path would have to prove, and how often it is met.
+        const auto fp32 = glint::ShadingSamples<float>(scene, *raster, reference).shade(reference.composition);
+        const glint::ReferenceImage fp64 = glint::shade_reference(scene, raster, reference);
+        double worst = 0.0, above = 0.0;
+        for (size_t i = 0; i < fp32.colour.size(); ++i) {
+            double d = 0.0;
+            for (int ch = 0; ch < 3; ++ch)
+                d = std::max(d, std::abs(glint::on_screen(double(fp32.colour[i][ch])) - glint::on_screen(fp64.candidate_colour[i][ch])));
+            worst = std::max(worst, d);
+            above += d > kSmallLsb ? 1.0 : 0.0;
+        }
+        st.counters["fp32_max_lsb"] = worst;
+        st.counters["fp32_share_over_1e-3_lsb"] = fp32.colour.empty() ? 0.0 : above / double(fp32.colour.size());
     })->Unit(benchmark::kMillisecond)->ArgName("threads")->Arg(1)->Arg(2);
     benchmark::RegisterBenchmark(("reference" + suffix).c_str(), [=](benchmark::State& st) {
         const glint::ParallelScope threads(unsigned(st.range(0)));
