@@ -1,7 +1,8 @@
 // The CPU reference's stages per case, in one process and without GL:
 // rasterising the scene, shading the reference formulation over the
-// rasterisation (in fp64, and in fp32 for scale), both together (what a passing case's reference costs), and
-// the plain comparison with an image equal to the reference. Every case of a
+// rasterisation (in fp64, and in fp32 for scale: shade32), both together
+// (what a passing case's reference costs), and the plain comparison with an
+// image equal to the reference. Every case of a
 // task at 128², 256² and 512²; the reference's stages on one thread and on two
 // (threads:N), as glint gives them when it judges one case at a time.
 //

@@ -395,7 +395,7 @@ struct Scratch {
     std::vector<const Fragment*> set, group;
     // A pixel's fragments with their depth beside them: the depth sort then
     // reads this array alone, not each fragment through its pointer (those
-    // loads were an eighth of the rasteriser's time, docs/performance.md).
+    // loads were about 12 % of the rasteriser's samples, docs/performance.md).
     std::vector<std::pair<uint32_t, const Fragment*>> keyed;
     std::vector<std::vector<uint32_t>> tiles;  // per tile of rows: the triangles reaching it, in draw order
 };
@@ -430,7 +430,7 @@ void resolve_rows(const Setup& s, int W, int row_begin, int row_end, Scratch& sc
         if (j == i) continue;
         group.clear();
         if (j - i == 1) {
-            group.push_back(&frags[order[i]]);  // most pixels: one fragment, nothing to sort
+            group.push_back(&frags[order[i]]);  // one fragment: nothing to sort
         } else {
             std::vector<std::pair<uint32_t, const Fragment*>>& keyed = scratch.keyed;
             keyed.clear();
