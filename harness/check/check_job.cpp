@@ -158,6 +158,8 @@ void CheckJob::State::prepare() {
     }
 
     check_outputs(a.common, a.task);
+    // The browser's launch (seconds, mostly its GPU process) beside the check's own run.
+    if (a.cross_check == "browser") start_cross_check_browser();
 }
 
 ExitCode CheckJob::State::finish(RunReport report, std::ostream& out, std::ostream& err, bool colour) {

@@ -1,6 +1,7 @@
 #include "crosscheck/browser_page.hpp"
 
 #include <array>
+#include <bit>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -15,13 +16,20 @@ namespace {
 using nlohmann::json;
 
 // Each value as the float32 glint's GL path uploads (static_cast<float>),
-// printed so the page's Float32Array receives exactly that float.
+// little-endian in base64: the page's Float32Array gets exactly those floats,
+// at a quarter of the size of printed numbers and without parsing them.
 template <typename Vec, int N>
-json floats(const std::vector<Vec>& data) {
-    json out = json::array();
+std::string floats(const std::vector<Vec>& data) {
+    static_assert(std::endian::native == std::endian::little, "typed arrays are read little-endian");
+    std::vector<float> out;
+    out.reserve(data.size() * N);
     for (const auto& v : data)
-        for (int i = 0; i < N; ++i) out.push_back(double(static_cast<float>(v[i])));
-    return out;
+        for (int i = 0; i < N; ++i) out.push_back(static_cast<float>(v[i]));
+    return encode_base64(reinterpret_cast<const uint8_t*>(out.data()), out.size() * sizeof(float));
+}
+
+std::string indices(const std::vector<uint32_t>& data) {
+    return encode_base64(reinterpret_cast<const uint8_t*>(data.data()), data.size() * sizeof(uint32_t));
 }
 
 bool is_float_type(GlslType t) {
@@ -47,26 +55,25 @@ const char* kScript = R"js(
 (function () {
   'use strict';
   var data = JSON.parse(document.getElementById('glint-data').textContent);
-  var out = document.getElementById('glint-results');
-  function result(i, status, text) {
-    var pre = document.createElement('pre');
-    pre.id = 'glint-case-' + i;
-    pre.setAttribute('data-status', status);
-    pre.textContent = text;
-    out.appendChild(pre);
-  }
+  var page = {renderer: '', error: '', draw: null};
+  window.glintPage = page;
   function base64(bytes) {
     var s = '', chunk = 0x8000;
     for (var i = 0; i < bytes.length; i += chunk)
       s += String.fromCharCode.apply(null, bytes.subarray(i, i + chunk));
     return btoa(s);
   }
+  function bytes(text) {  // base64 of little-endian binary, as glint writes its meshes
+    var s = atob(text), b = new Uint8Array(s.length);
+    for (var i = 0; i < s.length; ++i) b[i] = s.charCodeAt(i);
+    return b.buffer;
+  }
   var canvas = document.getElementById('glint-canvas');
   var gl = canvas.getContext('webgl2', {antialias: false, depth: true, alpha: true, premultipliedAlpha: false,
                                         preserveDrawingBuffer: false, powerPreference: 'default'});
-  if (!gl) { document.body.setAttribute('data-page-error', 'no WebGL 2 context'); return; }
+  if (!gl) { page.error = 'no WebGL 2 context'; return; }
   var dbg = gl.getExtension('WEBGL_debug_renderer_info');
-  document.body.setAttribute('data-renderer', String(gl.getParameter(dbg ? dbg.UNMASKED_RENDERER_WEBGL : gl.RENDERER)));
+  page.renderer = String(gl.getParameter(dbg ? dbg.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
 
   function compile(type, source) {
     var s = gl.createShader(type);
@@ -85,6 +92,7 @@ const char* kScript = R"js(
     if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error('link: ' + gl.getProgramInfoLog(program));
   } catch (e) { programError = String(e.message || e); program = null; }
 
+  // Each mesh once, for every case that draws it.
   var meshes = data.meshes.map(function (m) {
     function buffer(target, array) {
       var b = gl.createBuffer();
@@ -92,12 +100,13 @@ const char* kScript = R"js(
       gl.bufferData(target, array, gl.STATIC_DRAW);
       return b;
     }
+    var index = new Uint32Array(bytes(m.indices));
     return {
-      position: buffer(gl.ARRAY_BUFFER, new Float32Array(m.positions)),
-      normal: m.normals.length ? buffer(gl.ARRAY_BUFFER, new Float32Array(m.normals)) : null,
-      uv: m.uvs.length ? buffer(gl.ARRAY_BUFFER, new Float32Array(m.uvs)) : null,
-      index: buffer(gl.ELEMENT_ARRAY_BUFFER, new Uint32Array(m.indices)),
-      count: m.indices.length
+      position: buffer(gl.ARRAY_BUFFER, new Float32Array(bytes(m.positions))),
+      normal: m.normals.length ? buffer(gl.ARRAY_BUFFER, new Float32Array(bytes(m.normals))) : null,
+      uv: m.uvs.length ? buffer(gl.ARRAY_BUFFER, new Float32Array(bytes(m.uvs))) : null,
+      index: buffer(gl.ELEMENT_ARRAY_BUFFER, index),
+      count: index.length
     };
   });
 
@@ -121,98 +130,92 @@ const char* kScript = R"js(
     }
   }
 
+  // One case: its pixels, bottom-up as readPixels gives them.
+  function draw(n) {
+    var c = data.cases[n];
+    if (!program) throw new Error(programError);
+    var fbo = gl.createFramebuffer(), colour = gl.createRenderbuffer(), depth = gl.createRenderbuffer();
+    gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, c.width, c.height);
+    gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
+    gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, c.width, c.height);
+    gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
+    gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
+    if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error('framebuffer incomplete');
+
+    gl.viewport(0, 0, c.width, c.height);
+    gl.enable(gl.DEPTH_TEST);
+    gl.depthFunc(gl.LESS);
+    gl.depthMask(true);
+    gl.disable(gl.CULL_FACE);
+    gl.frontFace(gl.CCW);
+    gl.enable(gl.BLEND);
+    gl.blendEquation(gl.FUNC_ADD);
+    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
+    gl.clearColor(0, 0, 0, 1);
+    gl.clearDepth(1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+
+    gl.useProgram(program);
+    c.uniforms.forEach(upload);
+    var m = meshes[c.mesh];
+    var vao = gl.createVertexArray();
+    gl.bindVertexArray(vao);
+    c.attributes.forEach(function (a) {
+      var loc = gl.getAttribLocation(program, a.name);
+      if (loc < 0) return;
+      if (a.value) {  // bound to a constant or a semantic: the generic value, as glint sets it
+        gl.disableVertexAttribArray(loc);
+        gl.vertexAttrib4f(loc, a.value[0], a.value[1], a.value[2], a.value[3]);
+        return;
+      }
+      var b = a.semantic === 0 ? m.position : a.semantic === 1 ? m.normal : m.uv;
+      if (!b) { gl.vertexAttrib4f(loc, 0, 0, 0, 1); return; }  // ShaderLabWeb leaves the array disabled
+      gl.bindBuffer(gl.ARRAY_BUFFER, b);
+      gl.enableVertexAttribArray(loc);
+      gl.vertexAttribPointer(loc, a.semantic === 2 ? 2 : 3, gl.FLOAT, false, 0, 0);
+    });
+    gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, m.index);
+    gl.drawElements(gl.TRIANGLES, m.count, gl.UNSIGNED_INT, 0);
+    var pixels = new Uint8Array(c.width * c.height * 4);
+    gl.pixelStorei(gl.PACK_ALIGNMENT, 4);
+    gl.readPixels(0, 0, c.width, c.height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
+    var err = gl.getError();
+    gl.bindVertexArray(null);
+    gl.deleteVertexArray(vao);
+    gl.deleteFramebuffer(fbo);
+    gl.deleteRenderbuffer(colour);
+    gl.deleteRenderbuffer(depth);
+    if (err !== gl.NO_ERROR) throw new Error('GL error 0x' + err.toString(16));
+    if (gl.isContextLost()) throw new Error('WebGL context lost');
+    return pixels;
+  }
+  // What glint asks for, case by case, over the DevTools protocol.
+  page.draw = function (n) {
+    try { return {ok: true, pixels: base64(draw(n))}; }
+    catch (e) { return {ok: false, error: String(e.message || e)}; }
+  };
+  if (location.hash === '#glint') return;
+  // Opened by a person (the report's cross-check.html): every case, as the browser draws it.
   data.cases.forEach(function (c, n) {
-    if (!program) { result(n, 'error', programError); return; }
+    var figure = document.createElement('figure'), caption = document.createElement('figcaption');
+    caption.textContent = c.name;
+    figure.appendChild(caption);
     try {
-      var fbo = gl.createFramebuffer(), colour = gl.createRenderbuffer(), depth = gl.createRenderbuffer();
-      gl.bindRenderbuffer(gl.RENDERBUFFER, colour);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.RGBA8, c.width, c.height);
-      gl.bindRenderbuffer(gl.RENDERBUFFER, depth);
-      gl.renderbufferStorage(gl.RENDERBUFFER, gl.DEPTH_COMPONENT24, c.width, c.height);
-      gl.bindFramebuffer(gl.FRAMEBUFFER, fbo);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.COLOR_ATTACHMENT0, gl.RENDERBUFFER, colour);
-      gl.framebufferRenderbuffer(gl.FRAMEBUFFER, gl.DEPTH_ATTACHMENT, gl.RENDERBUFFER, depth);
-      if (gl.checkFramebufferStatus(gl.FRAMEBUFFER) !== gl.FRAMEBUFFER_COMPLETE) throw new Error('framebuffer incomplete');
-
-      gl.viewport(0, 0, c.width, c.height);
-      gl.enable(gl.DEPTH_TEST);
-      gl.depthFunc(gl.LESS);
-      gl.depthMask(true);
-      gl.disable(gl.CULL_FACE);
-      gl.frontFace(gl.CCW);
-      gl.enable(gl.BLEND);
-      gl.blendEquation(gl.FUNC_ADD);
-      gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA);
-      gl.clearColor(0, 0, 0, 1);
-      gl.clearDepth(1);
-      gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
-
-      gl.useProgram(program);
-      c.uniforms.forEach(upload);
-      var m = meshes[c.mesh];
-      var vao = gl.createVertexArray();
-      gl.bindVertexArray(vao);
-      c.attributes.forEach(function (a) {
-        var loc = gl.getAttribLocation(program, a.name);
-        if (loc < 0) return;
-        if (a.value) {  // bound to a constant or a semantic: the generic value, as glint sets it
-          gl.disableVertexAttribArray(loc);
-          gl.vertexAttrib4f(loc, a.value[0], a.value[1], a.value[2], a.value[3]);
-          return;
-        }
-        var b = a.semantic === 0 ? m.position : a.semantic === 1 ? m.normal : m.uv;
-        if (!b) { gl.vertexAttrib4f(loc, 0, 0, 0, 1); return; }  // ShaderLabWeb leaves the array disabled
-        gl.bindBuffer(gl.ARRAY_BUFFER, b);
-        gl.enableVertexAttribArray(loc);
-        gl.vertexAttribPointer(loc, a.semantic === 2 ? 2 : 3, gl.FLOAT, false, 0, 0);
-      });
-      gl.bindBuffer(gl.ELEMENT_ARRAY_BUFFER, m.index);
-      gl.drawElements(gl.TRIANGLES, m.count, gl.UNSIGNED_INT, 0);
-      var pixels = new Uint8Array(c.width * c.height * 4);
-      gl.pixelStorei(gl.PACK_ALIGNMENT, 4);
-      gl.readPixels(0, 0, c.width, c.height, gl.RGBA, gl.UNSIGNED_BYTE, pixels);
-      var err = gl.getError();
-      if (err !== gl.NO_ERROR) throw new Error('GL error 0x' + err.toString(16));
-      if (gl.isContextLost()) throw new Error('WebGL context lost');
-      result(n, 'ok', base64(pixels));
-      gl.bindVertexArray(null);
-      gl.deleteVertexArray(vao);
-      gl.deleteFramebuffer(fbo);
-      gl.deleteRenderbuffer(colour);
-      gl.deleteRenderbuffer(depth);
-    } catch (e) { result(n, 'error', String(e.message || e)); }
+      var px = draw(n), shown = document.createElement('canvas');
+      shown.width = c.width;
+      shown.height = c.height;
+      var ctx = shown.getContext('2d'), img = ctx.createImageData(c.width, c.height), row = c.width * 4;
+      for (var y = 0; y < c.height; ++y)  // readPixels is bottom-up
+        img.data.set(px.subarray((c.height - 1 - y) * row, (c.height - y) * row), y * row);
+      ctx.putImageData(img, 0, 0);
+      figure.appendChild(shown);
+    } catch (e) { caption.textContent += ': ' + String(e.message || e); }
+    document.body.appendChild(figure);
   });
-  document.body.setAttribute('data-done', String(data.cases.length));
 })();
 )js";
-
-std::string attribute_value(const std::string& dom, const std::string& attr) {
-    const std::string key = " " + attr + "=\"";
-    const size_t at = dom.find(key);
-    if (at == std::string::npos) return {};
-    const size_t from = at + key.size();
-    const size_t to = dom.find('"', from);
-    return to == std::string::npos ? std::string() : dom.substr(from, to - from);
-}
-
-std::string unescape_html(std::string s) {
-    static const std::array<std::pair<std::string_view, char>, 5> kEntities{
-        {{"&lt;", '<'}, {"&gt;", '>'}, {"&quot;", '"'}, {"&#39;", '\''}, {"&amp;", '&'}}};
-    std::string out;
-    for (size_t i = 0; i < s.size();) {
-        bool matched = false;
-        if (s[i] == '&')
-            for (const auto& [entity, ch] : kEntities)
-                if (s.compare(i, entity.size(), entity) == 0) {
-                    out += ch;
-                    i += entity.size();
-                    matched = true;
-                    break;
-                }
-        if (!matched) out += s[i++];
-    }
-    return out;
-}
 
 }  // namespace
 
@@ -229,7 +232,7 @@ std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCas
             meshes.push_back({{"positions", floats<glm::dvec3, 3>(c.mesh->positions)},
                               {"normals", floats<glm::dvec3, 3>(c.mesh->normals)},
                               {"uvs", floats<glm::dvec2, 2>(c.mesh->uvs)},
-                              {"indices", c.mesh->indices}});
+                              {"indices", indices(c.mesh->indices)}});
         }
         json attributes = json::array();
         for (const auto& a : c.attributes) {
@@ -267,41 +270,30 @@ std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCas
     return h;
 }
 
-BrowserRun parse_browser_dom(const std::string& dom, size_t case_count) {
-    BrowserRun run;
-    const size_t body = dom.find("<body");
-    const std::string body_tag = body == std::string::npos ? std::string() : dom.substr(body, dom.find('>', body) - body);
-    run.renderer = unescape_html(attribute_value(body_tag, "data-renderer"));
-    run.page_error = unescape_html(attribute_value(body_tag, "data-page-error"));
-    if (run.page_error.empty() && attribute_value(body_tag, "data-done") != std::to_string(case_count))
-        run.page_error = "the page's script did not finish";
-    run.cases.resize(case_count);
-    for (size_t i = 0; i < case_count; ++i) {
-        const std::string open = fmt::format("<pre id=\"glint-case-{}\" data-status=\"", i);
-        const size_t at = dom.find(open);
-        if (at == std::string::npos) continue;
-        const size_t status_end = dom.find('"', at + open.size());
-        const size_t text_from = dom.find('>', status_end) + 1;
-        const size_t text_to = dom.find("</pre>", text_from);
-        if (status_end == std::string::npos || text_to == std::string::npos) continue;
-        const std::string status = dom.substr(at + open.size(), status_end - at - open.size());
-        const std::string text = dom.substr(text_from, text_to - text_from);
-        BrowserResult& r = run.cases[i];
-        if (status != "ok") {
-            r.error = unescape_html(text);
-            continue;
-        }
-        try {
-            const std::vector<uint8_t> bytes = decode_base64(text);
-            r.model_pass.pixels.resize(bytes.size() / 4);
-            for (size_t p = 0; p < r.model_pass.pixels.size(); ++p)
-                r.model_pass.pixels[p] = {bytes[4 * p], bytes[4 * p + 1], bytes[4 * p + 2], bytes[4 * p + 3]};
-            r.ok = true;
-        } catch (const std::exception& e) {
-            r.error = e.what();
-        }
+BrowserResult browser_result(const nlohmann::json& value, int width, int height) {
+    BrowserResult r;
+    if (!value.is_object()) {
+        r.error = "the page gave no result";
+        return r;
     }
-    return run;
+    if (!value.value("ok", false)) {
+        r.error = value.value("error", std::string("the page gave no reason"));
+        return r;
+    }
+    try {
+        const std::vector<uint8_t> bytes = decode_base64(value.value("pixels", std::string()));
+        if (bytes.size() != size_t(width) * size_t(height) * 4) {
+            r.error = fmt::format("{} bytes read back, expected {}x{} RGBA", bytes.size(), width, height);
+            return r;
+        }
+        r.model_pass = Rgba8Image(width, height);
+        for (size_t p = 0; p < r.model_pass.pixels.size(); ++p)
+            r.model_pass.pixels[p] = {bytes[4 * p], bytes[4 * p + 1], bytes[4 * p + 2], bytes[4 * p + 3]};
+        r.ok = true;
+    } catch (const std::exception& e) {
+        r.error = e.what();
+    }
+    return r;
 }
 
 }  // namespace glint

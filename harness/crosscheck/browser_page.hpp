@@ -1,15 +1,18 @@
 #pragma once
-// The self-contained page Chromium renders: every case's mesh, shader pair,
-// attribute bindings and uniform values (those glint uploads, from
-// evaluate_uniforms) as inline JSON, and a script that draws each case under
-// ShaderLabWeb's Model pass state (RGBA8 + depth24 target, depth LESS, no
-// culling, SRC_ALPHA / ONE_MINUS_SRC_ALPHA blending, clear (0,0,0,1), no
-// antialiasing), reads the pixels back with readPixels and writes them, base64,
-// into the DOM for --dump-dom. Nothing is fetched: the Content-Security-Policy
-// allows only the inline script.
+// The self-contained page Chromium loads: every case's mesh (binary, base64),
+// shader pair, attribute bindings and uniform values (those glint uploads, from
+// evaluate_uniforms) as inline JSON, and a script that compiles the pair and
+// uploads each mesh once, then draws the case glint asks for (window.glintPage
+// .draw(n), over the DevTools protocol) under ShaderLabWeb's Model pass state
+// (RGBA8 + depth24 target, depth LESS, no culling, SRC_ALPHA /
+// ONE_MINUS_SRC_ALPHA blending, clear (0,0,0,1), no antialiasing) and returns
+// its readPixels, base64. Opened by a person, it shows every case. Nothing is
+// fetched: the Content-Security-Policy allows only the inline script.
 #include <memory>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 #include "mesh/mesh.hpp"
 #include "scene/binding.hpp"
@@ -29,19 +32,17 @@ struct BrowserCase {
 // One shader pair for every case (a check has one).
 std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCase>& cases);
 
+// The URL fragment glint loads the page with: the page then waits to be asked.
+constexpr const char* kDrivenPageFragment = "#glint";
+
 struct BrowserResult {
     bool ok = false;
     std::string error;        // the browser's compile/link log or exception when not ok
     Rgba8Image model_pass;    // bottom-up, as readPixels returns it
 };
 
-struct BrowserRun {
-    std::string renderer;     // WEBGL_debug_renderer_info's unmasked renderer
-    std::string page_error;   // no WebGL 2 context, or the script did not finish
-    std::vector<BrowserResult> cases;  // parallel to the page's cases
-};
-
-// Reads the results back out of Chromium's --dump-dom output.
-BrowserRun parse_browser_dom(const std::string& dom, size_t case_count);
+// One case's answer from window.glintPage.draw(n): {ok, pixels (base64 RGBA)}
+// or {ok: false, error}; the pixels must fill `width` x `height`.
+BrowserResult browser_result(const nlohmann::json& value, int width, int height);
 
 }  // namespace glint

@@ -5,6 +5,7 @@
 #include <pwd.h>
 #include <sched.h>
 #include <signal.h>
+#include <poll.h>
 #include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -65,15 +66,15 @@ std::optional<fs::path> find_chromium() {
 
 namespace {
 
-struct RunAs {
+struct RunAsUser {
     bool change = false;  // root: drop to uid/gid before exec
     uid_t uid = 0;
     gid_t gid = 0;
     std::string name;
 };
 
-RunAs unprivileged_user() {
-    RunAs r;
+RunAsUser unprivileged_user() {
+    RunAsUser r;
     r.uid = ::geteuid();
     r.gid = ::getegid();
     if (r.uid != 0) {
@@ -90,7 +91,7 @@ RunAs unprivileged_user() {
 }
 
 // In a forked child only: async-signal-safe calls.
-bool drop_to(const RunAs& as) {
+bool drop_to(const RunAsUser& as) {
     if (!as.change) return true;
     const gid_t groups[1] = {as.gid};
     return ::setgroups(1, groups) == 0 && ::setgid(as.gid) == 0 && ::setuid(as.uid) == 0 && ::getuid() == as.uid;
@@ -99,7 +100,7 @@ bool drop_to(const RunAs& as) {
 // Chromium's Linux sandbox puts its renderer and GPU processes in new user,
 // PID and network namespaces. Whether the kernel (and a container around
 // glint) lets this user make them is asked of the kernel, as that user.
-std::string sandbox_unavailable(const RunAs& as) {
+std::string sandbox_unavailable(const RunAsUser& as) {
     const pid_t pid = ::fork();
     if (pid < 0) return "cannot fork to probe for the sandbox";
     if (pid == 0) {
@@ -115,7 +116,7 @@ std::string sandbox_unavailable(const RunAs& as) {
                        as.name, WIFEXITED(status) ? std::strerror(WEXITSTATUS(status)) : "killed");
 }
 
-void hand_over(const fs::path& dir, const RunAs& as) {
+void hand_over(const fs::path& dir, const RunAsUser& as) {
     if (!as.change) return;
     std::error_code ec;
     if (::chown(dir.c_str(), as.uid, as.gid) != 0) throw std::runtime_error("cannot hand " + dir.string() + " to " + as.name);
@@ -124,26 +125,119 @@ void hand_over(const fs::path& dir, const RunAs& as) {
             throw std::runtime_error("cannot hand " + e.path().string() + " to " + as.name);
 }
 
-ChromiumRun launch(const fs::path& chromium, const fs::path& page, const fs::path& scratch, double timeout_s,
-                   const RunAs& as, bool sandbox) {
-    ChromiumRun run;
-    const fs::path profile = scratch / "chromium-profile";
-    const std::string out_file = (scratch / "dom.html").string(), err_file = (scratch / "chromium.log").string();
+
+// The first page: it creates a WebGL 2 context at once, so the GPU process
+// (ANGLE, SwiftShader) starts while glint still runs the check.
+constexpr const char* kWarmPage =
+    "data:text/html,<script>document.createElement('canvas').getContext('webgl2')</script>";
+
+double now_s() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Writes all of `bytes`, with SIGPIPE held back: a browser that died must be
+// an error here, not the end of glint.
+bool write_all(int fd, const std::string& bytes) {
+    sigset_t pipe_only, old;
+    sigemptyset(&pipe_only);
+    sigaddset(&pipe_only, SIGPIPE);
+    pthread_sigmask(SIG_BLOCK, &pipe_only, &old);
+    size_t done = 0;
+    bool ok = true;
+    while (done < bytes.size()) {
+        const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) {
+            ok = false;
+            break;
+        }
+        done += size_t(n);
+    }
+    if (!ok) {
+        const timespec zero{0, 0};
+        while (sigtimedwait(&pipe_only, nullptr, &zero) > 0) {}  // the SIGPIPE this write raised
+    }
+    pthread_sigmask(SIG_SETMASK, &old, nullptr);
+    return ok;
+}
+
+}  // namespace
+
+struct ChromiumBrowser::RunAs : RunAsUser {};
+
+ChromiumBrowser::ChromiumBrowser(const fs::path& chromium) : chromium_(chromium), owner_(::getpid()) {
+    as_ = std::make_unique<RunAs>(RunAs{unprivileged_user()});
+    user_ = as_->name;
+    std::string t = (fs::temp_directory_path() / "glint-chromium-XXXXXX").string();
+    if (!::mkdtemp(t.data())) throw std::runtime_error("cannot create a temporary directory " + t);
+    scratch_ = t;
+    fs::create_directories(scratch_ / "profile");
+    hand_over(scratch_, *as_);
+    no_sandbox_ = sandbox_unavailable(*as_);
+    started_ = now_s();
+    spawn(no_sandbox_.empty());
+}
+
+ChromiumBrowser::~ChromiumBrowser() {
+    if (::getpid() != owner_) return;  // a forked child of glint's: the browser is its parent's
+    if (connected()) {
+        // Asked to close, it flushes nothing glint needs; the kill below ends what stays.
+        write_all(to_browser_, std::string(R"({"id":0,"method":"Browser.close"})") + '\0');
+    }
+    kill_group();
+    std::error_code ec;
+    fs::remove_all(scratch_, ec);
+}
+
+fs::path ChromiumBrowser::put_file(const std::string& name, const std::string& text) const {
+    const fs::path file = scratch_ / name;
+    {
+        std::ofstream out(file, std::ios::binary | std::ios::trunc);
+        out << text;
+        if (!out.flush()) throw std::runtime_error("cannot write " + file.string());
+    }
+    if (as_->change && ::chown(file.c_str(), as_->uid, as_->gid) != 0)
+        throw std::runtime_error("cannot hand " + file.string() + " to " + as_->name);
+    return file;
+}
+
+double ChromiumBrowser::since_start() const { return now_s() - started_; }
+
+void ChromiumBrowser::kill_group() {
+    for (int* fd : {&to_browser_, &from_browser_})
+        if (*fd >= 0) {
+            ::close(*fd);
+            *fd = -1;
+        }
+    session_.clear();
+    if (pid_ <= 0) return;
+    ::kill(-pid_, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
+    pid_ = 0;
+}
+
+std::string ChromiumBrowser::log_tail() const { return stderr_tail(read_all(scratch_ / "chromium.log")); }
+
+void ChromiumBrowser::spawn(bool sandbox) {
+    sandbox_ = sandbox;
+    buffer_.clear();
+    const fs::path profile = scratch_ / "profile";
+    const std::string err_file = (scratch_ / "chromium.log").string();
     // Real WebGL 2 headless without a GPU, without touching the network or the
     // user's profile. --enable-unsafe-swiftshader: Chromium no longer falls
     // back to SwiftShader for WebGL on its own (it is a CPU renderer that runs
     // untrusted content); without the flag a GPU-less machine gets no WebGL
     // context at all, and SwiftShader is the second implementation this is for.
-    std::vector<std::string> args{chromium.string(), "--headless=new"};
-    if (!sandbox) args.push_back("--no-sandbox");
-    for (const char* a : {"--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
-                          "--ignore-gpu-blocklist", "--force-device-scale-factor=1", "--no-first-run",
-                          "--disable-background-networking", "--disable-component-update", "--disable-sync",
-                          "--disable-extensions", "--disable-dev-shm-usage", "--mute-audio"})
+    std::vector<std::string> args{chromium_.string(), "--headless=new"};
+    if (!sandbox) args.emplace_back("--no-sandbox");
+    for (const char* a : {"--remote-debugging-pipe", "--use-gl=angle", "--use-angle=swiftshader",
+                          "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist", "--force-device-scale-factor=1",
+                          "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                          "--disable-sync", "--disable-extensions", "--disable-dev-shm-usage", "--mute-audio"})
         args.emplace_back(a);
     args.push_back("--user-data-dir=" + profile.string());
-    args.push_back("--dump-dom");
-    args.push_back("file://" + fs::absolute(page).string());
+    args.emplace_back(kWarmPage);
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -158,29 +252,30 @@ ChromiumRun launch(const fs::path& chromium, const fs::path& page, const fs::pat
     for (auto& e : env_storage) envp.push_back(e.data());
     envp.push_back(nullptr);
 
-    // The output files are opened by glint's own user, before the switch, so the
+    // The log is opened by glint's own user, before the switch, so the
     // browser's user never needs a path glint reads back.
     const int in_fd = ::open("/dev/null", O_RDONLY | O_CLOEXEC);
-    const int out_fd = ::open(out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+    const int out_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
     const int err_fd = ::open(err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-    if (in_fd < 0 || out_fd < 0 || err_fd < 0) {
-        for (int fd : {in_fd, out_fd, err_fd})
+    int to[2] = {-1, -1}, from[2] = {-1, -1}, status_pipe[2] = {-1, -1};  // status: the child's errno if exec fails
+    if (in_fd < 0 || out_fd < 0 || err_fd < 0 || ::pipe2(to, O_CLOEXEC) != 0 || ::pipe2(from, O_CLOEXEC) != 0 ||
+        ::pipe2(status_pipe, O_CLOEXEC) != 0) {
+        error_ = fmt::format("cannot open the browser's pipes or {}: {}", err_file, std::strerror(errno));
+        for (int fd : {in_fd, out_fd, err_fd, to[0], to[1], from[0], from[1], status_pipe[0], status_pipe[1]})
             if (fd >= 0) ::close(fd);
-        run.error = fmt::format("cannot open {} or {}: {}", out_file, err_file, std::strerror(errno));
-        return run;
+        return;
     }
-    int status_pipe[2];  // the child's errno if exec (or the switch of user) fails
-    if (::pipe2(status_pipe, O_CLOEXEC) != 0) throw std::runtime_error("pipe() failed");
-    const auto start = std::chrono::steady_clock::now();
     const pid_t pid = ::fork();
     if (pid < 0) throw std::runtime_error("fork() failed");
     if (pid == 0) {
         ::setpgid(0, 0);  // its own group: a timeout kills the browser's every process
+        // Out of the way of 3 and 4 first, then there: the protocol's fds.
+        const int cmd = ::fcntl(to[0], F_DUPFD, 10), reply = ::fcntl(from[1], F_DUPFD, 10);
         ::dup2(in_fd, 0);
         ::dup2(out_fd, 1);
         ::dup2(err_fd, 2);
-        int err = 0;
-        if (!drop_to(as)) err = errno ? errno : EPERM;
+        int err = cmd < 0 || reply < 0 || ::dup2(cmd, 3) < 0 || ::dup2(reply, 4) < 0 ? errno : 0;
+        if (!err && !drop_to(*as_)) err = errno ? errno : EPERM;
         // After the switch of user, which clears it: the browser dies with glint.
         if (!err) ::prctl(PR_SET_PDEATHSIG, SIGKILL);
         if (!err) ::execve(argv[0], argv.data(), envp.data());
@@ -188,73 +283,136 @@ ChromiumRun launch(const fs::path& chromium, const fs::path& page, const fs::pat
         [[maybe_unused]] const ssize_t n = ::write(status_pipe[1], &err, sizeof err);
         ::_exit(127);
     }
-    ::setpgid(pid, pid);  // also here, so the kill below cannot race the child's own call
-    for (int fd : {in_fd, out_fd, err_fd, status_pipe[1]}) ::close(fd);
+    ::setpgid(pid, pid);  // also here, so a kill cannot race the child's own call
+    for (int fd : {in_fd, out_fd, err_fd, to[0], from[1], status_pipe[1]}) ::close(fd);
     int exec_errno = 0;
-    ssize_t got;
+    ssize_t got = 0;
     while ((got = ::read(status_pipe[0], &exec_errno, sizeof exec_errno)) < 0 && errno == EINTR) {}
     ::close(status_pipe[0]);
-    int status = 0;
+    pid_ = pid;
+    to_browser_ = to[1];
+    from_browser_ = from[0];
     if (got == ssize_t(sizeof exec_errno)) {
-        while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-        run.error = fmt::format("cannot start {} as {}: {}", chromium.string(), as.name, std::strerror(exec_errno));
-        return run;
+        kill_group();
+        error_ = fmt::format("cannot start {} as {}: {}", chromium_.string(), as_->name, std::strerror(exec_errno));
     }
-    for (;;) {
-        const pid_t w = ::waitpid(pid, &status, WNOHANG);
-        if (w == pid || (w < 0 && errno != EINTR)) break;
-        run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        if (run.wall_s > timeout_s) {
-            run.timed_out = true;
-            ::kill(-pid, SIGKILL);
-            while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
-            break;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    }
-    ::kill(-pid, SIGKILL);  // helpers (GPU, renderer processes) that outlived the browser
-    run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const std::string err = read_all(err_file);
-    if (run.timed_out) {
-        run.error = fmt::format("Chromium did not finish within {:g} s{}", timeout_s, stderr_tail(err));
-    } else if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-        run.error = WIFEXITED(status) ? fmt::format("Chromium exited with status {}{}", WEXITSTATUS(status), stderr_tail(err))
-                                      : fmt::format("Chromium was killed by signal {}{}", WTERMSIG(status), stderr_tail(err));
-        // Chromium's own words when its sandbox cannot start ("No usable sandbox!").
-        if (err.find("sandbox") != std::string::npos || err.find("Sandbox") != std::string::npos) {
-            std::istringstream lines(err);
-            for (std::string line; std::getline(lines, line);)
-                if (line.find("andbox") != std::string::npos) {
-                    run.no_sandbox = line.substr(0, 300);
-                    break;
-                }
-        }
-    } else {
-        run.dom = read_all(out_file);
-        run.ok = true;
-    }
-    return run;
 }
 
-}  // namespace
-
-ChromiumRun dump_dom(const fs::path& chromium, const fs::path& page, const fs::path& scratch, double timeout_s) {
-    const RunAs as = unprivileged_user();
-    fs::create_directories(scratch / "chromium-profile");
-    hand_over(scratch, as);
-    std::string no_sandbox = sandbox_unavailable(as);
-    ChromiumRun run = launch(chromium, page, scratch, timeout_s, as, no_sandbox.empty());
-    if (!run.ok && !run.timed_out && no_sandbox.empty() && !run.no_sandbox.empty()) {
-        // The probe passed but Chromium's sandbox still did not start (a seccomp
-        // policy, a missing helper): once more without, and the report says so.
-        no_sandbox = "Chromium's sandbox did not start: " + run.no_sandbox;
-        const double spent = run.wall_s;
-        run = launch(chromium, page, scratch, std::max(1.0, timeout_s - spent), as, false);
-        run.wall_s += spent;
+DevToolsReply ChromiumBrowser::call(const std::string& method, const nlohmann::json& params,
+                                    const std::string& session, double deadline_s) {
+    DevToolsReply r;
+    if (!alive()) {
+        r.error = error_.empty() ? "Chromium is not running" : error_;
+        return r;
     }
-    run.no_sandbox = no_sandbox;
-    run.user = as.name;
-    return run;
+    const long id = ++next_id_;
+    nlohmann::json msg = {{"id", id}, {"method", method}, {"params", params}};
+    if (!session.empty()) msg["sessionId"] = session;
+    const bool sent = write_all(to_browser_, msg.dump() + '\0');
+    for (;;) {
+        // Every whole message in the buffer; events and late answers are not waited for.
+        for (size_t end; (end = buffer_.find('\0')) != std::string::npos;) {
+            nlohmann::json m = nlohmann::json::parse(buffer_.begin(), buffer_.begin() + long(end), nullptr, false);
+            buffer_.erase(0, end + 1);
+            if (!m.is_object() || !m.contains("id") || m["id"] != id) continue;
+            if (m.contains("error")) {
+                r.error = m["error"].value("message", std::string("an error without a message"));
+                return r;
+            }
+            r.ok = true;
+            r.result = m.value("result", nlohmann::json::object());
+            return r;
+        }
+        const double left = deadline_s - since_start();
+        if (left <= 0) {
+            r.timed_out = true;
+            kill_group();
+            r.error = fmt::format("no answer to {}", method);
+            return r;
+        }
+        pollfd p{from_browser_, POLLIN, 0};
+        const int n = ::poll(&p, 1, int(std::min(left, 1.0) * 1000.0) + 1);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) continue;
+        char chunk[1 << 16];
+        const ssize_t got = ::read(from_browser_, chunk, sizeof chunk);
+        if (got < 0 && errno == EINTR) continue;
+        if (got > 0) {
+            buffer_.append(chunk, size_t(got));
+            continue;
+        }
+        // The browser closed its end: it ended (or is ending) without answering.
+        int status = 0;
+        pid_t w = 0;
+        for (int tries = 0; tries < 20 && (w = ::waitpid(pid_, &status, WNOHANG)) == 0; ++tries)
+            std::this_thread::sleep_for(std::chrono::milliseconds(50));
+        const std::string how = w == pid_ ? (WIFEXITED(status) ? fmt::format("exited with status {}", WEXITSTATUS(status))
+                                                               : fmt::format("was killed by signal {}", WTERMSIG(status)))
+                                          : "closed its DevTools pipe";
+        if (w == pid_) {  // reaped: what is left of its group goes, nobody to wait for
+            ::kill(-pid_, SIGKILL);
+            pid_ = 0;
+        }
+        kill_group();
+        r.error = fmt::format("Chromium {} before answering {}{}{}", how, method, sent ? "" : " (it took no command)",
+                              log_tail());
+        return r;
+    }
+}
+
+bool ChromiumBrowser::connect(double launch_s) {
+    if (connected()) return true;
+    for (;;) {
+        if (!alive()) return false;
+        DevToolsReply targets = call("Target.getTargets", nlohmann::json::object(), "", launch_s);
+        if (!targets.ok && !targets.timed_out && sandbox_ && no_sandbox_.empty()) {
+            // The probe passed but Chromium's sandbox still did not start (a
+            // seccomp policy, a missing helper): once more without, and the report says so.
+            const std::string log = read_all(scratch_ / "chromium.log");
+            std::istringstream lines(log);
+            for (std::string line; std::getline(lines, line);)
+                if (line.find("andbox") != std::string::npos) {
+                    no_sandbox_ = "Chromium's sandbox did not start: " + line.substr(0, 300);
+                    break;
+                }
+            if (!no_sandbox_.empty()) {
+                spawn(false);
+                continue;
+            }
+        }
+        if (!targets.ok) {
+            error_ = targets.timed_out ? fmt::format("Chromium did not start within {:g} s{}", launch_s, log_tail())
+                                       : targets.error;
+            return false;
+        }
+        std::string page;
+        for (const auto& t : targets.result.value("targetInfos", nlohmann::json::array()))
+            if (t.value("type", "") == "page") page = t.value("targetId", "");
+        if (page.empty()) {
+            const DevToolsReply made = call("Target.createTarget", {{"url", "about:blank"}}, "", launch_s);
+            if (made.ok) page = made.result.value("targetId", "");
+        }
+        const DevToolsReply attached =
+            page.empty() ? DevToolsReply{}
+                         : call("Target.attachToTarget", {{"targetId", page}, {"flatten", true}}, "", launch_s);
+        if (!attached.ok) {
+            error_ = attached.error.empty() ? "Chromium has no page to attach to" : attached.error;
+            kill_group();
+            return false;
+        }
+        session_ = attached.result.value("sessionId", "");
+        launch_s_ = since_start();
+        return connected();
+    }
+}
+
+DevToolsReply ChromiumBrowser::page_call(const std::string& method, const nlohmann::json& params, double timeout_s) {
+    if (!connected()) {
+        DevToolsReply r;
+        r.error = error_.empty() ? "Chromium is not connected" : error_;
+        return r;
+    }
+    return call(method, params, session_, since_start() + timeout_s);
 }
 
 }  // namespace glint

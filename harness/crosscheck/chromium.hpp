@@ -1,35 +1,86 @@
 #pragma once
 // Debian's headless Chromium as a second WebGL 2 implementation: ANGLE on
-// SwiftShader (a CPU Vulkan), independent of Mesa. One launch renders a whole
-// page; --dump-dom returns the DOM after the page's script has run.
+// SwiftShader (a CPU Vulkan), independent of Mesa. One browser is started and
+// driven over the DevTools protocol on --remote-debugging-pipe (fds 3 and 4,
+// NUL-terminated JSON): glint navigates its page to the prepared cross-check
+// page and asks for each case's pixels with Runtime.evaluate, so the launch
+// and the shader's compile are paid once, not once per page.
+#include <sys/types.h>
+
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace glint {
 
 // $GLINT_CHROMIUM, else chromium or chromium-browser on PATH.
 std::optional<std::filesystem::path> find_chromium();
 
-struct ChromiumRun {
+struct DevToolsReply {
     bool ok = false;
-    std::string dom;     // stdout: the serialised DOM
-    std::string error;   // why not ok: did not start, timed out, exit status, with the tail of its stderr
-    double wall_s = 0.0;
-    bool timed_out = false;
-    std::string user;        // whom it ran as: "nobody (uid 65534)", or glint's own user when not root
-    std::string no_sandbox;  // "" when Chromium's own sandbox ran; else why it could not
+    bool timed_out = false;    // no answer in time: the browser was killed
+    nlohmann::json result;     // the command's "result"
+    std::string error;         // why not ok: the protocol's error, or the browser's end with its stderr's tail
 };
 
-// Loads file://`page` in a fresh profile under `scratch` and dumps its DOM;
-// killed (with its whole process group) after `timeout_s` of wall time.
-// The student's shader is compiled in Chromium's GPU process, so Chromium never
-// runs as root: as root glint drops it to `nobody` (and `scratch` is handed to
-// that user). Its sandbox runs where the kernel lets that user create the
-// namespaces it needs (probed first; a launch that still fails for want of a
-// sandbox is tried once more without); otherwise --no-sandbox, and `no_sandbox`
-// says why.
-ChromiumRun dump_dom(const std::filesystem::path& chromium, const std::filesystem::path& page,
-                     const std::filesystem::path& scratch, double timeout_s);
+// One headless Chromium and its first page, attached. The student's shader is
+// compiled in Chromium's GPU process, so Chromium never runs as root: as root
+// glint drops it to `nobody` (its profile directory is handed to that user).
+// Its sandbox runs where the kernel lets that user create the namespaces it
+// needs (probed first; a browser that still ends for want of a sandbox is
+// started once more without); otherwise --no-sandbox, and no_sandbox() says
+// why. It runs in its own process group, which a timeout and the destructor
+// kill whole.
+class ChromiumBrowser {
+public:
+    // Starts the browser and returns at once (its first page already creates a
+    // WebGL 2 context, so the GPU process starts while glint does other work);
+    // connect() waits for it.
+    explicit ChromiumBrowser(const std::filesystem::path& chromium);
+    ~ChromiumBrowser();
+    ChromiumBrowser(const ChromiumBrowser&) = delete;
+    ChromiumBrowser& operator=(const ChromiumBrowser&) = delete;
+
+    // Waits at most `launch_s` (from the start) for the browser to answer and
+    // attaches to its page; false with error() when it cannot.
+    bool connect(double launch_s);
+    // A command to the attached page; the browser is killed when no answer
+    // comes within `timeout_s` (wall time).
+    DevToolsReply page_call(const std::string& method, const nlohmann::json& params, double timeout_s);
+
+    // Writes `text` into the browser's own directory, readable by its user; its path.
+    std::filesystem::path put_file(const std::string& name, const std::string& text) const;
+
+    bool alive() const { return pid_ > 0; }
+    bool connected() const { return !session_.empty() && alive(); }
+    const std::string& error() const { return error_; }
+    const std::string& user() const { return user_; }              // "nobody (uid 65534)", or glint's own user
+    const std::string& no_sandbox() const { return no_sandbox_; }  // "" when its sandbox runs
+    double launch_s() const { return launch_s_; }                  // start to connected
+
+private:
+    void spawn(bool sandbox);
+    void kill_group();
+    DevToolsReply call(const std::string& method, const nlohmann::json& params, const std::string& session,
+                       double deadline_s);
+    std::string log_tail() const;
+    double since_start() const;
+
+    std::filesystem::path chromium_, scratch_;
+    pid_t owner_ = 0;  // glint's process that started it: a forked child never closes it
+    pid_t pid_ = 0;
+    int to_browser_ = -1, from_browser_ = -1;
+    std::string buffer_;
+    long next_id_ = 0;
+    std::string session_;
+    std::string error_, user_, no_sandbox_;
+    bool sandbox_ = true;
+    double started_ = 0.0, launch_s_ = 0.0;
+    struct RunAs;
+    std::unique_ptr<RunAs> as_;
+};
 
 }  // namespace glint

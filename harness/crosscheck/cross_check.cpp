@@ -1,8 +1,10 @@
 #include "crosscheck/cross_check.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cstdlib>
 #include <ostream>
+#include <thread>
 
 #include <fmt/format.h>
 
@@ -20,19 +22,48 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The browser's scratch directory (its profile, the page, the DOM), removed after.
-struct Scratch {
-    fs::path path;
-    Scratch() {
-        std::string t = (fs::temp_directory_path() / "glint-crosscheck-XXXXXX").string();
-        if (!::mkdtemp(t.data())) throw std::runtime_error("cannot create a temporary directory " + t);
-        path = t;
+// One browser per glint process, started early (start_cross_check_browser)
+// and reused by every cross-check the process runs; a browser that ended (a
+// timeout kills it) is replaced by the next one that needs it.
+std::unique_ptr<ChromiumBrowser>& shared_browser() {
+    static std::unique_ptr<ChromiumBrowser> browser;
+    return browser;
+}
+
+ChromiumBrowser& running_browser(const fs::path& chromium) {
+    auto& b = shared_browser();
+    if (b && !b->alive()) b.reset();
+    if (!b) b = std::make_unique<ChromiumBrowser>(chromium);
+    return *b;
+}
+
+// Waits until the navigated page's script has run (compiled the pair,
+// uploaded the meshes); an answer from the page that was there before is
+// asked again.
+constexpr const char* kPageReady = R"js(new Promise(function (resolve) {
+  function done() {
+    resolve(window.glintPage ? {renderer: glintPage.renderer, error: glintPage.error}
+                             : {error: "the page's script did not run"});
+  }
+  if (location.hash === '#glint' && document.readyState === 'complete') done();
+  else addEventListener('load', done);
+}))js";
+
+// A page script's value, or why there is none.
+nlohmann::json evaluated(const DevToolsReply& r, std::string& error) {
+    if (!r.ok) {
+        error = r.error;
+        return nullptr;
     }
-    ~Scratch() {
-        std::error_code ec;
-        fs::remove_all(path, ec);
+    if (r.result.contains("exceptionDetails")) {
+        const auto& e = r.result["exceptionDetails"];
+        error = e.contains("exception")
+                    ? e["exception"].value("description", e.value("text", std::string("an exception")))
+                    : e.value("text", std::string("an exception"));
+        return nullptr;
     }
-};
+    return r.result.contains("result") ? r.result["result"].value("value", nlohmann::json()) : nlohmann::json();
+}
 
 std::string short_renderer(const std::string& r) {
     return r.find("SwiftShader") != std::string::npos ? "ANGLE on SwiftShader" : r;
@@ -80,7 +111,17 @@ Image<uint8_t> reference_undefined(const Planned& p) {
 }  // namespace
 
 double browser_time_limit_s(double timeout_s, size_t cases) {
-    return kBrowserLaunchAllowance_s + timeout_s * double(std::max<size_t>(cases, 1));
+    return kBrowserLaunchAllowance_s + timeout_s * double(cases + 1);
+}
+
+void start_cross_check_browser() {
+    const auto chromium = find_chromium();
+    if (!chromium) return;  // the cross-check says so when it runs
+    try {
+        running_browser(*chromium);
+    } catch (const std::exception&) {
+        // The cross-check tries again, and reports what fails then.
+    }
 }
 
 size_t CrossCheckSummary::compared() const {
@@ -140,45 +181,96 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         return s;
     }
 
-    Scratch scratch;
     s.page = browser_page(in.shaders, page_cases);
-    const fs::path page_file = scratch.path / "cross-check.html";
-    write_file_atomically(page_file, s.page);
     s.time_limit_s = browser_time_limit_s(in.timeout_s, planned.size());
-    const ChromiumRun run = dump_dom(*chromium, page_file, scratch.path, s.time_limit_s);
-    s.browser_s = run.wall_s;
-    s.chromium_user = run.user;
-    s.no_sandbox = run.no_sandbox;
-    if (!run.ok) {
-        s.not_run = run.error;
-        if (run.timed_out) {
-            // The why goes on the first line, before the tail of Chromium's log.
-            const size_t nl = std::min(s.not_run.find('\n'), s.not_run.size());
-            s.not_run.insert(nl, fmt::format(" (the launch allowance, {:g} s, plus --timeout {:g} s for each of its {} "
-                                             "cases): a shader that runs forever on SwiftShader?",
-                                             kBrowserLaunchAllowance_s, in.timeout_s, planned.size()));
+    const auto t0 = std::chrono::steady_clock::now();
+    auto spent = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(); };
+    std::vector<BrowserResult> results;
+    try {
+        ChromiumBrowser& browser = running_browser(*chromium);
+        const bool up = browser.connect(kBrowserLaunchAllowance_s);
+        s.chromium_user = browser.user();
+        s.no_sandbox = browser.no_sandbox();
+        s.launch_s = browser.launch_s();
+        if (!up) {
+            s.not_run = browser.error();
+            s.browser_s = spent();
+            return s;
         }
+        const fs::path page_file = browser.put_file("cross-check.html", s.page);
+        // The page's load (parsing, the compile, the meshes' upload) gets one --timeout, each case another.
+        const double load_until = spent() + in.timeout_s;
+        std::string error;
+        nlohmann::json ready;
+        const DevToolsReply nav =
+            browser.page_call("Page.navigate", {{"url", "file://" + page_file.string() + kDrivenPageFragment}},
+                              in.timeout_s);
+        if (!nav.ok || nav.result.contains("errorText")) {
+            error = nav.ok ? nav.result.value("errorText", std::string()) : nav.error;
+        } else {
+            while (browser.connected()) {
+                error.clear();
+                ready = evaluated(
+                    browser.page_call("Runtime.evaluate",
+                                      {{"expression", kPageReady}, {"awaitPromise", true}, {"returnByValue", true}},
+                                      std::max(0.0, load_until - spent())),
+                    error);
+                if (error.empty() || spent() >= load_until) break;  // else the page before ours was asked
+                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+            }
+        }
+        if (error.empty() && ready.is_object()) {
+            s.renderer = ready.value("renderer", std::string());
+            error = ready.value("error", std::string());
+            if (!error.empty()) error = "Chromium's page: " + error;
+        } else if (error.empty()) {
+            error = "the page did not load";
+        }
+        if (!error.empty()) {
+            s.not_run = browser.connected() ? error
+                                            : fmt::format("Chromium did not load the page within --timeout {:g} s: {}",
+                                                          in.timeout_s, error);
+            s.browser_s = spent();
+            return s;
+        }
+        for (size_t i = 0; i < planned.size(); ++i) {
+            const DevToolsReply r =
+                browser.page_call("Runtime.evaluate",
+                                  {{"expression", fmt::format("glintPage.draw({})", i)}, {"returnByValue", true}},
+                                  in.timeout_s);
+            if (r.timed_out || !browser.connected()) {
+                s.not_run =
+                    r.timed_out
+                        ? fmt::format("Chromium did not draw {} within --timeout {:g} s: a shader that runs "
+                                      "forever on SwiftShader?",
+                                      planned[i].in->file->name, in.timeout_s)
+                        : fmt::format("Chromium ended while drawing {}: {}", planned[i].in->file->name, r.error);
+                s.browser_s = spent();
+                return s;
+            }
+            const nlohmann::json value = evaluated(r, error);
+            results.push_back(error.empty() ? browser_result(value, page_cases[i].width, page_cases[i].height)
+                                            : BrowserResult{false, error, {}});
+            error.clear();
+        }
+    } catch (const std::exception& e) {
+        s.not_run = std::string("Chromium: ") + e.what();
         return s;
     }
-    const BrowserRun br = parse_browser_dom(run.dom, planned.size());
-    s.renderer = br.renderer;
-    if (!br.page_error.empty()) {
-        s.not_run = "Chromium's page: " + br.page_error;
-        return s;
-    }
+    s.browser_s = spent();
     s.ran = true;
     std::string program_error;
     for (size_t i = 0; i < planned.size(); ++i) {
         const Planned& p = planned[i];
         const std::string& name = p.in->file->name;
-        const BrowserResult& r = br.cases[i];
+        const BrowserResult& r = results[i];
         const Rgba8Image& llvmpipe = p.in->llvmpipe;
         const int w = llvmpipe.width, h = llvmpipe.height;
         if (!r.ok || r.model_pass.pixels.size() != size_t(w) * size_t(h)) {
-            const std::string why =
-                r.ok              ? fmt::format("{} pixels read back, expected {}x{}", r.model_pass.pixels.size(), w, h)
-                : r.error.empty() ? "no result in the page"
-                                  : r.error;
+            const std::string why = r.ok ? fmt::format("{}x{} pixels read back, expected {}x{}", r.model_pass.width,
+                                                       r.model_pass.height, w, h)
+                                    : r.error.empty() ? "no result from the page"
+                                                      : r.error;
             if (why.starts_with("vertex shader:") || why.starts_with("fragment shader:") || why.starts_with("link:")) {
                 program_error = why;  // the same for every case: said once, on the shaders
             } else {
@@ -188,9 +280,7 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
             }
             continue;
         }
-        Rgba8Image model_pass = r.model_pass;
-        model_pass.width = w;
-        model_pass.height = h;
+        const Rgba8Image& model_pass = r.model_pass;
         CaseAgreement out{name, std::nullopt, "", {}, {}};
         const Rgba8Image browser = shown_image(model_pass);
         // Two correct fp32 implementations may each be a tolerance from the exact value.
@@ -205,9 +295,9 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
             masks.undefined = &*undefined;
             a = measure_agreement(llvmpipe, browser, coverage, threshold, masks);
         }
-        a.browser = short_renderer(br.renderer);
-        a.sandboxed = run.no_sandbox.empty();
-        a.chromium_user = run.user;
+        a.browser = short_renderer(s.renderer);
+        a.sandboxed = s.no_sandbox.empty();
+        a.chromium_user = s.chromium_user;
         if (a.implementation_dependent()) {
             out.warning = agreement_warning(a);
             if (in.keep_images) {
@@ -246,7 +336,9 @@ void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s) {
         for (const auto& n : s.notes) out << "  " << n << "\n";
         return;
     }
-    out << fmt::format("cross-check against Chromium's WebGL 2 ({}), one launch, {:.1f} s:\n", s.renderer, s.browser_s);
+    out << fmt::format("cross-check against Chromium's WebGL 2 ({}), {:.1f} s (the browser started in {:.1f} s, "
+                       "once for the process):\n",
+                       s.renderer, s.browser_s, s.launch_s);
     write_sandbox_line(out, s);
     out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10} {:>10} {:>6} {:>6}\n", "case", "full px",
                        "max LSB", "off-edge", "edge px", "edge LSB", "edge diff", "near edge", "shift", "undef");

@@ -1,7 +1,8 @@
 #pragma once
 // glint check --cross-check browser: after llvmpipe's run, the same shader pair
-// on every compared case in headless Chromium's WebGL 2 (one launch for the
-// whole check), each image set against llvmpipe's by coverage class. It only
+// on every compared case in headless Chromium's WebGL 2 (one browser for the
+// process, started when the check starts; one page per check, its pair
+// compiled once; one DevTools call per case), each image set against llvmpipe's by coverage class. It only
 // adds to the report: a per-case agreement, an "implementation-dependent"
 // warning where the two differ away from edges, and (with --report) the
 // browser's image and the difference map beside glint's. The verdicts stay.
@@ -36,8 +37,9 @@ struct CrossCheckInput {
     // process); nullopt with `validation_failure` saying why there is none.
     std::optional<ValidationResult> validation;
     std::string validation_failure;
-    // The check's --timeout: the browser's page gets it per case, on top of a
-    // fixed allowance for Chromium's launch (browser_time_limit_s).
+    // The check's --timeout: the page's load gets it, and each case's draw
+    // again, on top of a fixed allowance for Chromium's launch
+    // (browser_time_limit_s).
     double timeout_s = 10.0;
     BindOverrides binds;
     std::vector<CrossCheckCase> cases;
@@ -57,7 +59,8 @@ struct CrossCheckSummary {
     bool ran = false;
     std::string not_run;                  // why the browser did not run (no Chromium, rejected shaders, ...)
     std::string renderer;
-    double browser_s = 0.0;
+    double browser_s = 0.0;               // wall time this cross-check waited for the browser
+    double launch_s = 0.0;                // the browser's start, paid once per process and mostly beside the check
     double time_limit_s = 0.0;            // what the browser run was allowed
     std::string chromium_user;            // whom Chromium ran as
     std::string no_sandbox;               // "" when Chromium's sandbox ran; else why not
@@ -70,12 +73,17 @@ struct CrossCheckSummary {
 };
 
 // The wall time Chromium gets for a page of `cases` cases: a launch allowance
-// (a cold start on a loaded machine) plus --timeout per case. Wall time, not
+// (a cold start on a loaded machine) plus --timeout for the page's load and
+// again per case; a shader that never ends is cut after one. Wall time, not
 // CPU time like the check's own: the browser is a dozen processes glint does
 // not control, and SwiftShader is slower than llvmpipe, so each case gets what
 // the whole pair gets there.
 double browser_time_limit_s(double timeout_s, size_t cases);
 constexpr double kBrowserLaunchAllowance_s = 60.0;
+
+// Starts the process's browser now, so that its launch overlaps the check's
+// own run; a later cross-check uses it. Without Chromium it does nothing.
+void start_cross_check_browser();
 
 CrossCheckSummary cross_check_browser(const CrossCheckInput& input);
 

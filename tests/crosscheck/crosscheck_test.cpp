@@ -1,5 +1,5 @@
-// The browser cross-check's pieces that need no browser: base64, reading the
-// dumped DOM back, the page's escaping of untrusted shader text, and the
+// The browser cross-check's pieces that need no browser: base64, reading a
+// case's answer from the page, the page's escaping of untrusted shader text, and the
 // agreement measure by coverage class.
 #include <gtest/gtest.h>
 
@@ -38,27 +38,25 @@ TEST(Base64, RejectsOtherCharacters) {
     EXPECT_THROW(decode_base64("T"), std::runtime_error);
 }
 
-TEST(BrowserDom, ReadsPixelsErrorsAndRenderer) {
-    const std::string dom = "<html><head></head><body data-renderer=\"ANGLE (SwiftShader &amp; co)\" data-done=\"2\">"
-                            "<div id=\"glint-results\"><pre id=\"glint-case-0\" data-status=\"ok\">AP8Afw==</pre>"
-                            "<pre id=\"glint-case-1\" data-status=\"error\">fragment shader: 'x' : undeclared "
-                            "&lt;here&gt;</pre></div></body></html>";
-    const BrowserRun run = parse_browser_dom(dom, 2);
-    EXPECT_EQ(run.renderer, "ANGLE (SwiftShader & co)");
-    EXPECT_TRUE(run.page_error.empty());
-    ASSERT_EQ(run.cases.size(), 2u);
-    ASSERT_TRUE(run.cases[0].ok);
-    ASSERT_EQ(run.cases[0].model_pass.pixels.size(), 1u);
-    EXPECT_EQ(run.cases[0].model_pass.pixels[0].g, 255);
-    EXPECT_EQ(run.cases[0].model_pass.pixels[0].a, 127);
-    EXPECT_FALSE(run.cases[1].ok);
-    EXPECT_EQ(run.cases[1].error, "fragment shader: 'x' : undeclared <here>");
+TEST(BrowserResult, ReadsPixelsAndErrors) {
+    const BrowserResult ok = browser_result(nlohmann::json{{"ok", true}, {"pixels", "AP8Afw=="}}, 1, 1);
+    ASSERT_TRUE(ok.ok) << ok.error;
+    ASSERT_EQ(ok.model_pass.pixels.size(), 1u);
+    EXPECT_EQ(ok.model_pass.width, 1);
+    EXPECT_EQ(ok.model_pass.pixels[0].g, 255);
+    EXPECT_EQ(ok.model_pass.pixels[0].a, 127);
+    const BrowserResult bad =
+        browser_result(nlohmann::json{{"ok", false}, {"error", "fragment shader: 'x' : undeclared"}}, 1, 1);
+    EXPECT_FALSE(bad.ok);
+    EXPECT_EQ(bad.error, "fragment shader: 'x' : undeclared");
 }
 
-TEST(BrowserDom, AnUnfinishedScriptIsAPageError) {
-    const BrowserRun run = parse_browser_dom("<html><body data-renderer=\"x\"><div></div></body></html>", 3);
-    EXPECT_EQ(run.page_error, "the page's script did not finish");
-    EXPECT_FALSE(run.cases.at(2).ok);
+TEST(BrowserResult, TooFewPixelsOrNoAnswerIsAnError) {
+    const BrowserResult short_image = browser_result(nlohmann::json{{"ok", true}, {"pixels", "AP8Afw=="}}, 2, 1);
+    EXPECT_FALSE(short_image.ok);
+    EXPECT_NE(short_image.error.find("4 bytes read back, expected 2x1"), std::string::npos) << short_image.error;
+    EXPECT_FALSE(browser_result(nlohmann::json(), 1, 1).ok);
+    EXPECT_FALSE(browser_result(nlohmann::json{{"ok", true}, {"pixels", "A?=="}}, 1, 1).ok);
 }
 
 TEST(BrowserPage, ShaderTextCannotCloseTheDataBlock) {
@@ -72,6 +70,18 @@ TEST(BrowserPage, ShaderTextCannotCloseTheDataBlock) {
     EXPECT_EQ(page.find("<!-- x"), std::string::npos);
     EXPECT_NE(page.find("\\u003c/script>"), std::string::npos);
     EXPECT_NE(page.find("default-src 'none'"), std::string::npos);
+}
+
+TEST(BrowserPage, MeshesTravelAsFloat32Binary) {
+    auto mesh = std::make_shared<Mesh>();
+    mesh->positions = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    mesh->indices = {0, 1, 2};
+    const std::string page = browser_page({{"v", ""}, {"f", ""}}, {{"c", 4, 4, mesh, {}, {}}});
+    const float p[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+    const uint32_t i[3] = {0, 1, 2};
+    EXPECT_NE(page.find(encode_base64(reinterpret_cast<const uint8_t*>(p), sizeof p)), std::string::npos);
+    EXPECT_NE(page.find(encode_base64(reinterpret_cast<const uint8_t*>(i), sizeof i)), std::string::npos);
+    EXPECT_EQ(page.find("[1.0,0.0,0.0"), std::string::npos);  // not as printed numbers
 }
 
 TEST(BrowserPage, UploadsTheFloatGlintUploads) {
