@@ -191,16 +191,26 @@ def main():
         say("failing check, before / now", statistics.median(walls[("before", "fail")]) /
             statistics.median(walls[("now", "fail")]), "x")
 
-    # 4b. The cross-check against a plain check, alternated; and how many cases it flags.
+    # 4b. The cross-check against a plain check, alternated in the same rounds
+    #     (with --baseline, the before binary's cross-check too); and how many
+    #     cases it flags.
     if a.cross_check:
-        js = os.path.join(work, "cross.json")
-        cross = [glint, "check", "--task", task, ref_v, ref_f, "--cross-check", "browser", "--json", js] + common
-        t_cross = statistics.median(run(cross)[0] for _ in range(max(1, R // 2)))
-        cs = json.load(open(js))["cases"]
-        flagged = sum(1 for c in cs if (c.get("cross_check") or {}).get("implementation_dependent"))
-        checked = sum(1 for c in cs if "cross_check" in c)
-        say("glint check --cross-check browser, wall", t_cross, "s", f"{flagged} of {checked} cases flagged")
-        say("cross-checked / plain check", t_cross / t_check, "x", f"before {BEFORE['cross/plain']}")
+        cross = lambda g, js: [g, "check", "--task", task, ref_v, ref_f, "--cross-check", "browser", "--json", js] + common
+        xwalls = {n: [] for n, _ in binaries}
+        plain = []
+        for _ in range(max(1, R // 2)):
+            plain.append(run(pass_cmd(glint))[0])
+            for n, g in binaries:
+                xwalls[n].append(run(cross(g, os.path.join(work, f"cross-{n}.json")))[0])
+        t_plain = statistics.median(plain)
+        say("glint check, solution, wall (beside the cross-checks)", t_plain, "s")
+        for n, _ in binaries:
+            cs = json.load(open(os.path.join(work, f"cross-{n}.json")))["cases"]
+            flagged = sum(1 for c in cs if (c.get("cross_check") or {}).get("implementation_dependent"))
+            checked = sum(1 for c in cs if "cross_check" in c)
+            t_cross = statistics.median(xwalls[n])
+            say(f"glint check --cross-check browser, wall ({n})", t_cross, "s", f"{flagged} of {checked} cases flagged")
+            say(f"cross-checked / plain check ({n})", t_cross / t_plain, "x", f"before {BEFORE['cross/plain']} (issue)")
 
     # 4c. The release suite against one check (minutes: opt in with --ctest).
     if a.ctest:

@@ -246,10 +246,16 @@ std::string browser_page(const ShaderPair& shaders, const std::vector<BrowserCas
         json uniforms = json::array();
         for (const auto& u : c.uniforms)
             if (!u.texel && !u.attribute) uniforms.push_back(uniform_json(u));  // neither is a uniform
-        jcases.push_back({{"name", c.name}, {"width", c.width}, {"height", c.height}, {"mesh", mesh_index},
-                          {"attributes", attributes}, {"uniforms", uniforms}});
+        jcases.push_back({{"name", c.name},
+                          {"width", c.width},
+                          {"height", c.height},
+                          {"mesh", mesh_index},
+                          {"attributes", attributes},
+                          {"uniforms", uniforms}});
     }
-    const json data = {{"vertex", shaders.vertex.text}, {"fragment", shaders.fragment.text}, {"meshes", meshes},
+    const json data = {{"vertex", shaders.vertex.text},
+                       {"fragment", shaders.fragment.text},
+                       {"meshes", meshes},
                        {"cases", jcases}};
     // '<' only occurs inside JSON strings, where \u003c means the same: no
     // shader text can close the data block or open a comment in it.

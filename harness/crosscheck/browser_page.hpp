@@ -37,8 +37,8 @@ constexpr const char* kDrivenPageFragment = "#glint";
 
 struct BrowserResult {
     bool ok = false;
-    std::string error;        // the browser's compile/link log or exception when not ok
-    Rgba8Image model_pass;    // bottom-up, as readPixels returns it
+    std::string error;      // the browser's compile/link log or exception when not ok
+    Rgba8Image model_pass;  // bottom-up, as readPixels returns it
 };
 
 // One case's answer from window.glintPage.draw(n): {ok, pixels (base64 RGBA)}

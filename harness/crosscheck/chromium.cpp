@@ -1,15 +1,5 @@
 #include "crosscheck/chromium.hpp"
 
-#include <fcntl.h>
-#include <grp.h>
-#include <pwd.h>
-#include <sched.h>
-#include <signal.h>
-#include <poll.h>
-#include <sys/prctl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <cerrno>
 #include <chrono>
 #include <cstdlib>
@@ -19,7 +9,16 @@
 #include <thread>
 #include <vector>
 
+#include <fcntl.h>
 #include <fmt/format.h>
+#include <grp.h>
+#include <poll.h>
+#include <pwd.h>
+#include <sched.h>
+#include <signal.h>
+#include <sys/prctl.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 extern char** environ;
 
@@ -108,7 +107,8 @@ std::string sandbox_unavailable(const RunAsUser& as) {
         ::_exit(::unshare(CLONE_NEWUSER | CLONE_NEWPID | CLONE_NEWNET) == 0 ? 0 : (errno & 0x7f));
     }
     int status = 0;
-    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {}
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0) return "";
     if (WIFEXITED(status) && WEXITSTATUS(status) == 200) return fmt::format("cannot switch to {}", as.name);
     return fmt::format("the kernel does not let {} create the user, PID and network namespaces Chromium's sandbox "
@@ -119,21 +119,56 @@ std::string sandbox_unavailable(const RunAsUser& as) {
 void hand_over(const fs::path& dir, const RunAsUser& as) {
     if (!as.change) return;
     std::error_code ec;
-    if (::chown(dir.c_str(), as.uid, as.gid) != 0) throw std::runtime_error("cannot hand " + dir.string() + " to " + as.name);
+    if (::chown(dir.c_str(), as.uid, as.gid) != 0)
+        throw std::runtime_error("cannot hand " + dir.string() + " to " + as.name);
     for (const auto& e : fs::recursive_directory_iterator(dir, ec))
         if (::lchown(e.path().c_str(), as.uid, as.gid) != 0)
             throw std::runtime_error("cannot hand " + e.path().string() + " to " + as.name);
 }
-
 
 // The first page: it creates a WebGL 2 context at once, so the GPU process
 // (ANGLE, SwiftShader) starts while glint still runs the check.
 constexpr const char* kWarmPage =
     "data:text/html,<script>document.createElement('canvas').getContext('webgl2')</script>";
 
-double now_s() {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+// Real WebGL 2 headless without a GPU, without touching the network or the
+// user's profile. --enable-unsafe-swiftshader: Chromium no longer falls back to
+// SwiftShader for WebGL on its own (it is a CPU renderer that runs untrusted
+// content); without the flag a GPU-less machine gets no WebGL context at all,
+// and SwiftShader is the second implementation this is for.
+std::vector<std::string> chromium_args(const fs::path& chromium, const fs::path& profile, bool sandbox) {
+    std::vector<std::string> args{chromium.string(), "--headless=new"};
+    if (!sandbox) args.emplace_back("--no-sandbox");
+    for (const char* a : {"--remote-debugging-pipe", "--use-gl=angle", "--use-angle=swiftshader",
+                          "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist", "--force-device-scale-factor=1",
+                          "--no-first-run", "--disable-background-networking", "--disable-component-update",
+                          "--disable-sync", "--disable-extensions", "--disable-dev-shm-usage", "--mute-audio"})
+        args.emplace_back(a);
+    args.push_back("--user-data-dir=" + profile.string());
+    args.emplace_back(kWarmPage);
+    return args;
 }
+
+// glint's environment with the browser's home and caches in its profile.
+std::vector<std::string> chromium_env(const fs::path& profile) {
+    std::vector<std::string> env_storage;
+    for (char** e = environ; *e; ++e) {
+        const std::string_view v(*e);
+        if (v.starts_with("HOME=") || v.starts_with("XDG_CONFIG_HOME=") || v.starts_with("XDG_CACHE_HOME=")) continue;
+        env_storage.emplace_back(v);
+    }
+    for (const char* key : {"HOME=", "XDG_CONFIG_HOME=", "XDG_CACHE_HOME="})
+        env_storage.push_back(key + profile.string());
+    return env_storage;
+}
+
+// A browser that closed its pipe is given a second to exit, so its status can be said.
+constexpr int kExitPolls = 20;
+constexpr auto kExitPoll = std::chrono::milliseconds(50);
+constexpr size_t kQuotedLogLine = 300;  // of Chromium's own words on its sandbox
+constexpr int kExecFailed = 127;        // the shell's status for a command that could not run
+
+double now_s() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
 
 // Writes all of `bytes`, with SIGPIPE held back: a browser that died must be
 // an error here, not the end of glint.
@@ -155,7 +190,8 @@ bool write_all(int fd, const std::string& bytes) {
     }
     if (!ok) {
         const timespec zero{0, 0};
-        while (sigtimedwait(&pipe_only, nullptr, &zero) > 0) {}  // the SIGPIPE this write raised
+        while (sigtimedwait(&pipe_only, nullptr, &zero) > 0) {
+        }  // the SIGPIPE this write raised
     }
     pthread_sigmask(SIG_SETMASK, &old, nullptr);
     return ok;
@@ -189,8 +225,8 @@ ChromiumBrowser::~ChromiumBrowser() {
     fs::remove_all(scratch_, ec);
 }
 
-fs::path ChromiumBrowser::put_file(const std::string& name, const std::string& text) const {
-    const fs::path file = scratch_ / name;
+fs::path ChromiumBrowser::put_file(const fs::path& name, std::string_view text) const {
+    fs::path file = scratch_ / name;
     {
         std::ofstream out(file, std::ios::binary | std::ios::trunc);
         out << text;
@@ -213,7 +249,8 @@ void ChromiumBrowser::kill_group() {
     if (pid_ <= 0) return;
     ::kill(-pid_, SIGKILL);
     int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {}
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
     pid_ = 0;
 }
 
@@ -224,31 +261,14 @@ void ChromiumBrowser::spawn(bool sandbox) {
     buffer_.clear();
     const fs::path profile = scratch_ / "profile";
     const std::string err_file = (scratch_ / "chromium.log").string();
-    // Real WebGL 2 headless without a GPU, without touching the network or the
-    // user's profile. --enable-unsafe-swiftshader: Chromium no longer falls
-    // back to SwiftShader for WebGL on its own (it is a CPU renderer that runs
-    // untrusted content); without the flag a GPU-less machine gets no WebGL
-    // context at all, and SwiftShader is the second implementation this is for.
-    std::vector<std::string> args{chromium_.string(), "--headless=new"};
-    if (!sandbox) args.emplace_back("--no-sandbox");
-    for (const char* a : {"--remote-debugging-pipe", "--use-gl=angle", "--use-angle=swiftshader",
-                          "--enable-unsafe-swiftshader", "--ignore-gpu-blocklist", "--force-device-scale-factor=1",
-                          "--no-first-run", "--disable-background-networking", "--disable-component-update",
-                          "--disable-sync", "--disable-extensions", "--disable-dev-shm-usage", "--mute-audio"})
-        args.emplace_back(a);
-    args.push_back("--user-data-dir=" + profile.string());
-    args.emplace_back(kWarmPage);
+    std::vector<std::string> args = chromium_args(chromium_, profile, sandbox);
     std::vector<char*> argv;
+    argv.reserve(args.size() + 1);
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    std::vector<std::string> env_storage;
-    for (char** e = environ; *e; ++e) {
-        const std::string_view v(*e);
-        if (v.starts_with("HOME=") || v.starts_with("XDG_CONFIG_HOME=") || v.starts_with("XDG_CACHE_HOME=")) continue;
-        env_storage.emplace_back(v);
-    }
-    for (const char* key : {"HOME=", "XDG_CONFIG_HOME=", "XDG_CACHE_HOME="}) env_storage.push_back(key + profile.string());
+    std::vector<std::string> env_storage = chromium_env(profile);
     std::vector<char*> envp;
+    envp.reserve(env_storage.size() + 1);
     for (auto& e : env_storage) envp.push_back(e.data());
     envp.push_back(nullptr);
 
@@ -281,13 +301,14 @@ void ChromiumBrowser::spawn(bool sandbox) {
         if (!err) ::execve(argv[0], argv.data(), envp.data());
         if (!err) err = errno;
         [[maybe_unused]] const ssize_t n = ::write(status_pipe[1], &err, sizeof err);
-        ::_exit(127);
+        ::_exit(kExecFailed);
     }
     ::setpgid(pid, pid);  // also here, so a kill cannot race the child's own call
     for (int fd : {in_fd, out_fd, err_fd, to[0], from[1], status_pipe[1]}) ::close(fd);
     int exec_errno = 0;
     ssize_t got = 0;
-    while ((got = ::read(status_pipe[0], &exec_errno, sizeof exec_errno)) < 0 && errno == EINTR) {}
+    while ((got = ::read(status_pipe[0], &exec_errno, sizeof exec_errno)) < 0 && errno == EINTR) {
+    }
     ::close(status_pipe[0]);
     pid_ = pid;
     to_browser_ = to[1];
@@ -298,8 +319,8 @@ void ChromiumBrowser::spawn(bool sandbox) {
     }
 }
 
-DevToolsReply ChromiumBrowser::call(const std::string& method, const nlohmann::json& params,
-                                    const std::string& session, double deadline_s) {
+DevToolsReply ChromiumBrowser::call(const std::string& method, const nlohmann::json& params, const std::string& session,
+                                    double deadline_s) {
     DevToolsReply r;
     if (!alive()) {
         r.error = error_.empty() ? "Chromium is not running" : error_;
@@ -344,11 +365,12 @@ DevToolsReply ChromiumBrowser::call(const std::string& method, const nlohmann::j
         // The browser closed its end: it ended (or is ending) without answering.
         int status = 0;
         pid_t w = 0;
-        for (int tries = 0; tries < 20 && (w = ::waitpid(pid_, &status, WNOHANG)) == 0; ++tries)
-            std::this_thread::sleep_for(std::chrono::milliseconds(50));
-        const std::string how = w == pid_ ? (WIFEXITED(status) ? fmt::format("exited with status {}", WEXITSTATUS(status))
-                                                               : fmt::format("was killed by signal {}", WTERMSIG(status)))
-                                          : "closed its DevTools pipe";
+        for (int tries = 0; tries < kExitPolls && (w = ::waitpid(pid_, &status, WNOHANG)) == 0; ++tries)
+            std::this_thread::sleep_for(kExitPoll);
+        const std::string how = w == pid_
+                                    ? (WIFEXITED(status) ? fmt::format("exited with status {}", WEXITSTATUS(status))
+                                                         : fmt::format("was killed by signal {}", WTERMSIG(status)))
+                                    : "closed its DevTools pipe";
         if (w == pid_) {  // reaped: what is left of its group goes, nobody to wait for
             ::kill(-pid_, SIGKILL);
             pid_ = 0;
@@ -372,7 +394,7 @@ bool ChromiumBrowser::connect(double launch_s) {
             std::istringstream lines(log);
             for (std::string line; std::getline(lines, line);)
                 if (line.find("andbox") != std::string::npos) {
-                    no_sandbox_ = "Chromium's sandbox did not start: " + line.substr(0, 300);
+                    no_sandbox_ = "Chromium's sandbox did not start: " + line.substr(0, kQuotedLogLine);
                     break;
                 }
             if (!no_sandbox_.empty()) {

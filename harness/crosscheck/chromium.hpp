@@ -5,25 +5,26 @@
 // NUL-terminated JSON): glint navigates its page to the prepared cross-check
 // page and asks for each case's pixels with Runtime.evaluate, so the launch
 // and the shader's compile are paid once, not once per page.
-#include <sys/types.h>
-
 #include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
+#include <sys/types.h>
 
 namespace glint {
 
 // $GLINT_CHROMIUM, else chromium or chromium-browser on PATH.
 std::optional<std::filesystem::path> find_chromium();
 
-struct DevToolsReply {
+// One answer. (The NOLINT: json's implicit members throw only when memory runs out.)
+struct DevToolsReply {  // NOLINT(bugprone-exception-escape)
     bool ok = false;
-    bool timed_out = false;    // no answer in time: the browser was killed
-    nlohmann::json result;     // the command's "result"
-    std::string error;         // why not ok: the protocol's error, or the browser's end with its stderr's tail
+    bool timed_out = false;  // no answer in time: the browser was killed
+    nlohmann::json result;   // the command's "result"
+    std::string error;       // why not ok: the protocol's error, or the browser's end with its stderr's tail
 };
 
 // One headless Chromium and its first page, attached. The student's shader is
@@ -52,7 +53,7 @@ public:
     DevToolsReply page_call(const std::string& method, const nlohmann::json& params, double timeout_s);
 
     // Writes `text` into the browser's own directory, readable by its user; its path.
-    std::filesystem::path put_file(const std::string& name, const std::string& text) const;
+    std::filesystem::path put_file(const std::filesystem::path& name, std::string_view text) const;
 
     bool alive() const { return pid_ > 0; }
     bool connected() const { return !session_.empty() && alive(); }

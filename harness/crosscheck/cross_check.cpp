@@ -49,6 +49,8 @@ constexpr const char* kPageReady = R"js(new Promise(function (resolve) {
   else addEventListener('load', done);
 }))js";
 
+constexpr auto kPageAskedAgain = std::chrono::milliseconds(20);
+
 // A page script's value, or why there is none.
 nlohmann::json evaluated(const DevToolsReply& r, std::string& error) {
     if (!r.ok) {
@@ -197,7 +199,10 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
             s.browser_s = spent();
             return s;
         }
-        const fs::path page_file = browser.put_file("cross-check.html", s.page);
+        // A name of its own: navigating to the URL already shown would only move to its fragment, and
+        // the page before (another submission's pair) would answer.
+        static unsigned pages = 0;
+        const fs::path page_file = browser.put_file(fmt::format("cross-check-{}.html", ++pages), s.page);
         // The page's load (parsing, the compile, the meshes' upload) gets one --timeout, each case another.
         const double load_until = spent() + in.timeout_s;
         std::string error;
@@ -216,7 +221,7 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
                                       std::max(0.0, load_until - spent())),
                     error);
                 if (error.empty() || spent() >= load_until) break;  // else the page before ours was asked
-                std::this_thread::sleep_for(std::chrono::milliseconds(20));
+                std::this_thread::sleep_for(kPageAskedAgain);
             }
         }
         if (error.empty() && ready.is_object()) {
@@ -228,7 +233,9 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         }
         if (!error.empty()) {
             s.not_run = browser.connected() ? error
-                                            : fmt::format("Chromium did not load the page within --timeout {:g} s: {}",
+                                            : fmt::format("Chromium did not load the page (compile the shaders, "
+                                                          "upload the meshes) within --timeout {:g} s: a shader "
+                                                          "SwiftShader cannot compile in time? ({})",
                                                           in.timeout_s, error);
             s.browser_s = spent();
             return s;

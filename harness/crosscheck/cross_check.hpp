@@ -16,10 +16,10 @@
 
 #include "case/case_file.hpp"
 #include "crosscheck/agreement.hpp"
-#include "util/image.hpp"
 #include "scene/binding.hpp"
 #include "shader/glslang_validator.hpp"
 #include "shader/shader_source.hpp"
+#include "util/image.hpp"
 
 namespace glint {
 
@@ -44,7 +44,7 @@ struct CrossCheckInput {
     BindOverrides binds;
     std::vector<CrossCheckCase> cases;
     std::filesystem::path mesh_dir;
-    bool keep_images = false;             // --report: keep the browser's image and the difference map of a flagged case
+    bool keep_images = false;  // --report: keep the browser's image and the difference map of a flagged case
 };
 
 // What the browser showed for one case, against llvmpipe's image.
@@ -57,17 +57,17 @@ struct CaseAgreement {
 
 struct CrossCheckSummary {
     bool ran = false;
-    std::string not_run;                  // why the browser did not run (no Chromium, rejected shaders, ...)
+    std::string not_run;  // why the browser did not run (no Chromium, rejected shaders, ...)
     std::string renderer;
-    double browser_s = 0.0;               // wall time this cross-check waited for the browser
-    double launch_s = 0.0;                // the browser's start, paid once per process and mostly beside the check
-    double time_limit_s = 0.0;            // what the browser run was allowed
-    std::string chromium_user;            // whom Chromium ran as
-    std::string no_sandbox;               // "" when Chromium's sandbox ran; else why not
-    std::string page;                     // the self-contained page the browser ran (cross-check.html)
-    std::vector<CaseAgreement> cases;     // per compared case, in the input's order
-    std::string shader_warning;           // the browser rejects the shaders llvmpipe accepted ("" none)
-    std::vector<std::string> notes;       // cases the browser could not draw, and why
+    double browser_s = 0.0;            // wall time this cross-check waited for the browser
+    double launch_s = 0.0;             // the browser's start, paid once per process and mostly beside the check
+    double time_limit_s = 0.0;         // what the browser run was allowed
+    std::string chromium_user;         // whom Chromium ran as
+    std::string no_sandbox;            // "" when Chromium's sandbox ran; else why not
+    std::string page;                  // the self-contained page the browser ran (cross-check.html)
+    std::vector<CaseAgreement> cases;  // per compared case, in the input's order
+    std::string shader_warning;        // the browser rejects the shaders llvmpipe accepted ("" none)
+    std::vector<std::string> notes;    // cases the browser could not draw, and why
     size_t compared() const;
     size_t flagged() const;
 };

@@ -13,12 +13,13 @@ if(NOT GLINT_DATA_TESTS_ONLY)
   )
 endif()
 
-# One Chromium launch per check; the checks run one after another. The browser
-# tests hold the `chromium` lock (one Chromium at a time), not the whole suite:
-# glint bounds the browser's run itself (60 s + --timeout per case, wall
-# clock), and a check's verdict is llvmpipe's, so a busy neighbour costs them
-# time, not a result. RUN_SERIAL left the second core idle for their minute
-# and a half (browser-endless-loop is 70 s of waiting for that limit).
+# One Chromium per glint process (a check, a grade worker); the checks run one
+# after another. The browser tests hold the `chromium` lock (one Chromium at a
+# time), not the whole suite: glint bounds the browser's run itself (60 s for
+# its launch, --timeout for the page's load and for each case, wall clock),
+# and a check's verdict is llvmpipe's, so a busy neighbour costs them time,
+# not a result. RUN_SERIAL left the second core idle for their minute and a
+# half.
 add_test(NAME crosscheck/browser
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/browser
@@ -68,7 +69,7 @@ set_tests_properties(crosscheck/undefined-operation-named PROPERTIES
 
 # Issue 23 target 5: glint grade --cross-check browser, its result in grade's
 # reports (summary.csv, grade.json, each check.json). Two submissions of two
-# cases: two browser launches.
+# cases: one browser for the grade worker, a page for each submission.
 add_test(NAME crosscheck/grade
          COMMAND ${CMAKE_COMMAND} -DGLINT=$<TARGET_FILE:glint> -DSOURCE=${PROJECT_SOURCE_DIR}
                  -DWORK=${CMAKE_CURRENT_BINARY_DIR}/grade -P ${CMAKE_CURRENT_SOURCE_DIR}/grade_cross_check.cmake)

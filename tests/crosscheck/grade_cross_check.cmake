@@ -1,8 +1,10 @@
 # cmake -DGLINT=<glint> -DSOURCE=<glint root> -DWORK=<dir> -P grade_cross_check.cmake
 # glint grade --cross-check browser (issue 23 target 5): two submissions on a
-# root of two Lambert cases, one browser launch each. The reference solution
-# must be cross-checked on both cases with none flagged; the uninitialised
-# variable as written (--zero-init as-written) must be flagged on both. The
+# root of two Lambert cases. The grade worker's one browser serves both, each
+# with a page of its own: the reference solution must be cross-checked on both
+# cases with none flagged; the uninitialised variable as written (--zero-init
+# as-written), checked second, must be flagged on both (a browser that still
+# showed the first submission's page would pass it). The
 # result is in grade's summary.csv (a cross_check column), its grade.json and
 # each submission's check.json.
 include("${CMAKE_CURRENT_LIST_DIR}/require_chromium.cmake")
