@@ -50,6 +50,8 @@ def main():
     ap.add_argument("--meshes", default=None, help="the OBJ meshes' directory (default: ROOT/../shared/meshes)")
     ap.add_argument("--baseline", default=None, help="a glint binary to measure side by side as 'before'")
     ap.add_argument("--cross-check", action="store_true", help="also time --cross-check browser (needs Chromium)")
+    ap.add_argument("--cross-check-only", action="store_true",
+                    help="only the cross-check's rounds (with --baseline, the before binary's beside)")
     ap.add_argument("--ctest", action="store_true", help="also time `ctest --preset release` against one check")
     a = ap.parse_args()
     root = a.root
@@ -82,6 +84,34 @@ def main():
     load = os.getloadavg()
     print(f"load average at start: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} (other work on the machine skews walls)")
     print(f"task {task}: {len(cases)} rendered cases; medians of {R} runs\n")
+
+    # 4b. The cross-check against a plain check, alternated in the same rounds
+    #     (with --baseline, the before binary's cross-check too); and how many
+    #     cases it flags.
+    def cross_check_rounds():
+        pass_cmd = lambda g: [g, "check", "--task", task, ref_v, ref_f] + common
+        binaries = [("now", glint)] + ([("before", a.baseline)] if a.baseline else [])
+        cross = lambda g, js: [g, "check", "--task", task, ref_v, ref_f, "--cross-check", "browser", "--json", js] + common
+        xwalls = {n: [] for n, _ in binaries}
+        plain = []
+        for _ in range(max(1, R // 2)):
+            plain.append(run(pass_cmd(glint))[0])
+            for n, g in binaries:
+                xwalls[n].append(run(cross(g, os.path.join(work, f"cross-{n}.json")))[0])
+        t_plain = statistics.median(plain)
+        say("glint check, solution, wall (beside the cross-checks)", t_plain, "s")
+        for n, _ in binaries:
+            cs = json.load(open(os.path.join(work, f"cross-{n}.json")))["cases"]
+            flagged = sum(1 for c in cs if (c.get("cross_check") or {}).get("implementation_dependent"))
+            checked = sum(1 for c in cs if "cross_check" in c)
+            t_cross = statistics.median(xwalls[n])
+            say(f"glint check --cross-check browser, wall ({n})", t_cross, "s", f"{flagged} of {checked} cases flagged")
+            say(f"cross-checked / plain check ({n})", t_cross / t_plain, "x", f"before {BEFORE['cross/plain']} (issue)")
+
+    if a.cross_check_only:  # the cross-check's rounds alone: minutes instead of the whole bench
+        cross_check_rounds()
+        shutil.rmtree(work, ignore_errors=True)
+        return
 
     # 1. glint check vs piglit.
     check = [glint, "check", "--task", task, ref_v, ref_f] + common
@@ -191,26 +221,9 @@ def main():
         say("failing check, before / now", statistics.median(walls[("before", "fail")]) /
             statistics.median(walls[("now", "fail")]), "x")
 
-    # 4b. The cross-check against a plain check, alternated in the same rounds
-    #     (with --baseline, the before binary's cross-check too); and how many
-    #     cases it flags.
+    # 4b. The cross-check against a plain check (defined above).
     if a.cross_check:
-        cross = lambda g, js: [g, "check", "--task", task, ref_v, ref_f, "--cross-check", "browser", "--json", js] + common
-        xwalls = {n: [] for n, _ in binaries}
-        plain = []
-        for _ in range(max(1, R // 2)):
-            plain.append(run(pass_cmd(glint))[0])
-            for n, g in binaries:
-                xwalls[n].append(run(cross(g, os.path.join(work, f"cross-{n}.json")))[0])
-        t_plain = statistics.median(plain)
-        say("glint check, solution, wall (beside the cross-checks)", t_plain, "s")
-        for n, _ in binaries:
-            cs = json.load(open(os.path.join(work, f"cross-{n}.json")))["cases"]
-            flagged = sum(1 for c in cs if (c.get("cross_check") or {}).get("implementation_dependent"))
-            checked = sum(1 for c in cs if "cross_check" in c)
-            t_cross = statistics.median(xwalls[n])
-            say(f"glint check --cross-check browser, wall ({n})", t_cross, "s", f"{flagged} of {checked} cases flagged")
-            say(f"cross-checked / plain check ({n})", t_cross / t_plain, "x", f"before {BEFORE['cross/plain']} (issue)")
+        cross_check_rounds()
 
     # 4c. The release suite against one check (minutes: opt in with --ctest).
     if a.ctest:

@@ -6,7 +6,7 @@
 # failing vs passing check; grade throughput before/after; peak RSS of the GL
 # child. Medians over repeats, ratios printed. Results: docs/performance.md.
 #   bash bench/run.sh [--glint build/release/harness/glint] [--repeats N] [--submissions N]
-#                     [--baseline BEFORE_GLINT] [--cross-check] [--ctest]
+#                     [--baseline BEFORE_GLINT] [--cross-check | --cross-check-only] [--ctest]
 # Each ratio is printed with issue 23's before value; --baseline measures a
 # before binary's failing/passing pair in the same rounds.
 set -euo pipefail

@@ -127,9 +127,11 @@ void hand_over(const fs::path& dir, const RunAsUser& as) {
 }
 
 // The first page: it creates a WebGL 2 context at once, so the GPU process
-// (ANGLE, SwiftShader) starts while glint still runs the check.
+// (ANGLE, SwiftShader) starts while glint still runs the check. A file, like
+// the cross-check's pages, so that their navigation stays in its renderer.
 constexpr const char* kWarmPage =
-    "data:text/html,<script>document.createElement('canvas').getContext('webgl2')</script>";
+    "<!DOCTYPE html><meta http-equiv=\"Content-Security-Policy\" content=\"default-src 'none'; script-src "
+    "'unsafe-inline'\"><script>document.createElement('canvas').getContext('webgl2')</script>";
 
 // Real WebGL 2 headless without a GPU, without touching the network or the
 // user's profile. --enable-unsafe-swiftshader: Chromium no longer falls back to
@@ -145,7 +147,7 @@ std::vector<std::string> chromium_args(const fs::path& chromium, const fs::path&
                           "--disable-sync", "--disable-extensions", "--disable-dev-shm-usage", "--mute-audio"})
         args.emplace_back(a);
     args.push_back("--user-data-dir=" + profile.string());
-    args.emplace_back(kWarmPage);
+    args.push_back("file://" + (profile.parent_path() / "warm.html").string());
     return args;
 }
 
@@ -209,6 +211,7 @@ ChromiumBrowser::ChromiumBrowser(const fs::path& chromium) : chromium_(chromium)
     scratch_ = t;
     fs::create_directories(scratch_ / "profile");
     hand_over(scratch_, *as_);
+    put_file("warm.html", kWarmPage);
     no_sandbox_ = sandbox_unavailable(*as_);
     started_ = now_s();
     spawn(no_sandbox_.empty());

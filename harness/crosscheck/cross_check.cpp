@@ -194,6 +194,7 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         s.chromium_user = browser.user();
         s.no_sandbox = browser.no_sandbox();
         s.launch_s = browser.launch_s();
+        s.launch_wait_s = spent();
         if (!up) {
             s.not_run = browser.error();
             s.browser_s = spent();
@@ -240,6 +241,7 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
             s.browser_s = spent();
             return s;
         }
+        s.load_s = spent() - s.launch_wait_s;
         for (size_t i = 0; i < planned.size(); ++i) {
             const DevToolsReply r =
                 browser.page_call("Runtime.evaluate",
@@ -343,9 +345,13 @@ void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s) {
         for (const auto& n : s.notes) out << "  " << n << "\n";
         return;
     }
-    out << fmt::format("cross-check against Chromium's WebGL 2 ({}), {:.1f} s (the browser started in {:.1f} s, "
-                       "once for the process):\n",
-                       s.renderer, s.browser_s, s.launch_s);
+    // Where the time went: the launch (once per process, mostly beside the
+    // check), the page's load (the compile, the meshes), the draws.
+    out << fmt::format("cross-check against Chromium's WebGL 2 ({}), {:.1f} s: {:.1f} s waiting for the browser's "
+                       "launch ({:.1f} s from its start, once per process), {:.1f} s loading the page, {:.1f} s for "
+                       "{} draws:\n",
+                       s.renderer, s.browser_s, s.launch_wait_s, s.launch_s, s.load_s,
+                       s.browser_s - s.launch_wait_s - s.load_s, s.cases.size());
     write_sandbox_line(out, s);
     out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10} {:>10} {:>6} {:>6}\n", "case", "full px",
                        "max LSB", "off-edge", "edge px", "edge LSB", "edge diff", "near edge", "shift", "undef");

@@ -61,6 +61,8 @@ struct CrossCheckSummary {
     std::string renderer;
     double browser_s = 0.0;            // wall time this cross-check waited for the browser
     double launch_s = 0.0;             // the browser's start, paid once per process and mostly beside the check
+    double launch_wait_s = 0.0;        // of browser_s: waiting for that start (0 for a browser already up)
+    double load_s = 0.0;               // of browser_s: the page's load (parsing, the compile, the meshes)
     double time_limit_s = 0.0;         // what the browser run was allowed
     std::string chromium_user;         // whom Chromium ran as
     std::string no_sandbox;            // "" when Chromium's sandbox ran; else why not
