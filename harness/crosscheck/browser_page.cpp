@@ -54,8 +54,9 @@ bool same_mesh(const Mesh& a, const Mesh& b) {
 const char* kScript = R"js(
 (function () {
   'use strict';
+  var start = performance.now();  // from the navigation's start
   var data = JSON.parse(document.getElementById('glint-data').textContent);
-  var page = {renderer: '', error: '', draw: null};
+  var page = {renderer: '', error: '', draw: null, ms: {before_script: start}};
   window.glintPage = page;
   function base64(bytes) {
     var s = '', chunk = 0x8000;
@@ -74,6 +75,7 @@ const char* kScript = R"js(
   if (!gl) { page.error = 'no WebGL 2 context'; return; }
   var dbg = gl.getExtension('WEBGL_debug_renderer_info');
   page.renderer = String(gl.getParameter(dbg ? dbg.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  page.ms.context = performance.now() - start;
 
   function compile(type, source) {
     var s = gl.createShader(type);
@@ -91,6 +93,7 @@ const char* kScript = R"js(
     gl.linkProgram(program);
     if (!gl.getProgramParameter(program, gl.LINK_STATUS)) throw new Error('link: ' + gl.getProgramInfoLog(program));
   } catch (e) { programError = String(e.message || e); program = null; }
+  page.ms.program = performance.now() - start - page.ms.context;
 
   // Each mesh once, for every case that draws it.
   var meshes = data.meshes.map(function (m) {
@@ -191,6 +194,7 @@ const char* kScript = R"js(
     if (gl.isContextLost()) throw new Error('WebGL context lost');
     return pixels;
   }
+  page.ms.meshes = performance.now() - start - page.ms.context - page.ms.program;
   // What glint asks for, case by case, over the DevTools protocol.
   page.draw = function (n) {
     try { return {ok: true, pixels: base64(draw(n))}; }

@@ -42,7 +42,7 @@ ChromiumBrowser& running_browser(const fs::path& chromium) {
 // asked again.
 constexpr const char* kPageReady = R"js(new Promise(function (resolve) {
   function done() {
-    resolve(window.glintPage ? {renderer: glintPage.renderer, error: glintPage.error}
+    resolve(window.glintPage ? {renderer: glintPage.renderer, error: glintPage.error, ms: glintPage.ms}
                              : {error: "the page's script did not run"});
   }
   if (location.hash === '#glint' && document.readyState === 'complete') done();
@@ -50,6 +50,7 @@ constexpr const char* kPageReady = R"js(new Promise(function (resolve) {
 }))js";
 
 constexpr auto kPageAskedAgain = std::chrono::milliseconds(20);
+constexpr double kMsPerS = 1000.0;
 
 // A page script's value, or why there is none.
 nlohmann::json evaluated(const DevToolsReply& r, std::string& error) {
@@ -227,6 +228,11 @@ CrossCheckSummary cross_check_browser(const CrossCheckInput& in) {
         }
         if (error.empty() && ready.is_object()) {
             s.renderer = ready.value("renderer", std::string());
+            const auto ms = ready.value("ms", nlohmann::json::object());
+            auto part = [&](const char* key) { return ms.value(key, 0.0) / kMsPerS; };
+            s.load_parts = fmt::format("{:.1f} s to the script, {:.1f} s for the WebGL context, {:.1f} s to compile "
+                                       "and link, {:.1f} s for the meshes",
+                                       part("before_script"), part("context"), part("program"), part("meshes"));
             error = ready.value("error", std::string());
             if (!error.empty()) error = "Chromium's page: " + error;
         } else if (error.empty()) {
@@ -348,9 +354,9 @@ void write_cross_check_text(std::ostream& out, const CrossCheckSummary& s) {
     // Where the time went: the launch (once per process, mostly beside the
     // check), the page's load (the compile, the meshes), the draws.
     out << fmt::format("cross-check against Chromium's WebGL 2 ({}), {:.1f} s: {:.1f} s waiting for the browser's "
-                       "launch ({:.1f} s from its start, once per process), {:.1f} s loading the page, {:.1f} s for "
-                       "{} draws:\n",
-                       s.renderer, s.browser_s, s.launch_wait_s, s.launch_s, s.load_s,
+                       "launch ({:.1f} s from its start, once per process), {:.1f} s loading the page ({}), {:.1f} s "
+                       "for {} draws:\n",
+                       s.renderer, s.browser_s, s.launch_wait_s, s.launch_s, s.load_s, s.load_parts,
                        s.browser_s - s.launch_wait_s - s.load_s, s.cases.size());
     write_sandbox_line(out, s);
     out << fmt::format("  {:<40} {:>8} {:>9} {:>10} {:>8} {:>9} {:>10} {:>10} {:>6} {:>6}\n", "case", "full px",

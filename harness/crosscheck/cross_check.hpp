@@ -63,6 +63,7 @@ struct CrossCheckSummary {
     double launch_s = 0.0;             // the browser's start, paid once per process and mostly beside the check
     double launch_wait_s = 0.0;        // of browser_s: waiting for that start (0 for a browser already up)
     double load_s = 0.0;               // of browser_s: the page's load (parsing, the compile, the meshes)
+    std::string load_parts;            // the page's own account of its load, for the text
     double time_limit_s = 0.0;         // what the browser run was allowed
     std::string chromium_user;         // whom Chromium ran as
     std::string no_sandbox;            // "" when Chromium's sandbox ran; else why not
