@@ -1,7 +1,8 @@
 #pragma once
 // glint check --cross-check browser: after llvmpipe's run, the same shader pair
-// on every compared case in headless Chromium's WebGL 2 (one launch for the
-// whole check), each image set against llvmpipe's by coverage class. It only
+// on every compared case in headless Chromium's WebGL 2 (one browser for the
+// process, started when the check starts; one page per check, its pair
+// compiled once; one DevTools call per case), each image set against llvmpipe's by coverage class. It only
 // adds to the report: a per-case agreement, an "implementation-dependent"
 // warning where the two differ away from edges, and (with --report) the
 // browser's image and the difference map beside glint's. The verdicts stay.
@@ -15,10 +16,10 @@
 
 #include "case/case_file.hpp"
 #include "crosscheck/agreement.hpp"
-#include "util/image.hpp"
 #include "scene/binding.hpp"
 #include "shader/glslang_validator.hpp"
 #include "shader/shader_source.hpp"
+#include "util/image.hpp"
 
 namespace glint {
 
@@ -36,13 +37,14 @@ struct CrossCheckInput {
     // process); nullopt with `validation_failure` saying why there is none.
     std::optional<ValidationResult> validation;
     std::string validation_failure;
-    // The check's --timeout: the browser's page gets it per case, on top of a
-    // fixed allowance for Chromium's launch (browser_time_limit_s).
+    // The check's --timeout: the page's load gets it, and each case's draw
+    // again, on top of a fixed allowance for Chromium's launch
+    // (browser_time_limit_s).
     double timeout_s = 10.0;
     BindOverrides binds;
     std::vector<CrossCheckCase> cases;
     std::filesystem::path mesh_dir;
-    bool keep_images = false;             // --report: keep the browser's image and the difference map of a flagged case
+    bool keep_images = false;  // --report: keep the browser's image and the difference map of a flagged case
 };
 
 // What the browser showed for one case, against llvmpipe's image.
@@ -55,27 +57,36 @@ struct CaseAgreement {
 
 struct CrossCheckSummary {
     bool ran = false;
-    std::string not_run;                  // why the browser did not run (no Chromium, rejected shaders, ...)
+    std::string not_run;  // why the browser did not run (no Chromium, rejected shaders, ...)
     std::string renderer;
-    double browser_s = 0.0;
-    double time_limit_s = 0.0;            // what the browser run was allowed
-    std::string chromium_user;            // whom Chromium ran as
-    std::string no_sandbox;               // "" when Chromium's sandbox ran; else why not
-    std::string page;                     // the self-contained page the browser ran (cross-check.html)
-    std::vector<CaseAgreement> cases;     // per compared case, in the input's order
-    std::string shader_warning;           // the browser rejects the shaders llvmpipe accepted ("" none)
-    std::vector<std::string> notes;       // cases the browser could not draw, and why
+    double browser_s = 0.0;            // wall time this cross-check waited for the browser
+    double launch_s = 0.0;             // the browser's start, paid once per process and mostly beside the check
+    double launch_wait_s = 0.0;        // of browser_s: waiting for that start (0 for a browser already up)
+    double load_s = 0.0;               // of browser_s: the page's load (parsing, the compile, the meshes)
+    std::string load_parts;            // the page's own account of its load, for the text
+    double time_limit_s = 0.0;         // what the browser run was allowed
+    std::string chromium_user;         // whom Chromium ran as
+    std::string no_sandbox;            // "" when Chromium's sandbox ran; else why not
+    std::string page;                  // the self-contained page the browser ran (cross-check.html)
+    std::vector<CaseAgreement> cases;  // per compared case, in the input's order
+    std::string shader_warning;        // the browser rejects the shaders llvmpipe accepted ("" none)
+    std::vector<std::string> notes;    // cases the browser could not draw, and why
     size_t compared() const;
     size_t flagged() const;
 };
 
 // The wall time Chromium gets for a page of `cases` cases: a launch allowance
-// (a cold start on a loaded machine) plus --timeout per case. Wall time, not
+// (a cold start on a loaded machine) plus --timeout for the page's load and
+// again per case; a shader that never ends is cut after one. Wall time, not
 // CPU time like the check's own: the browser is a dozen processes glint does
 // not control, and SwiftShader is slower than llvmpipe, so each case gets what
 // the whole pair gets there.
 double browser_time_limit_s(double timeout_s, size_t cases);
 constexpr double kBrowserLaunchAllowance_s = 60.0;
+
+// Starts the process's browser now, so that its launch overlaps the check's
+// own run; a later cross-check uses it. Without Chromium it does nothing.
+void start_cross_check_browser();
 
 CrossCheckSummary cross_check_browser(const CrossCheckInput& input);
 
