@@ -371,7 +371,15 @@ std::optional<RepairCandidate> candidate_from_json(const nlohmann::json& j) {
 
 nlohmann::json search_json(const RepairResult& r) {
     return {{"candidates", r.candidates}, {"compiled", r.compiled}, {"renders", r.renders}, {"ms", r.ms},
-            {"cpu_ms", r.cpu_ms}, {"stopped", r.stopped}, {"capped", r.capped}};
+            {"cpu_ms", r.cpu_ms}, {"stopped", r.stopped}, {"capped", r.capped},
+            {"timings_ms",
+             {{"glslang", r.cost.glslang_ms},
+              {"driver", r.cost.driver_ms},
+              {"prepare", r.cost.prepare_ms},
+              {"render", r.cost.render_ms},
+              {"sanitizer", r.cost.sanitizer_ms},
+              {"judge", r.cost.judge_ms},
+              {"reused_judgements", r.cost.reused}}}};
 }
 
 }  // namespace
@@ -395,6 +403,15 @@ RepairResult repair_from_json(const nlohmann::json& j) {
     r.cpu_ms = j.value("cpu_ms", 0.0);
     r.stopped = j.value("stopped", "");
     r.capped = j.value("capped", false);
+    if (const auto t = j.find("timings_ms"); t != j.end() && t->is_object()) {
+        r.cost.glslang_ms = t->value("glslang", 0.0);
+        r.cost.driver_ms = t->value("driver", 0.0);
+        r.cost.prepare_ms = t->value("prepare", 0.0);
+        r.cost.render_ms = t->value("render", 0.0);
+        r.cost.sanitizer_ms = t->value("sanitizer", 0.0);
+        r.cost.judge_ms = t->value("judge", 0.0);
+        r.cost.reused = t->value("reused_judgements", size_t(0));
+    }
     return r;
 }
 

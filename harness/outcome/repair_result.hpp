@@ -25,6 +25,19 @@ struct RepairCandidate {
     std::string vertex, fragment;  // the repaired pair's text (--fix-out writes it)
 };
 
+// Where a search's wall time went (issue 20/23's profile), summed over its
+// candidates: reported under "timings_ms", so that comparisons of verdicts
+// (tools that drop timings) ignore it.
+struct RepairCost {
+    double glslang_ms = 0.0;   // glslang's compile, link and reflection of each candidate
+    double driver_ms = 0.0;    // the driver's compile and link of the program the verdict is on
+    double prepare_ms = 0.0;   // the rest of making a candidate ready: the sanitizer's program, the binding
+    double render_ms = 0.0;    // the plain renders and their readback
+    double sanitizer_ms = 0.0; // the sanitizer's renders (flags, and the two resolving ones where flagged)
+    double judge_ms = 0.0;     // judging each render against the memoised reference
+    size_t reused = 0;         // renders whose image was judged before on the same case (not judged again)
+};
+
 struct RepairResult {
     std::optional<RepairCandidate> fix;     // every case passes
     std::optional<RepairCandidate> closer;  // no fix: the edit that passes the most cases, more than the student's
@@ -37,6 +50,7 @@ struct RepairResult {
     // Stopped by a time cap (--timeout's CPU or wall seconds), not by its work
     // budget: the answer may then depend on the machine's load.
     bool capped = false;
+    RepairCost cost;
 };
 
 }  // namespace glint

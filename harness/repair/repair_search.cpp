@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <set>
-#include <tuple>
 #include <stdexcept>
+#include <string_view>
+#include <tuple>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -48,6 +50,21 @@ std::vector<RepairEdit> kind_order(const std::optional<Diagnosis>& diagnosis, co
     return order;
 }
 
+// A digest of everything judge_case reads of a render: the fragments, the
+// Model pass target and the drawn mask. 64 bits: two different images of one
+// case that collide (odds ~1e-19 over a search's few hundred) would take the
+// other's failing verdict, never a fix (a fix is judged in full, never reused).
+uint64_t image_key(const GlRenderer::Output& r) {
+    const auto bytes = [](const auto& pixels) {
+        return std::string_view(reinterpret_cast<const char*>(pixels.data()), pixels.size() * sizeof(pixels[0]));
+    };
+    constexpr uint64_t kMix = 0x9e3779b97f4a7c15ULL;  // the golden ratio's bits: spreads one hash over the next
+    uint64_t h = std::hash<std::string_view>{}(bytes(r.raw.pixels));
+    h = (h ^ std::hash<std::string_view>{}(bytes(r.model_pass.pixels))) * kMix + uint64_t(r.raw.width);
+    h = (h ^ std::hash<std::string_view>{}(bytes(r.drawn.pixels))) * kMix + uint64_t(r.raw.height);
+    return h;
+}
+
 struct Trial {
     bool compiled = false;
     size_t screen_passing = 0;
@@ -70,6 +87,10 @@ public:
         o_.progress_fd = -1;
         o_.repeat = 1;
         o_.after_failing_group = nullptr;
+        plain_options_ = run.group.options;
+        plain_options_.sanitizer = false;
+        plain_options_.as_written = false;
+        judged_.resize(run.outcomes.size());
         std::vector<size_t> failing;
         for (size_t k = 0; k < run.outcomes.size(); ++k) {
             const Verdict v = run.outcomes[k].verdict;
@@ -132,17 +153,23 @@ public:
         // initialiser) are one candidate; the student's own text is none.
         if (!seen_.insert(t.pair.vertex.text + '\0' + t.pair.fragment.text).second) return t;
         std::unique_ptr<ShaderUnderTest> shader;
+        const Stopwatch prepare_time;
         try {
-            shader = prepare_shader(t.pair, run_.group.binds, run_.group.options);
+            shader = prepare_shader(t.pair, run_.group.binds, plain_options_);
         } catch (const std::exception&) {
+            cost_.prepare_ms += prepare_time.ms();
             return t;  // an input it cannot bind: not a repair
         }
+        cost_.glslang_ms += shader->glslang_ms;
+        cost_.driver_ms += shader->driver_ms;
+        cost_.prepare_ms += prepare_time.ms() - shader->glslang_ms - shader->driver_ms;
         if (shader->rejected() || !shader->binding.cannot_check_reason().empty()) return t;
         t.compiled = true;
+        bool sanitizer_tried = false;
         const auto passes = [&](size_t k) {
             ++renders_;
             try {
-                return run_case(*shader, *run_.group.cases[k], run_.renderer, o_, &run_.memos[k]);
+                return judged_on(*shader, sanitizer_tried, k);
             } catch (const std::exception&) {
                 CaseOutcome o;
                 o.verdict = Verdict::error;
@@ -173,6 +200,54 @@ public:
             if (passes(k).verdict == Verdict::passed) ++t.passing;
         }
         return t;
+    }
+
+    // One candidate's verdict on case k, as run_case with the sanitizer on
+    // gives it, at less cost: the plain render first, and an image judged
+    // before on this case (candidates often differ where no case looks: a
+    // normalize of a unit vector, a clamp of a positive dot) takes that
+    // judgement, since judging is a function of the case and the image. The
+    // sanitizer can fail a passing case and never changes a failing one's
+    // verdict or failing pixels, so its program is compiled and its renders
+    // made only once the candidate passes a case, and from then on with every
+    // render. `sanitizer_tried`: the candidate's sanitizer was attached.
+    CaseOutcome judged_on(ShaderUnderTest& shader, bool& sanitizer_tried, size_t k) {
+        const CaseFile& c = *run_.group.cases[k];
+        JudgeMemo* memo = &run_.memos[k];
+        const Stopwatch render_time;
+        RenderedCase rendered = render_case(shader, c, run_.renderer, o_);
+        cost_.render_ms += rendered.outcome.times.render_ms;
+        cost_.sanitizer_ms += render_time.ms() - rendered.outcome.times.render_ms;
+        const bool with_sanitizer = shader.sanitized != nullptr;
+        std::optional<uint64_t> key;
+        if (rendered.scene && !with_sanitizer) {
+            key = image_key(rendered.rendered);
+            const auto it = judged_[k].find(*key);
+            if (it != judged_[k].end()) {
+                ++cost_.reused;
+                return it->second;  // a failing judgement (only those are kept)
+            }
+        }
+        const Stopwatch judge_time;
+        CaseOutcome judged = judge_case(std::move(rendered), c, o_, memo);
+        cost_.judge_ms += judge_time.ms();
+        if (judged.verdict != Verdict::passed) {
+            if (key) judged_[k].emplace(*key, judged);
+            return judged;
+        }
+        if (with_sanitizer || sanitizer_tried || !run_.group.options.sanitizer) return judged;
+        sanitizer_tried = true;
+        const Stopwatch prepare_time;
+        attach_sanitizer(shader, run_.group.options);
+        cost_.prepare_ms += prepare_time.ms();
+        if (!shader.sanitized) return judged;  // not instrumented: the plain verdict is the verdict
+        const Stopwatch again;
+        RenderedCase full = render_case(shader, c, run_.renderer, o_);
+        cost_.sanitizer_ms += again.ms();
+        const Stopwatch judge_again;
+        judged = judge_case(std::move(full), c, o_, memo);
+        cost_.judge_ms += judge_again.ms();
+        return judged;
     }
 
     RepairCandidate describe(const std::vector<const CandidateEdit*>& edits, const Trial& t) const {
@@ -263,6 +338,7 @@ public:
         r.renders = renders_;
         r.ms = wall_.ms();
         r.cpu_ms = 1000.0 * (process_cpu_now() - cpu_at_start_);
+        r.cost = cost_;
         return r;
     }
 
@@ -273,6 +349,9 @@ private:
     std::vector<size_t> applicable_, screen_;
     size_t student_passing_ = 0, renders_ = 0;
     std::set<std::string> seen_;
+    ShaderOptions plain_options_;  // the group's, without the sanitizer and the 16-bit pair (see judged_on)
+    std::vector<std::unordered_map<uint64_t, CaseOutcome>> judged_;  // per case: failing judgements by image_key
+    RepairCost cost_;
     Stopwatch wall_;
     double cpu_at_start_ = process_cpu_now();
 };

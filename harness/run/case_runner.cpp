@@ -76,6 +76,42 @@ std::optional<SixteenBitRun> run_case_at_16_bits(const ShaderUnderTest& shader, 
     }
 }
 
+// One render with the flags; two more, with the undefined results replaced, only where a flag is set.
+static void render_sanitizer_renders(const ShaderUnderTest& shader, const std::vector<UniformValue>& uniforms,
+                                     RenderedCase& rc, GlRenderer& renderer) {
+    const Scene& scene = *rc.scene;
+    GlRenderer::SanitizerFlags f =
+        renderer.render_sanitizer(*shader.sanitized, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
+    const auto any = [](const Image<uint32_t>& i) {
+        return std::any_of(i.pixels.begin(), i.pixels.end(), [](uint32_t v) { return v != 0; });
+    };
+    rc.instrumented = &shader.sanitizer;
+    if (any(f.fragment) || any(f.vertex)) {
+        for (int resolve : {1, 2}) {
+            std::vector<UniformValue> u = uniforms;
+            u.push_back({"glint_resolve", Value{GlslType::int_, {double(resolve)}}});
+            FloatImage raw =
+                renderer.render(*shader.sanitized, shader.binding, u, scene.mesh, scene.width, scene.height).raw;
+            (resolve == 1 ? rc.sanitizer.resolved_zero : rc.sanitizer.resolved_one) = std::move(raw);
+        }
+    }
+    rc.sanitizer.fragment_flags = std::move(f.fragment);
+    rc.sanitizer.vertex_flags = std::move(f.vertex);
+}
+
+void add_sanitizer_renders(const ShaderUnderTest& shader, RenderedCase& rc, GlRenderer& renderer) {
+    if (!rc.scene || !shader.sanitized || rc.instrumented) return;
+    try {
+        render_sanitizer_renders(shader, evaluate_uniforms(shader.binding, *rc.scene), rc, renderer);
+    } catch (const InputError&) {
+        throw;
+    } catch (const std::exception& e) {
+        rc.scene.reset();  // as render_case does when a render throws
+        rc.outcome.verdict = Verdict::error;
+        rc.outcome.reason = e.what();
+    }
+}
+
 RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer,
                          const RunOptions& options) {
     RenderedCase rc;
@@ -122,26 +158,7 @@ RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRen
         }
         std::nth_element(render_times.begin(), render_times.begin() + long(render_times.size() / 2), render_times.end());
         out.times.render_ms = render_times[render_times.size() / 2];
-        if (shader.sanitized) {
-            // One render with the flags; two more, with the undefined results replaced, only where a flag is set.
-            GlRenderer::SanitizerFlags f =
-                renderer.render_sanitizer(*shader.sanitized, shader.binding, uniforms, scene.mesh, scene.width, scene.height);
-            const auto any = [](const Image<uint32_t>& i) {
-                return std::any_of(i.pixels.begin(), i.pixels.end(), [](uint32_t v) { return v != 0; });
-            };
-            rc.instrumented = &shader.sanitizer;
-            if (any(f.fragment) || any(f.vertex)) {
-                for (int resolve : {1, 2}) {
-                    std::vector<UniformValue> u = uniforms;
-                    u.push_back({"glint_resolve", Value{GlslType::int_, {double(resolve)}}});
-                    FloatImage raw = renderer.render(*shader.sanitized, shader.binding, u, scene.mesh, scene.width,
-                                                     scene.height).raw;
-                    (resolve == 1 ? rc.sanitizer.resolved_zero : rc.sanitizer.resolved_one) = std::move(raw);
-                }
-            }
-            rc.sanitizer.fragment_flags = std::move(f.fragment);
-            rc.sanitizer.vertex_flags = std::move(f.vertex);
-        }
+        if (shader.sanitized) render_sanitizer_renders(shader, uniforms, rc, renderer);
     } catch (const InputError&) {
         throw;
     } catch (const std::exception& e) {

@@ -55,6 +55,10 @@ struct RenderedCase {
     SanitizerRenders sanitizer;
 };
 RenderedCase render_case(const ShaderUnderTest& shader, const CaseFile& c, GlRenderer& renderer, const RunOptions& options);
+// The sanitizer's renders for a case rendered before `shader` had its
+// sanitized program (attach_sanitizer): what render_case adds when it has one.
+// Nothing when there is no scene, no sanitized program, or they are there already.
+void add_sanitizer_renders(const ShaderUnderTest& shader, RenderedCase& rc, GlRenderer& renderer);
 // memo: keep what the reference computed (and reuse what it holds) for judging
 // other images of the same case later (judge.hpp, JudgeMemo).
 CaseOutcome judge_case(RenderedCase&& rendered, const CaseFile& c, const RunOptions& options,

@@ -30,7 +30,25 @@ ShaderPair for_driver(const ShaderPair& p, bool promote, bool zero_init) {
     return out;
 }
 
+bool promotes(const ShaderUnderTest& s, const ShaderOptions& options) {
+    return options.precision == PrecisionMode::browser && s.asks_reduced_precision;
+}
+
+// `driven`: the text the plain program was compiled from.
+void instrument(ShaderUnderTest& s, const ShaderPair& driven) {
+    s.sanitizer = instrument_for_sanitizer(driven);
+    if (s.sanitizer.ok) {
+        s.sanitized = std::make_unique<GlProgram>(s.sanitizer.pair);
+        if (!s.sanitized->ok()) s.sanitized.reset();  // the verdict stands on the plain program alone
+    }
+}
+
 }  // namespace
+
+void attach_sanitizer(ShaderUnderTest& s, const ShaderOptions& options) {
+    if (s.rejected() || s.sanitized || s.sanitizer.ok) return;
+    instrument(s, for_driver(s.compiled, promotes(s, options), options.zero_init == ZeroInitMode::browser));
+}
 
 std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides,
                                                 const ShaderOptions& options) {
@@ -47,7 +65,7 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
     s->gl = context.info();
     s->asks_reduced_precision = asks_for_reduced_precision(s->sources.vertex.text) ||
                                 asks_for_reduced_precision(s->sources.fragment.text);
-    const bool promote = options.precision == PrecisionMode::browser && s->asks_reduced_precision;
+    const bool promote = promotes(*s, options);
     const bool zero_init = options.zero_init == ZeroInitMode::browser;
     Stopwatch driver_time;
     const ShaderPair driven = for_driver(s->compiled, promote, zero_init);
@@ -66,7 +84,7 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
     }
     for (Stage stage : {Stage::vertex, Stage::fragment})
         for (auto& w : zero_init_warnings(s->compiled[stage], stage)) s->zero_init_warnings.push_back(std::move(w));
-    if (promote) {
+    if (promote && options.as_written) {
         // As written for precision only: the 16-bit note is about precision, zeros as browsers give them.
         s->as_written = std::make_unique<GlProgram>(for_driver(s->compiled, false, zero_init));
         if (!s->as_written->ok()) {
@@ -76,13 +94,7 @@ std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOv
             s->as_written.reset();
         }
     }
-    if (options.sanitizer) {
-        s->sanitizer = instrument_for_sanitizer(driven);
-        if (s->sanitizer.ok) {
-            s->sanitized = std::make_unique<GlProgram>(s->sanitizer.pair);
-            if (!s->sanitized->ok()) s->sanitized.reset();  // the verdict stands on the plain program alone
-        }
-    }
+    if (options.sanitizer) instrument(*s, driven);
     std::vector<std::string> declared = declared_uniform_names(s->compiled.vertex.text);
     for (std::string& n : declared_uniform_names(s->compiled.fragment.text)) declared.push_back(std::move(n));
     s->binding = resolve_binding(s->validation.reflection, overrides, options.convention, declared);

@@ -24,6 +24,9 @@ struct ShaderOptions {
     PrecisionMode precision = PrecisionMode::browser;
     ZeroInitMode zero_init = ZeroInitMode::browser;
     bool sanitizer = true;  // the instrumented second render (shader/sanitizer.hpp)
+    // The pair as written beside the promoted one, for the 16-bit note: the
+    // repair search, which never gives that note, goes without its compile.
+    bool as_written = true;
 };
 
 struct ShaderUnderTest {
@@ -56,5 +59,12 @@ struct ShaderUnderTest {
 // Throws InputError when an active input cannot be bound.
 std::unique_ptr<ShaderUnderTest> prepare_shader(ShaderPair sources, const BindOverrides& overrides,
                                                 const ShaderOptions& options = {});
+
+// The sanitizer's instrumented program for a shader prepared without it
+// (options.sanitizer false), as prepare_shader with it on would have made it:
+// the repair search compiles it only for a candidate that passes a case, since
+// the sanitizer can fail a passing case but never changes a failing one.
+// Does nothing for a rejected shader or one that has it already.
+void attach_sanitizer(ShaderUnderTest& shader, const ShaderOptions& options);
 
 }  // namespace glint
