@@ -353,6 +353,24 @@ foreach(task IN LISTS corpus_fix_tasks)
                        FIXTURES_REQUIRED "corpus-${task}" TIMEOUT 3600)
 endforeach()
 
+# The repair search's time cap: stopped by it (a microsecond, passed before the
+# first candidate), and the same search uncapped finds its fix.
+set(time_cap_shader "${PROJECT_SOURCE_DIR}/tests/corpus/lambert/buggy/alpha-not-one")
+foreach(side capped uncapped)
+  set(cap_args)
+  set(capped_flag 0)
+  if(side STREQUAL "capped")
+    set(cap_args --fix-wall-cap 0.000001)
+    set(capped_flag 1)
+  endif()
+  add_test(NAME "repair/time-cap-${side}"
+           COMMAND ${CMAKE_COMMAND} -DCAPPED=${capped_flag}
+                   "-DJSON=${CMAKE_CURRENT_BINARY_DIR}/repair-time-cap-${side}.json"
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/repair_time_cap.cmake" --
+                   $<TARGET_FILE:glint> check --task lambert "${time_cap_shader}/shader.vert"
+                   "${time_cap_shader}/shader.frag" --timeout 60 ${cap_args} ${glint_root_args})
+endforeach()
+
 # 3. The CLI's contract.
 function(glint_cli_test name code match)
   add_test(NAME "cli/${name}"

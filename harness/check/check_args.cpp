@@ -100,6 +100,12 @@ void add_check_options(CLI::App* cmd, CheckArgs& args) {
                     "not depend on the machine's load. As a safety net it also stops at 80% of --timeout's CPU time "
                     "or after --timeout seconds of wall time, and then says so")
         ->check(CLI::PositiveNumber);
+    // Hidden (an empty group): a test's knob, not a user's. A cap of a microsecond
+    // stops every search before its first candidate, whatever the load.
+    cmd->add_option("--fix-wall-cap", args.fix_wall_cap_s,
+                    "the repair search's wall-time cap in seconds instead of --timeout's (for tests)")
+        ->check(CLI::PositiveNumber)
+        ->group("");
     cmd->add_option("--fix-out", args.fix_out,
                     "write the repaired shader pair (a verified fix) to DIR, with the student's file names");
     cmd->add_option("--precision", args.precision,

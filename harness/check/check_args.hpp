@@ -47,6 +47,9 @@ struct CheckArgs {
     // --fix-budget: case renders the repair search makes at most; kDefaultFixRenders
     // (repair_search.hpp), repeated so that this light header need not include the search.
     size_t fix_budget = 150;  // NOLINT(readability-magic-numbers): kDefaultFixRenders, see above
+    // --fix-wall-cap (hidden, for tests): the search's wall-time cap in seconds in
+    // place of --timeout's, so a test can drive the time-cap path deterministically; 0: --timeout's.
+    double fix_wall_cap_s = 0.0;
 };
 
 // check's options and positional arguments.

@@ -316,6 +316,10 @@ SuiteJob CheckJob::suite() const {
         repair.max_renders = s_->a.fix_budget;
         repair.cpu_limit_s = s_->a.common.no_isolation ? 0.0 : s_->a.common.timeout_s;
         repair.wall_cap_s = s_->a.common.timeout_s;
+        if (s_->a.fix_wall_cap_s > 0) {
+            repair.wall_cap_s = s_->a.fix_wall_cap_s;
+            repair.wall_cap_option = "--fix-wall-cap";
+        }
         options.after_failing_group = [repair](const GroupRun& run) { return repair_search(run, repair); };
     }
     return {{s_->group}, std::move(options), s_->a.common.limits()};

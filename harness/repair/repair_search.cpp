@@ -137,7 +137,7 @@ public:
         if (options_.cpu_limit_s > 0 && process_cpu_now() - run_.cpu_at_start_s > kCpuShare * options_.cpu_limit_s)
             return "the check's CPU time limit (--timeout) was near";
         if (options_.wall_cap_s > 0 && wall_.ms() > 1000.0 * options_.wall_cap_s)
-            return fmt::format("it ran for --timeout's {:g} s of wall time", options_.wall_cap_s);
+            return fmt::format("it ran for {}'s {:g} s of wall time", options_.wall_cap_option, options_.wall_cap_s);
         capped = false;
         return std::nullopt;
     }

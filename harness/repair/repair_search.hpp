@@ -38,6 +38,7 @@ struct RepairOptions {
     size_t screen_cases = 3;                  // failing cases a candidate must pass before it runs on every case
     double cpu_limit_s = 0.0;  // the child's CPU limit (--timeout): the search stops at 80 % of it; 0 = none
     double wall_cap_s = 0.0;   // wall seconds of search at most (--timeout's seconds); 0 = none
+    const char* wall_cap_option = "--timeout";  // the option wall_cap_s came from, for the text
 };
 
 std::optional<RepairResult> repair_search(const GroupRun& run, const RepairOptions& options = {});

@@ -1,0 +1,48 @@
+# The repair search's time cap (issue 20): a search the wall-time cap stops
+# says so, claims no fix it did not verify, and leaves the failing check's exit
+# code alone. --fix-wall-cap (a hidden test knob) sets a cap of a microsecond,
+# which every search passes before its first candidate (generating the
+# candidates alone takes longer), so the test does not depend on the load.
+#   cmake -DJSON=<report> [-DCAPPED=1] -P repair_time_cap.cmake -- <glint check ...>
+# CAPPED: the command has the cap; without it, the same shader's search must find
+# its fix uncapped (the negative side: the cap, not the shader, stopped it).
+include("${CMAKE_CURRENT_LIST_DIR}/expectations.cmake")
+glint_command_after_dashes(cmd)
+file(REMOVE "${JSON}")
+execute_process(COMMAND ${cmd} --json "${JSON}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+message("${out}${err}")
+if(NOT rc EQUAL 1)
+  message(FATAL_ERROR "exit ${rc}: the failing check's exit code is 1, with or without a search")
+endif()
+file(READ "${JSON}" report)
+string(JSON capped GET "${report}" repair_search capped)
+string(JSON stopped GET "${report}" repair_search stopped)
+string(JSON fix_type TYPE "${report}" fix)
+string(JSON renders GET "${report}" repair_search renders)
+if(CAPPED)
+  if(NOT capped)
+    message(FATAL_ERROR "repair_search.capped is ${capped}: the time cap stopped the search")
+  endif()
+  if(NOT stopped MATCHES "wall time")
+    message(FATAL_ERROR "repair_search.stopped (${stopped}) does not name the wall-time cap")
+  endif()
+  if(NOT fix_type STREQUAL "NULL")
+    message(FATAL_ERROR "a fix is claimed (${fix_type}) by a search stopped before it rendered anything")
+  endif()
+  if(NOT renders EQUAL 0)
+    message(FATAL_ERROR "${renders} case renders made past the cap")
+  endif()
+  if(NOT "${out}" MATCHES "fix: none found \\(the search stopped early: it ran for --fix-wall-cap's 1e-06 s of wall time\\)")
+    message(FATAL_ERROR "the text does not say the search stopped early, and why")
+  endif()
+else()
+  if(capped OR NOT stopped STREQUAL "")
+    message(FATAL_ERROR "uncapped search stopped: capped ${capped}, stopped '${stopped}'")
+  endif()
+  if(NOT fix_type STREQUAL "OBJECT")
+    message(FATAL_ERROR "the uncapped search found no fix (${fix_type}): the capped test proves nothing with this shader")
+  endif()
+  if("${out}" MATCHES "stopped early")
+    message(FATAL_ERROR "an uncapped search's text says it stopped early")
+  endif()
+endif()
