@@ -211,29 +211,20 @@ def main():
         say("ctest release / one check", t_suite / t_check, "x", f"before {BEFORE['ctest/check']}")
 
     # 4b. The repair search: a failing check's extra wall time over the same
-    #     check with --no-fix, and the search's own time from its JSON, over a
-    #     sample of the task's buggy corpus (each check once, the two back to back).
+    #     check with --no-fix, and the search's own wall and CPU time from its
+    #     JSON, over a sample of the task's buggy corpus (bench/repair_sample.py;
+    #     with --baseline, the before binary's search in the same rounds).
     if a.repair_sample > 0:
-        buggy_dir = f"{root}/tests/corpus/{task}/buggy"
-        names = sorted(os.listdir(buggy_dir))
-        step = max(1, len(names) // a.repair_sample)
-        extra, search, fixed = [], [], 0
-        for name in names[::step][:a.repair_sample]:
-            d = f"{buggy_dir}/{name}"
-            args = [l.strip() for l in open(f"{d}/args.txt")] if os.path.exists(f"{d}/args.txt") else []
-            cmd = [glint, "check", "--task", task, f"{d}/shader.vert", f"{d}/shader.frag"] + args + common + ["--timeout", "60"]
-            out = os.path.join(work, "repair.json")
-            t_with = run(cmd + ["--json", out], ok=(0, 1, 2, 5))[0]
-            t_without = run(cmd + ["--no-fix"], ok=(0, 1, 2, 5))[0]
-            extra.append(t_with - t_without)
-            r = json.load(open(out))
-            if r.get("repair_search"):
-                search.append(r["repair_search"]["ms"] / 1000.0)
-            fixed += r.get("fix") is not None
-        q = lambda xs, f: sorted(xs)[min(len(xs) - 1, int(f * len(xs)))] if xs else float("nan")
-        say(f"repair search, {len(extra)} buggy {task}, extra wall median", statistics.median(extra), "s",
-            f"p90 {q(extra, 0.9):.2f} s; search's own median {statistics.median(search) if search else float('nan'):.2f} s, "
-            f"p90 {q(search, 0.9):.2f} s; {fixed} of {len(extra)} fixed")
+        sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+        import repair_sample  # pylint: disable=import-outside-toplevel
+        r = repair_sample.sample_task(glint, root, task, a.repair_sample, meshes, baseline=a.baseline,
+                                      say=lambda line: None)
+        note = (f"p90 {r['extra_p90']:.2f} s; search CPU median {r['cpu_median']:.2f} s, p90 {r['cpu_p90']:.2f} s; "
+                f"{r['fixed']} of {r['shaders']} fixed; target <= 10 s (issue 20)")
+        say(f"repair search, {r['shaders']} buggy {task}, extra wall median", r["extra_median"], "s", note)
+        if "before_extra_median" in r:
+            say("repair search's extra wall, before", r["before_extra_median"], "s",
+                f"p90 {r['before_extra_p90']:.2f} s")
 
     # 5. grade throughput.
     subs = os.path.join(work, "subs")

@@ -369,17 +369,24 @@ std::optional<RepairCandidate> candidate_from_json(const nlohmann::json& j) {
     return c;
 }
 
+nlohmann::json phase_json(const PhaseCost& p) { return {{"wall", p.wall_ms}, {"cpu", p.cpu_ms}}; }
+
+PhaseCost phase_from_json(const nlohmann::json& j) {
+    if (!j.is_object()) return {};
+    return {j.value("wall", 0.0), j.value("cpu", 0.0)};
+}
+
+nlohmann::json cost_json(const RepairCost& c) {
+    return {{"prepare", phase_json(c.prepare)},    {"render", phase_json(c.render)},
+            {"sanitized", phase_json(c.sanitized)}, {"judge", phase_json(c.judge)},
+            {"glslang", c.glslang_ms},               {"driver", c.driver_ms},
+            {"reused_judgements", c.reused}};
+}
+
 nlohmann::json search_json(const RepairResult& r) {
     return {{"candidates", r.candidates}, {"compiled", r.compiled}, {"renders", r.renders}, {"ms", r.ms},
             {"cpu_ms", r.cpu_ms}, {"stopped", r.stopped}, {"capped", r.capped},
-            {"timings_ms",
-             {{"glslang", r.cost.glslang_ms},
-              {"driver", r.cost.driver_ms},
-              {"prepare", r.cost.prepare_ms},
-              {"render", r.cost.render_ms},
-              {"sanitizer", r.cost.sanitizer_ms},
-              {"judge", r.cost.judge_ms},
-              {"reused_judgements", r.cost.reused}}}};
+            {"timings_ms", cost_json(r.cost)}};
 }
 
 }  // namespace
@@ -404,12 +411,12 @@ RepairResult repair_from_json(const nlohmann::json& j) {
     r.stopped = j.value("stopped", "");
     r.capped = j.value("capped", false);
     if (const auto t = j.find("timings_ms"); t != j.end() && t->is_object()) {
+        r.cost.prepare = phase_from_json(t->value("prepare", nlohmann::json()));
+        r.cost.render = phase_from_json(t->value("render", nlohmann::json()));
+        r.cost.sanitized = phase_from_json(t->value("sanitized", nlohmann::json()));
+        r.cost.judge = phase_from_json(t->value("judge", nlohmann::json()));
         r.cost.glslang_ms = t->value("glslang", 0.0);
         r.cost.driver_ms = t->value("driver", 0.0);
-        r.cost.prepare_ms = t->value("prepare", 0.0);
-        r.cost.render_ms = t->value("render", 0.0);
-        r.cost.sanitizer_ms = t->value("sanitizer", 0.0);
-        r.cost.judge_ms = t->value("judge", 0.0);
         r.cost.reused = t->value("reused_judgements", size_t(0));
     }
     return r;

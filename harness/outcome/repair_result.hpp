@@ -25,17 +25,21 @@ struct RepairCandidate {
     std::string vertex, fragment;  // the repaired pair's text (--fix-out writes it)
 };
 
-// Where a search's wall time went (issue 20/23's profile), summed over its
-// candidates: reported under "timings_ms", so that comparisons of verdicts
-// (tools that drop timings) ignore it.
+// Where a search's time went (issue 20/23's profile), summed over its
+// candidates, each phase as wall and as the child's CPU (every thread: the
+// driver's render threads too); under load the wall includes the waits, the
+// CPU does not. Reported under "timings_ms", which comparisons of verdicts
+// (tools that drop timings) ignore.
+struct PhaseCost {
+    double wall_ms = 0.0, cpu_ms = 0.0;
+};
 struct RepairCost {
-    double glslang_ms = 0.0;   // glslang's compile, link and reflection of each candidate
-    double driver_ms = 0.0;    // the driver's compile and link of the program the verdict is on
-    double prepare_ms = 0.0;   // the rest of making a candidate ready: the sanitizer's program, the binding
-    double render_ms = 0.0;    // the plain renders and their readback
-    double sanitizer_ms = 0.0; // the sanitizer's renders (flags, and the two resolving ones where flagged)
-    double judge_ms = 0.0;     // judging each render against the memoised reference
-    size_t reused = 0;         // renders whose image was judged before on the same case (not judged again)
+    PhaseCost prepare;    // a candidate made ready: glslang, the driver's compile and link, the binding, the sanitizer's program
+    PhaseCost render;     // render_case with the plain program: the scene, the draw, the readback
+    PhaseCost sanitized;  // render_case once the candidate has the sanitizer's program: its draws too
+    PhaseCost judge;      // judging each render against the memoised reference (and looking it up first)
+    double glslang_ms = 0.0, driver_ms = 0.0;  // wall, within prepare
+    size_t reused = 0;    // renders whose image was judged before on the same case (not judged again)
 };
 
 struct RepairResult {

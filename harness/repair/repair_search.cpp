@@ -1,6 +1,7 @@
 #include "repair/repair_search.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string_view>
@@ -50,8 +51,27 @@ std::vector<RepairEdit> kind_order(const std::optional<Diagnosis>& diagnosis, co
     return order;
 }
 
+// Adds the wall and CPU time from its construction to its end to a phase.
+class Phase {
+public:
+    explicit Phase(PhaseCost& into) : into_(into) {}
+    ~Phase() {
+        into_.wall_ms += wall_.ms();
+        into_.cpu_ms += 1000.0 * (process_cpu_now() - cpu_);
+    }
+    Phase(const Phase&) = delete;
+    Phase& operator=(const Phase&) = delete;
+    Phase(Phase&&) = delete;
+    Phase& operator=(Phase&&) = delete;
+
+private:
+    PhaseCost& into_;
+    Stopwatch wall_;
+    double cpu_ = process_cpu_now();
+};
+
 // A digest of everything judge_case reads of a render: the fragments, the
-// Model pass target and the drawn mask. 64 bits: two different images of one
+// Model pass target and the drawn mask (its low bit is free for the scene's headlight). 64 bits: two different images of one
 // case that collide (odds ~1e-19 over a search's few hundred) would take the
 // other's failing verdict, never a fix (a fix is judged in full, never reused).
 uint64_t image_key(const GlRenderer::Output& r) {
@@ -62,7 +82,7 @@ uint64_t image_key(const GlRenderer::Output& r) {
     uint64_t h = std::hash<std::string_view>{}(bytes(r.raw.pixels));
     h = (h ^ std::hash<std::string_view>{}(bytes(r.model_pass.pixels))) * kMix + uint64_t(r.raw.width);
     h = (h ^ std::hash<std::string_view>{}(bytes(r.drawn.pixels))) * kMix + uint64_t(r.raw.height);
-    return h;
+    return h & ~uint64_t(1);
 }
 
 struct Trial {
@@ -153,16 +173,14 @@ public:
         // initialiser) are one candidate; the student's own text is none.
         if (!seen_.insert(t.pair.vertex.text + '\0' + t.pair.fragment.text).second) return t;
         std::unique_ptr<ShaderUnderTest> shader;
-        const Stopwatch prepare_time;
         try {
+            const Phase phase(cost_.prepare);
             shader = prepare_shader(t.pair, run_.group.binds, plain_options_);
         } catch (const std::exception&) {
-            cost_.prepare_ms += prepare_time.ms();
             return t;  // an input it cannot bind: not a repair
         }
         cost_.glslang_ms += shader->glslang_ms;
         cost_.driver_ms += shader->driver_ms;
-        cost_.prepare_ms += prepare_time.ms() - shader->glslang_ms - shader->driver_ms;
         if (shader->rejected() || !shader->binding.cannot_check_reason().empty()) return t;
         t.compiled = true;
         bool sanitizer_tried = false;
@@ -206,7 +224,11 @@ public:
     // gives it, at less cost: the plain render first, and an image judged
     // before on this case (candidates often differ where no case looks: a
     // normalize of a unit vector, a clamp of a positive dot) takes that
-    // judgement, since judging is a function of the case and the image. The
+    // judgement, so one image has one verdict in a search. (Not quite what
+    // judging it again gives: the case's JudgeMemo grows with each judgement,
+    // and a later one may see variants shaded in full that an earlier one
+    // screened on a sample. Over the five buggy corpora this moved one
+    // search's render count, 140 -> 138, and no fix.) The
     // sanitizer can fail a passing case and never changes a failing one's
     // verdict or failing pixels, so its program is compiled and its renders
     // made only once the candidate passes a case, and from then on with every
@@ -214,40 +236,41 @@ public:
     CaseOutcome judged_on(ShaderUnderTest& shader, bool& sanitizer_tried, size_t k) {
         const CaseFile& c = *run_.group.cases[k];
         JudgeMemo* memo = &run_.memos[k];
-        const Stopwatch render_time;
-        RenderedCase rendered = render_case(shader, c, run_.renderer, o_);
-        cost_.render_ms += rendered.outcome.times.render_ms;
-        cost_.sanitizer_ms += render_time.ms() - rendered.outcome.times.render_ms;
         const bool with_sanitizer = shader.sanitized != nullptr;
+        std::optional<Phase> rendering(std::in_place, with_sanitizer ? cost_.sanitized : cost_.render);
+        RenderedCase rendered = render_case(shader, c, run_.renderer, o_);
+        rendering.reset();
+        std::optional<Phase> judging(std::in_place, cost_.judge);
         std::optional<uint64_t> key;
         if (rendered.scene && !with_sanitizer) {
-            key = image_key(rendered.rendered);
+            // The scene is the key's too: a candidate that binds a headlight
+            // renders the case with its light at the camera, and the judge
+            // shades that scene, not the student's.
+            key = image_key(rendered.rendered) ^ uint64_t(shader.binding.headlight());
             const auto it = judged_[k].find(*key);
             if (it != judged_[k].end()) {
                 ++cost_.reused;
                 return it->second;  // a failing judgement (only those are kept)
             }
         }
-        const Stopwatch judge_time;
         CaseOutcome judged = judge_case(std::move(rendered), c, o_, memo);
-        cost_.judge_ms += judge_time.ms();
+        judging.reset();
         if (judged.verdict != Verdict::passed) {
             if (key) judged_[k].emplace(*key, judged);
             return judged;
         }
         if (with_sanitizer || sanitizer_tried || !run_.group.options.sanitizer) return judged;
         sanitizer_tried = true;
-        const Stopwatch prepare_time;
-        attach_sanitizer(shader, run_.group.options);
-        cost_.prepare_ms += prepare_time.ms();
+        {
+            const Phase phase(cost_.prepare);
+            attach_sanitizer(shader, run_.group.options);
+        }
         if (!shader.sanitized) return judged;  // not instrumented: the plain verdict is the verdict
-        const Stopwatch again;
+        rendering.emplace(cost_.sanitized);
         RenderedCase full = render_case(shader, c, run_.renderer, o_);
-        cost_.sanitizer_ms += again.ms();
-        const Stopwatch judge_again;
-        judged = judge_case(std::move(full), c, o_, memo);
-        cost_.judge_ms += judge_again.ms();
-        return judged;
+        rendering.reset();
+        const Phase phase(cost_.judge);
+        return judge_case(std::move(full), c, o_, memo);
     }
 
     RepairCandidate describe(const std::vector<const CandidateEdit*>& edits, const Trial& t) const {
