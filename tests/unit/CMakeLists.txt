@@ -28,6 +28,7 @@ add_executable(glint_unit_tests
   repair_candidates_test.cpp
   zero_init_test.cpp
   sanitizer_instrument_test.cpp
+  repair_json_test.cpp
 )
 target_include_directories(glint_unit_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # The bundled shaders and the corpus, which the hint and fact tests read.
