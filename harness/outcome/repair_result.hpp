@@ -25,6 +25,23 @@ struct RepairCandidate {
     std::string vertex, fragment;  // the repaired pair's text (--fix-out writes it)
 };
 
+// Where a search's time went (issue 20/23's profile), summed over its
+// candidates, each phase as wall and as the child's CPU (every thread: the
+// driver's render threads too); under load the wall includes the waits, the
+// CPU does not. Reported under "timings_ms", which comparisons of verdicts
+// (tools that drop timings) ignore.
+struct PhaseCost {
+    double wall_ms = 0.0, cpu_ms = 0.0;
+};
+struct RepairCost {
+    PhaseCost prepare;    // a candidate made ready: glslang, the driver's compile and link, the binding, the sanitizer's program
+    PhaseCost render;     // render_case with the plain program: the scene, the draw, the readback
+    PhaseCost sanitized;  // render_case once the candidate has the sanitizer's program: its draws too
+    PhaseCost judge;      // judging each render against the memoised reference (and looking it up first)
+    double glslang_ms = 0.0, driver_ms = 0.0;  // wall, within prepare
+    size_t reused = 0;    // renders whose image was judged before on the same case (not judged again)
+};
+
 struct RepairResult {
     std::optional<RepairCandidate> fix;     // every case passes
     std::optional<RepairCandidate> closer;  // no fix: the edit that passes the most cases, more than the student's
@@ -37,6 +54,7 @@ struct RepairResult {
     // Stopped by a time cap (--timeout's CPU or wall seconds), not by its work
     // budget: the answer may then depend on the machine's load.
     bool capped = false;
+    RepairCost cost;
 };
 
 }  // namespace glint

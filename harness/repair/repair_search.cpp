@@ -1,9 +1,12 @@
 #include "repair/repair_search.hpp"
 
 #include <algorithm>
+#include <optional>
 #include <set>
-#include <tuple>
 #include <stdexcept>
+#include <string_view>
+#include <tuple>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -48,6 +51,40 @@ std::vector<RepairEdit> kind_order(const std::optional<Diagnosis>& diagnosis, co
     return order;
 }
 
+// Adds the wall and CPU time from its construction to its end to a phase.
+class Phase {
+public:
+    explicit Phase(PhaseCost& into) : into_(into) {}
+    ~Phase() {
+        into_.wall_ms += wall_.ms();
+        into_.cpu_ms += 1000.0 * (process_cpu_now() - cpu_);
+    }
+    Phase(const Phase&) = delete;
+    Phase& operator=(const Phase&) = delete;
+    Phase(Phase&&) = delete;
+    Phase& operator=(Phase&&) = delete;
+
+private:
+    PhaseCost& into_;
+    Stopwatch wall_;
+    double cpu_ = process_cpu_now();
+};
+
+// A digest of everything judge_case reads of a render: the fragments, the
+// Model pass target and the drawn mask (its low bit is free for the scene's headlight). 64 bits: two different images of one
+// case that collide (odds ~1e-19 over a search's few hundred) would take the
+// other's failing verdict, never a fix (a fix is judged in full, never reused).
+uint64_t image_key(const GlRenderer::Output& r) {
+    const auto bytes = [](const auto& pixels) {
+        return std::string_view(reinterpret_cast<const char*>(pixels.data()), pixels.size() * sizeof(pixels[0]));
+    };
+    constexpr uint64_t kMix = 0x9e3779b97f4a7c15ULL;  // the golden ratio's bits: spreads one hash over the next
+    uint64_t h = std::hash<std::string_view>{}(bytes(r.raw.pixels));
+    h = (h ^ std::hash<std::string_view>{}(bytes(r.model_pass.pixels))) * kMix + uint64_t(r.raw.width);
+    h = (h ^ std::hash<std::string_view>{}(bytes(r.drawn.pixels))) * kMix + uint64_t(r.raw.height);
+    return h & ~uint64_t(1);
+}
+
 struct Trial {
     bool compiled = false;
     size_t screen_passing = 0;
@@ -70,6 +107,10 @@ public:
         o_.progress_fd = -1;
         o_.repeat = 1;
         o_.after_failing_group = nullptr;
+        plain_options_ = run.group.options;
+        plain_options_.sanitizer = false;
+        plain_options_.as_written = false;
+        judged_.resize(run.outcomes.size());
         std::vector<size_t> failing;
         for (size_t k = 0; k < run.outcomes.size(); ++k) {
             const Verdict v = run.outcomes[k].verdict;
@@ -116,7 +157,7 @@ public:
         if (options_.cpu_limit_s > 0 && process_cpu_now() - run_.cpu_at_start_s > kCpuShare * options_.cpu_limit_s)
             return "the check's CPU time limit (--timeout) was near";
         if (options_.wall_cap_s > 0 && wall_.ms() > 1000.0 * options_.wall_cap_s)
-            return fmt::format("it ran for --timeout's {:g} s of wall time", options_.wall_cap_s);
+            return fmt::format("it ran for {}'s {:g} s of wall time", options_.wall_cap_option, options_.wall_cap_s);
         capped = false;
         return std::nullopt;
     }
@@ -133,16 +174,20 @@ public:
         if (!seen_.insert(t.pair.vertex.text + '\0' + t.pair.fragment.text).second) return t;
         std::unique_ptr<ShaderUnderTest> shader;
         try {
-            shader = prepare_shader(t.pair, run_.group.binds, run_.group.options);
+            const Phase phase(cost_.prepare);
+            shader = prepare_shader(t.pair, run_.group.binds, plain_options_);
         } catch (const std::exception&) {
             return t;  // an input it cannot bind: not a repair
         }
+        cost_.glslang_ms += shader->glslang_ms;
+        cost_.driver_ms += shader->driver_ms;
         if (shader->rejected() || !shader->binding.cannot_check_reason().empty()) return t;
         t.compiled = true;
+        bool sanitizer_tried = false;
         const auto passes = [&](size_t k) {
             ++renders_;
             try {
-                return run_case(*shader, *run_.group.cases[k], run_.renderer, o_, &run_.memos[k]);
+                return judged_on(*shader, sanitizer_tried, k);
             } catch (const std::exception&) {
                 CaseOutcome o;
                 o.verdict = Verdict::error;
@@ -173,6 +218,59 @@ public:
             if (passes(k).verdict == Verdict::passed) ++t.passing;
         }
         return t;
+    }
+
+    // One candidate's verdict on case k, as run_case with the sanitizer on
+    // gives it, at less cost: the plain render first, and an image judged
+    // before on this case (candidates often differ where no case looks: a
+    // normalize of a unit vector, a clamp of a positive dot) takes that
+    // judgement, so one image has one verdict in a search. (Not quite what
+    // judging it again gives: the case's JudgeMemo grows with each judgement,
+    // and a later one may see variants shaded in full that an earlier one
+    // screened on a sample. Over the five buggy corpora this moved one
+    // search's render count, 140 -> 138, and no fix.) The
+    // sanitizer can fail a passing case and never changes a failing one's
+    // verdict or failing pixels, so its program is compiled and its renders
+    // made only once the candidate passes a case, and from then on with every
+    // render. `sanitizer_tried`: the candidate's sanitizer was attached.
+    CaseOutcome judged_on(ShaderUnderTest& shader, bool& sanitizer_tried, size_t k) {
+        const CaseFile& c = *run_.group.cases[k];
+        JudgeMemo* memo = &run_.memos[k];
+        const bool with_sanitizer = shader.sanitized != nullptr;
+        std::optional<Phase> rendering(std::in_place, with_sanitizer ? cost_.sanitized : cost_.render);
+        RenderedCase rendered = render_case(shader, c, run_.renderer, o_);
+        rendering.reset();
+        std::optional<Phase> judging(std::in_place, cost_.judge);
+        std::optional<uint64_t> key;
+        if (rendered.scene && !with_sanitizer) {
+            // The scene is the key's too: a candidate that binds a headlight
+            // renders the case with its light at the camera, and the judge
+            // shades that scene, not the student's.
+            key = image_key(rendered.rendered) ^ uint64_t(shader.binding.headlight());
+            const auto it = judged_[k].find(*key);
+            if (it != judged_[k].end()) {
+                ++cost_.reused;
+                return it->second;  // a failing judgement (only those are kept)
+            }
+        }
+        CaseOutcome judged = judge_case(std::move(rendered), c, o_, memo);
+        judging.reset();
+        if (judged.verdict != Verdict::passed) {
+            if (key) judged_[k].emplace(*key, judged);
+            return judged;
+        }
+        if (with_sanitizer || sanitizer_tried || !run_.group.options.sanitizer) return judged;
+        sanitizer_tried = true;
+        {
+            const Phase phase(cost_.prepare);
+            attach_sanitizer(shader, run_.group.options);
+        }
+        if (!shader.sanitized) return judged;  // not instrumented: the plain verdict is the verdict
+        rendering.emplace(cost_.sanitized);
+        RenderedCase full = render_case(shader, c, run_.renderer, o_);
+        rendering.reset();
+        const Phase phase(cost_.judge);
+        return judge_case(std::move(full), c, o_, memo);
     }
 
     RepairCandidate describe(const std::vector<const CandidateEdit*>& edits, const Trial& t) const {
@@ -263,6 +361,7 @@ public:
         r.renders = renders_;
         r.ms = wall_.ms();
         r.cpu_ms = 1000.0 * (process_cpu_now() - cpu_at_start_);
+        r.cost = cost_;
         return r;
     }
 
@@ -273,6 +372,9 @@ private:
     std::vector<size_t> applicable_, screen_;
     size_t student_passing_ = 0, renders_ = 0;
     std::set<std::string> seen_;
+    ShaderOptions plain_options_;  // the group's, without the sanitizer and the 16-bit pair (see judged_on)
+    std::vector<std::unordered_map<uint64_t, CaseOutcome>> judged_;  // per case: failing judgements by image_key
+    RepairCost cost_;
     Stopwatch wall_;
     double cpu_at_start_ = process_cpu_now();
 };
