@@ -190,7 +190,8 @@ std::vector<Formulation> mistake_catalogue(Task task) {
          // lightDirection points towards the light (the handout's l): a directional light's l is itself, not its negation.
          "reverse the light vector so that it points from the surface to the light: lightPosition - position for a point light, "
          "lightDirection itself for a directional one (it already points towards the light)",
-         {E::reverse_difference, E::negate_vector}},
+         // negate_vector first: it reverses every branch of the light vector at once (few places).
+         {E::negate_vector, E::reverse_difference}},
         [](Formulation& f) { f.geometry.light_vector = LightAsWritten::reversed; });
     add_every_form("light-not-normalised",
                    {"the light vector is not normalised, so the diffuse term grows with the distance to the light",

@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "shader/glsl_tokens.hpp"
 #include "shader/source_rewriter.hpp"
 
@@ -539,6 +541,442 @@ void add_ambient(const Stream& s, const AmbientNames& a, Builder& b) {
     }
 }
 
+
+// ---- edits1 (issue 20): negate_vector, swap_variable, and the factor, clamp,
+// alpha and ambient edits the generic generators above cannot shape. Each is a
+// function of its own; they run before the generic ones, so within a kind the
+// few edits shaped after a known mistake come first in the search.
+
+// The token at i..: the first top-level occurrence of `op` in [a, b], or npos.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a token range [a, b], first then last
+size_t find_top_level(const Stream& s, size_t a, size_t b, std::string_view op) {
+    for (size_t k = a; k <= b && k < s.size(); ++k) {
+        if ((s.is(k, "(") || s.is(k, "[")) && s.partner(k) != npos) {
+            k = s.partner(k);
+            continue;
+        }
+        if (s.is(k, op)) return k;
+    }
+    return npos;
+}
+
+// The `;` that ends the statement whose value starts at i (skipping brackets).
+size_t statement_end(const Stream& s, size_t i) {
+    for (size_t k = i; k < s.size(); ++k) {
+        if ((s.is(k, "(") || s.is(k, "[")) && s.partner(k) != npos) {
+            k = s.partner(k);
+            continue;
+        }
+        if (s.is(k, ";") || s.is(k, "{") || s.is(k, "}")) return s.is(k, ";") ? k : npos;
+    }
+    return npos;
+}
+
+bool vector_type(std::string_view t) { return t == "vec3" || t == "vec4"; }
+
+// A local or an input of the stage: `[precision] vec3 name = value;` or `in vec3 name;`.
+struct Variable {
+    std::string type, name;
+    size_t value_first = npos, value_last = npos;  // the initialiser, where there is one
+    bool input = false;
+};
+
+std::vector<Variable> variables(const Stream& s) {
+    std::vector<Variable> out;
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!(s.is(i, "vec3") || s.is(i, "vec4") || s.is(i, "float"))) continue;
+        if (!s.ident(i + 1) || is_type(s.at(i + 1).spelling)) continue;
+        Variable v{std::string(s.at(i).spelling), std::string(s.at(i + 1).spelling)};
+        size_t q = i;
+        while (q > 0 && (s.is(q - 1, "highp") || s.is(q - 1, "mediump") || s.is(q - 1, "lowp") || s.is(q - 1, "flat")))
+            --q;
+        if (q > 0 && (s.is(q - 1, "uniform") || s.is(q - 1, "out"))) continue;
+        v.input = q > 0 && (s.is(q - 1, "in") || s.is(q - 1, "varying"));
+        if (s.is(i + 2, "=")) {
+            const size_t end = statement_end(s, i + 3);
+            if (end == npos || end == i + 3) continue;
+            v.value_first = i + 3;
+            v.value_last = end - 1;
+        } else if (!s.is(i + 2, ";") && !s.is(i + 2, ",")) {
+            continue;  // a parameter or a function's name
+        }
+        out.push_back(std::move(v));
+    }
+    return out;
+}
+
+const Variable* variable(const std::vector<Variable>& vs, std::string_view name) {
+    for (const Variable& v : vs)
+        if (v.name == name) return &v;
+    return nullptr;
+}
+
+// The uniforms the stage declares that name the light's place or direction
+// (not its colour, not the bool that picks the light type).
+std::vector<std::string> light_uniforms(const Stream& s) {
+    std::vector<std::string> out;
+    for (const auto& [type, name] : declared_uniforms(s))
+        if ((vector_type(type) || type == "float") && lower_has(name, "light") && !lower_has(name, "col"))
+            out.push_back(name);
+    return out;
+}
+
+// The ops that negate the value [a, b] the way a student would: a unary minus
+// dropped, a difference reversed, each branch of a `?:` on its own, through
+// normalize() and parentheses; a minus put in front otherwise.
+void negate_into(const Stream& s, size_t a, size_t b, std::vector<TokenOp>& ops) {
+    if (a > b) return;
+    if (const size_t q = find_top_level(s, a, b, "?"); q != npos) {
+        const size_t c = find_top_level(s, q + 1, b, ":");
+        if (c == npos) return;
+        negate_into(s, q + 1, c - 1, ops);
+        negate_into(s, c + 1, b, ops);
+        return;
+    }
+    if (s.is(a, "-") && primary_end(s, a + 1) == b) {
+        ops.push_back(Builder::replace(a, a, ""));
+        return;
+    }
+    if (s.is(a, "normalize") && s.is(a + 1, "(") && s.partner(a + 1) == b) return negate_into(s, a + 2, b - 1, ops);
+    if (s.is(a, "(") && s.partner(a) == b) return negate_into(s, a + 1, b - 1, ops);
+    const size_t m = find_top_level(s, a + 1, b, "-");
+    if (m != npos && primary_end(s, a) == m - 1 && primary_end(s, m + 1) == b) {
+        ops.push_back(Builder::replace(a, b, s.text(m + 1, b) + " - " + s.text(a, m - 1)));
+        return;
+    }
+    if (primary_end(s, a) == b) ops.push_back(Builder::wrap(a, b, "-", ""));
+    else ops.push_back(Builder::wrap(a, b, "-(", ")"));
+}
+
+// negate_vector: a light vector reversed in every place it is given its value
+// (`l = cond ? -normalize(d) : normalize(p - lp)` -> both branches at once),
+// and a face normal's cross product with its arguments swapped.
+void negate_vectors(const Stream& s, Builder& b) {
+    const auto lights = light_uniforms(s);
+    std::map<std::string, std::vector<TokenOp>> by_name;
+    std::vector<std::string> names;  // in source order
+    const auto value = [&](const std::string& name, size_t first, size_t last) {
+        if (!reads_any(s, first, last, lights)) return;
+        if (by_name.find(name) == by_name.end()) names.push_back(name);
+        negate_into(s, first, last, by_name[name]);
+    };
+    const std::vector<Variable> vs = variables(s);
+    for (const Variable& v : vs)
+        if (v.type == "vec3" && v.value_first != npos) value(v.name, v.value_first, v.value_last);
+    for (size_t i = 0; i + 2 < s.size(); ++i) {
+        if (!s.ident(i) || !s.is(i + 1, "=") || (i > 0 && (s.is(i - 1, ".") || is_type(s.at(i - 1).spelling))))
+            continue;
+        const Variable* v = variable(vs, s.at(i).spelling);
+        if (v == nullptr || v->type != "vec3" || v->input) continue;
+        const size_t end = statement_end(s, i + 2);
+        if (end != npos && end > i + 2) value(v->name, i + 2, end - 1);
+    }
+    for (const auto& n : names) b.add(s, RepairEdit::negate_vector, by_name[n]);
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "cross") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 2) continue;
+        b.add(s, RepairEdit::negate_vector,
+              {Builder::replace(args[0].first, args[1].second,
+                                s.text(args[1].first, args[1].second) + ", " + s.text(args[0].first, args[0].second))});
+    }
+}
+
+// The half vector's two summands: `h = normalize(a + b)` -> {a, b}.
+std::optional<std::pair<std::string, std::string>> half_vector_of(const Stream& s, const Variable& v) {
+    if (v.value_first == npos || !s.is(v.value_first, "normalize") || s.partner(v.value_first + 1) != v.value_last) return {};
+    const size_t a = v.value_first + 2;
+    if (!s.ident(a) || !s.is(a + 1, "+") || !s.ident(a + 2) || a + 3 != v.value_last) return {};
+    return std::pair{std::string(s.at(a).spelling), std::string(s.at(a + 2).spelling)};
+}
+
+// swap_variable: the specular cosine of the other model (Phong's <r, v> for
+// Blinn-Phong's <n, h> and back), the derivatives of another vector in a face
+// normal, a face normal for an interpolated one, a dot of a vector with itself,
+// and a reflection formula with n and l swapped.
+void swap_specular_vectors(const Stream& s, const std::vector<Variable>& vs, Builder& b) {
+    const auto lights = light_uniforms(s);
+    const auto is_light = [&](const Variable* v) {
+        return v != nullptr && v->value_first != npos && reads_any(s, v->value_first, v->value_last, lights);
+    };
+    std::vector<std::string> reflections;  // locals holding reflect(...)
+    for (const Variable& v : vs)
+        if (v.type == "vec3" && v.value_first != npos && find_top_level(s, v.value_first, v.value_last, "reflect") != npos)
+            reflections.push_back(v.name);
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "dot") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 2 || args[0].first != args[0].second || args[1].first != args[1].second) continue;
+        const size_t x = args[0].first, y = args[1].first;
+        const std::string xs(s.at(x).spelling), ys(s.at(y).spelling);
+        const auto dot_of = [&](const std::string& inner) {
+            b.add(s, RepairEdit::swap_variable, {Builder::replace(x, y, inner)});
+        };
+        // dot(n, n): one of them was meant to be another vector.
+        if (xs == ys) {
+            for (const Variable& v : vs)
+                if (v.type == "vec3" && v.name != xs && !v.input) dot_of(fmt::format("{}, {}", xs, v.name));
+            continue;
+        }
+        // Blinn-Phong's dot(n, h) -> Phong's dot(r, v).
+        for (const auto& [n, h] : {std::pair{xs, ys}, std::pair{ys, xs}}) {
+            const Variable* hv = variable(vs, h);
+            const auto half = hv ? half_vector_of(s, *hv) : std::nullopt;
+            if (!half) continue;
+            const Variable* first = variable(vs, half->first);
+            const std::string l = is_light(first) ? half->first : half->second;
+            const std::string v = l == half->first ? half->second : half->first;
+            for (const auto& r : reflections) dot_of(fmt::format("{}, {}", r, v));
+            dot_of(fmt::format("reflect(-{}, {}), {}", l, n, v));
+        }
+        // Phong's dot(r, v) -> Blinn-Phong's dot(n, h), n and l from r's reflect(-l, n).
+        for (const auto& [r, v] : {std::pair{xs, ys}, std::pair{ys, xs}}) {
+            const Variable* rv = variable(vs, r);
+            if (rv == nullptr || rv->value_first == npos || !s.is(rv->value_first, "reflect")) continue;
+            const auto ra = arguments(s, rv->value_first + 1);
+            if (ra.size() != 2 || !s.is(ra[0].first, "-") || ra[0].first + 1 != ra[0].second ||
+                ra[1].first != ra[1].second)
+                continue;
+            const std::string l(s.at(ra[0].second).spelling), n(s.at(ra[1].first).spelling);
+            std::string h = fmt::format("normalize({} + {})", l, v);
+            for (const Variable& hv : vs)
+                if (const auto half = half_vector_of(s, hv);
+                    half && ((half->first == l && half->second == v) || (half->first == v && half->second == l)))
+                    h = hv.name;
+            dot_of(fmt::format("{}, {}", n, h));
+        }
+    }
+}
+
+// The derivatives of another vector: every dFdx(X)/dFdy(X) at once; and,
+// where the stage takes none, a face normal for an interpolated normal.
+void swap_derivatives(const Stream& s, const std::vector<Variable>& vs, Builder& b) {
+    std::vector<std::string> differentiated;
+    std::vector<std::pair<size_t, size_t>> spans;  // the arguments of every dFdx/dFdy
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!(s.is(i, "dFdx") || s.is(i, "dFdy")) || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 1) continue;
+        spans.push_back(args[0]);
+        const std::string t = s.text(args[0].first, args[0].second);
+        if (std::find(differentiated.begin(), differentiated.end(), t) == differentiated.end()) differentiated.push_back(t);
+    }
+    for (const auto& x : differentiated)
+        for (const Variable& v : vs) {
+            if (v.type != "vec3" || v.name == x || !(v.input || v.value_first != npos)) continue;
+            std::vector<TokenOp> ops;
+            for (const auto& [a, z] : spans)
+                if (s.text(a, z) == x) ops.push_back(Builder::replace(a, z, v.name));
+            b.add(s, RepairEdit::swap_variable, std::move(ops));
+        }
+    // A face normal for an interpolated one (flat shading), where the stage takes no derivative yet.
+    if (s.stage == Stage::fragment && spans.empty()) {
+        for (size_t i = 0; i + 3 < s.size(); ++i) {
+            if (!s.is(i, "normalize") || !s.is(i + 1, "(") || !s.ident(i + 2) || !s.is(i + 3, ")")) continue;
+            const Variable* n = variable(vs, s.at(i + 2).spelling);
+            if (n == nullptr || !n->input || n->type != "vec3" || !lower_has(n->name, "normal")) continue;
+            for (const Variable& p : vs)
+                if (p.input && p.type == "vec3" && lower_has(p.name, "pos"))
+                    b.add(s, RepairEdit::swap_variable,
+                          {Builder::replace(i + 2, i + 2, fmt::format("cross(dFdx({0}), dFdy({0}))", p.name))});
+        }
+    }
+}
+
+// `2.0 * dot(n, l) * l - n` -> `2.0 * dot(n, l) * n - l`.
+void swap_reflection_formula(const Stream& s, Builder& b) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "dot") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        const size_t close = s.partner(i + 1);
+        if (args.size() != 2 || close == npos) continue;
+        const size_t a = close + 2, z = a + 2;  // `) * a - z`
+        if (!s.is(close + 1, "*") || !s.ident(a) || !s.is(a + 1, "-") || !s.ident(z) || s.is(z + 1, ".") || s.is(z + 1, "("))
+            continue;
+        const std::string as(s.at(a).spelling), zs(s.at(z).spelling);
+        const std::string p = s.text(args[0].first, args[0].second), q = s.text(args[1].first, args[1].second);
+        if (!((as == p && zs == q) || (as == q && zs == p))) continue;
+        b.add(s, RepairEdit::swap_variable, {Builder::replace(a, a, zs), Builder::replace(z, z, as)});
+    }
+}
+
+void swap_variables(const Stream& s, Builder& b) {
+    const std::vector<Variable> vs = variables(s);
+    swap_specular_vectors(s, vs, b);
+    swap_derivatives(s, vs, b);
+    swap_reflection_formula(s, b);
+}
+
+// The float coefficients the stage declares (kd, ks and their spellings).
+std::vector<std::string> coefficients(const Stream& s, std::string_view which) {
+    std::vector<std::string> out;
+    for (const auto& [type, name] : declared_uniforms(s)) {
+        if (type != "float") continue;
+        std::string low(name);
+        std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+        if (low == which || (which == "kd" && lower_has(name, "diffuse")) || (which == "ks" && lower_has(name, "specular")))
+            out.push_back(name);
+    }
+    return out;
+}
+
+// add_factor: kd or ks on a lit term that lacks it; ks moved out of the pow;
+// the light colour on the whole output where the stage never reads it.
+// remove_factor: a constant tint made white (its type kept).
+void coefficient_factors(const Stream& s, Builder& b) {
+    const auto kd = coefficients(s, "kd"), ks = coefficients(s, "ks");
+    // `pow(ks * x, e)` -> `ks * pow(x, e)`.
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "pow") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 2 || !s.ident(args[0].first) || !s.is(args[0].first + 1, "*")) continue;
+        const std::string c(s.at(args[0].first).spelling);
+        if (std::find(ks.begin(), ks.end(), c) == ks.end() && std::find(kd.begin(), kd.end(), c) == kd.end()) continue;
+        b.add(s, RepairEdit::add_factor,
+              {Builder::replace(i, s.partner(i + 1),
+                                c + " * pow(" + s.text(args[0].first + 2, args[0].second) + ", " +
+                                    s.text(args[1].first, args[1].second) + ")")});
+    }
+    // A lit term without its coefficient: `float I_d = clamp(dot(n, l), 0.0, 1.0);` -> `kd * clamp(...)`.
+    const std::vector<Variable> vs = variables(s);
+    std::vector<std::string> both = kd;
+    both.insert(both.end(), ks.begin(), ks.end());
+    for (const Variable& v : vs) {
+        if (v.value_first == npos || v.input) continue;
+        if (find_top_level(s, v.value_first, v.value_last, "dot") == npos &&
+            find_top_level(s, v.value_first, v.value_last, "pow") == npos && s.text(v.value_first, v.value_last).find("dot(") == std::string::npos)
+            continue;
+        if (reads_any(s, v.value_first, v.value_last, both)) continue;
+        const bool sum = has_top_level(s, v.value_first, v.value_last, "+") || has_top_level(s, v.value_first, v.value_last, "-") ||
+                         has_top_level(s, v.value_first, v.value_last, "?");
+        for (const auto& c : both)
+            b.add(s, RepairEdit::add_factor,
+                  {Builder::wrap(v.value_first, v.value_last, fmt::format("{} * {}", c, sum ? "(" : ""), sum ? ")" : "")});
+    }
+}
+
+// The light colour on the output, where the stage declares it and never reads it.
+void light_colour_on_output(const Stream& s, Builder& b) {
+    std::vector<std::string> unread;
+    for (const auto& [type, name] : declared_uniforms(s))
+        if (type == "vec3" && lower_has(name, "light") && lower_has(name, "col") && !reads_any(s, 0, s.size() - 1, {name}))
+            unread.push_back(name);
+    std::vector<std::string> outs;
+    for (size_t i = 0; i + 2 < s.size(); ++i)
+        if ((s.is(i, "out") || s.is(i, "varying")) && s.is(i + 1, "vec3") && s.ident(i + 2)) outs.emplace_back(s.at(i + 2).spelling);
+    for (const auto& lc : unread)
+        for (size_t i = 0; i + 1 < s.size(); ++i) {
+            size_t first = npos, last = npos;
+            if (s.is(i, "vec4") && s.is(i + 1, "(") && i > 0 && s.is(i - 1, "=")) {
+                const auto args = arguments(s, i + 1);
+                if (args.size() == 2) first = args[0].first, last = args[0].second;
+            } else if (s.ident(i) && s.is(i + 1, "=") && std::find(outs.begin(), outs.end(), s.at(i).spelling) != outs.end()) {
+                const size_t end = statement_end(s, i + 2);
+                if (end != npos && end > i + 2) first = i + 2, last = end - 1;
+            }
+            if (first == npos) continue;
+            const bool primary = primary_end(s, first) == last;
+            b.add(s, RepairEdit::add_factor,
+                  {Builder::wrap(first, last, primary ? "" : "(", fmt::format("{} * {}", primary ? "" : ")", lc))});
+        }
+}
+
+// `* vec3(1.0, 0.8, 0.6)` -> `* vec3(1.0)`: a tint dropped, the product keeps its type.
+void untint(const Stream& s, Builder& b) {
+    for (size_t i = 1; i + 2 < s.size(); ++i) {
+        if (!s.is(i, "*") || !(s.is(i + 1, "vec3") || s.is(i + 1, "vec4")) || !s.is(i + 2, "(")) continue;
+        const size_t close = s.partner(i + 2);
+        bool constant = close != npos && close > i + 3;
+        for (size_t k = i + 3; constant && k < close; ++k)
+            constant = s.at(k).kind == TokenKind::number || s.is(k, ",");
+        if (constant && s.text(i + 3, close - 1) != "1.0")
+            b.add(s, RepairEdit::remove_factor, {Builder::replace(i + 3, close - 1, "1.0")});
+    }
+}
+
+// clamp_dot: half-Lambert's wrap undone: `dot(n, l) * 0.5 + 0.5` and
+// `0.5 * dot(n, l) + 0.5` -> `max(dot(n, l), 0.0)`.
+void unwrap_half_lambert(const Stream& s, Builder& b) {
+    const auto half = [&](size_t k) { return k < s.size() && s.at(k).kind == TokenKind::number && s.at(k).spelling.rfind("0.5", 0) == 0; };
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "dot") || !s.is(i + 1, "(")) continue;
+        const size_t close = s.partner(i + 1);
+        if (close == npos) continue;
+        const std::string clamped = "max(" + s.text(i, close) + ", 0.0)";
+        if (s.is(close + 1, "*") && half(close + 2) && s.is(close + 3, "+") && half(close + 4))
+            b.add(s, RepairEdit::clamp_dot, {Builder::replace(i, close + 4, clamped)});
+        if (i >= 2 && half(i - 2) && s.is(i - 1, "*") && s.is(close + 1, "+") && half(close + 2))
+            b.add(s, RepairEdit::clamp_dot, {Builder::replace(i - 2, close + 2, clamped)});
+    }
+}
+
+// alpha_one on a colour that is not built by vec4(rgb, a): `c = E;` -> `c = vec4((E).rgb, 1.0);`.
+void alpha_of_sum(const Stream& s, Builder& b) {
+    if (s.stage != Stage::fragment) return;
+    std::vector<std::string> outs;
+    for (size_t i = 0; i + 2 < s.size(); ++i)
+        if (s.is(i, "out") && s.is(i + 1, "vec4") && s.ident(i + 2)) outs.emplace_back(s.at(i + 2).spelling);
+    for (size_t i = 0; i + 2 < s.size(); ++i) {
+        if (!s.ident(i) || !s.is(i + 1, "=") || std::find(outs.begin(), outs.end(), s.at(i).spelling) == outs.end()) continue;
+        const size_t end = statement_end(s, i + 2);
+        if (end == npos || end == i + 2 || (s.is(i + 2, "vec4") && s.partner(i + 3) == end - 1)) continue;
+        const bool primary = primary_end(s, i + 2) == end - 1;
+        b.add(s, RepairEdit::alpha_one,
+              {Builder::wrap(i + 2, end - 1, primary ? "vec4(" : "vec4((", primary ? ".rgb, 1.0)" : ").rgb, 1.0)")});
+    }
+}
+
+// remove_ambient where the stage declares no ambient coefficient (Lambert has
+// none): a local named for the ambient term dropped from the sum it is added to.
+void remove_uncoefficiented_ambient(const Stream& s, Builder& b) {
+    if (!ambient_names(s).coefficient.empty()) return;
+    AmbientNames a;
+    for (const Variable& v : variables(s))
+        if (!v.input && lower_has(v.name, "ambient")) a.reads.push_back(v.name);
+    remove_ambient(s, a, b);
+}
+
+// Uniforms the stage declares but never reads are not in glslang's
+// reflection: a hard-coded exponent's uniform is one of them.
+void literals_to_unread_uniforms(const Stream& s, const Reflection& r, Builder& b) {
+    std::vector<std::string> unread;
+    for (const auto& [type, name] : declared_uniforms(s))
+        if (type == "float" && !uniform_type(r, name)) unread.push_back(name);
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "pow") || !s.is(i + 1, "(")) continue;
+        const auto args = arguments(s, i + 1);
+        if (args.size() != 2 || args[1].first != args[1].second || s.at(args[1].first).kind != TokenKind::number) continue;
+        for (const auto& u : unread) b.add(s, RepairEdit::literal_to_uniform, {Builder::replace(args[1].first, args[1].first, u)});
+    }
+}
+
+// swap_uniform of kd and ks at once, every read of each: the two coefficients swapped.
+void swap_coefficients(const Stream& s, Builder& b) {
+    for (const auto& d : coefficients(s, "kd"))
+        for (const auto& k : coefficients(s, "ks")) {
+            if (!reads_any(s, 0, s.size() - 1, {d}) || !reads_any(s, 0, s.size() - 1, {k})) continue;
+            std::vector<TokenOp> ops;
+            for (size_t i = 0; i < s.size(); ++i)
+                if (s.ident(i) && is_read(s, i) && (s.is(i, d) || s.is(i, k)))
+                    ops.push_back(Builder::replace(i, i, s.is(i, d) ? k : d));
+            b.add(s, RepairEdit::swap_uniform, std::move(ops));
+        }
+}
+
+void edits1_candidates(const Stream& s, const Reflection& r, Builder& b) {
+    swap_coefficients(s, b);
+    negate_vectors(s, b);
+    swap_variables(s, b);
+    coefficient_factors(s, b);
+    light_colour_on_output(s, b);
+    untint(s, b);
+    unwrap_half_lambert(s, b);
+    alpha_of_sum(s, b);
+    remove_uncoefficiented_ambient(s, b);
+    literals_to_unread_uniforms(s, r, b);
+}
+// ---- end of edits1's block
+
 }  // namespace
 
 std::vector<CandidateEdit> repair_candidates(const ShaderPair& student, const Reflection& reflection) {
@@ -555,6 +993,7 @@ std::vector<CandidateEdit> repair_candidates(const ShaderPair& student, const Re
         const TokenizedSource src = tokenize_glsl(student[stage].text);
         const Stream s = make_stream(stage, src);
         const AmbientNames ambient = ambient_names(s);
+        edits1_candidates(s, reflection, b);
         remove_ambient(s, ambient, b);
         if (!ambient_read) add_ambient(s, ambient, b);
         normalize_reads(s, b);

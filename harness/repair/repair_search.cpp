@@ -36,11 +36,14 @@ std::vector<RepairEdit> kind_order(const std::optional<Diagnosis>& diagnosis, co
         for (const auto& f : c.sanitizer)
             if (f.decided > 0 && (f.operation == "pow" || f.operation == "sqrt" || f.operation == "log"))
                 add(RepairEdit::clamp_dot);
+    // A reversed light vector or face normal: one or two places in a shader.
+    add(RepairEdit::negate_vector);
     // Then the rest, the families with few places and most fixes in the
     // corpus first; those that multiply (every uniform by every other) last.
     for (RepairEdit e : {RepairEdit::normalize_read, RepairEdit::reverse_difference, RepairEdit::swap_reflect_arguments,
                          RepairEdit::negate_reflect_incident, RepairEdit::inverse_transpose_normal, RepairEdit::clamp_dot,
-                         RepairEdit::drop_gamma_pow, RepairEdit::alpha_one, RepairEdit::remove_factor,
+                         RepairEdit::drop_gamma_pow, RepairEdit::alpha_one, RepairEdit::swap_variable,
+                         RepairEdit::remove_factor,
                          RepairEdit::literal_to_uniform, RepairEdit::add_ambient, RepairEdit::remove_ambient,
                          RepairEdit::add_factor, RepairEdit::swap_uniform})
         add(e);

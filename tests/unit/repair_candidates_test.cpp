@@ -188,3 +188,159 @@ TEST(RepairCandidates, RemoveAmbientTermAndStatement) {
 
 }  // namespace
 }  // namespace glint
+
+namespace glint {
+namespace {
+
+// ---- edits1 (issue 20): negate_vector, swap_variable and the shaped factor,
+// clamp, alpha and ambient edits.
+
+const std::string kLightHead = "#version 300 es\nprecision highp float;\nin vec3 p;\nin vec3 vn;\n"
+                               "uniform vec3 lightPosition;\nuniform vec3 lightDirection;\nuniform bool directionalLight;\n"
+                               "uniform vec3 cameraPosition;\nout vec4 c;\n";
+
+TEST(RepairCandidates, NegateVectorReversesEveryBranchOfTheLightVector) {
+    const std::string body = "void main() {\n  vec3 l = directionalLight ? -normalize(lightDirection) : normalize(p - lightPosition);\n"
+                             "  vec3 v = normalize(cameraPosition - p);\n  c = vec4(l + v, 1.0);\n}\n";
+    const auto out = results(pair(kLightHead + body), {}, RepairEdit::negate_vector);
+    EXPECT_TRUE(has(out, kLightHead + "void main() {\n  vec3 l = directionalLight ? normalize(lightDirection) : "
+                                      "normalize(lightPosition - p);\n  vec3 v = normalize(cameraPosition - p);\n"
+                                      "  c = vec4(l + v, 1.0);\n}\n"));
+    // The view vector reads no light uniform: it is never negated.
+    for (const auto& s : out) EXPECT_EQ(s.find("p - cameraPosition"), std::string::npos) << s;
+    ASSERT_EQ(out.size(), 1u);
+}
+
+TEST(RepairCandidates, NegateVectorTakesEveryAssignmentOfTheLightVector) {
+    const std::string body = "void main() {\n  vec3 l;\n  if (directionalLight) l = -lightDirection;\n"
+                             "  else l = p - lightPosition;\n  c = vec4(l, 1.0);\n}\n";
+    const auto out = results(pair(kLightHead + body), {}, RepairEdit::negate_vector);
+    ASSERT_EQ(out.size(), 1u);  // both assignments in one edit
+    EXPECT_EQ(out[0], kLightHead + "void main() {\n  vec3 l;\n  if (directionalLight) l = lightDirection;\n"
+                                   "  else l = lightPosition - p;\n  c = vec4(l, 1.0);\n}\n");
+}
+
+TEST(RepairCandidates, NegateVectorSwapsACrossProductButNotInCommentsOrDirectives) {
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 p;\nout vec4 c;\n"
+                          "#define N cross(dFdx(p), dFdy(p))\n// vec3 m = cross(dFdy(p), dFdx(p));\n"
+                          "void main() { vec3 n = normalize(cross(dFdy(p), dFdx(p))); c = vec4(n, 1.0); }\n";
+    const auto out = results(pair(f), {}, RepairEdit::negate_vector);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_NE(out[0].find("vec3 n = normalize(cross(dFdx(p), dFdy(p)))"), std::string::npos);
+    EXPECT_NE(out[0].find("#define N cross(dFdx(p), dFdy(p))"), std::string::npos);
+    EXPECT_NE(out[0].find("// vec3 m = cross(dFdy(p), dFdx(p));"), std::string::npos);
+}
+
+TEST(RepairCandidates, SwapVariableBetweenPhongAndBlinnPhong) {
+    const std::string blinn = kLightHead + "void main() {\n  vec3 n = normalize(vn);\n  vec3 l = normalize(lightPosition - p);\n"
+                                           "  vec3 v = normalize(cameraPosition - p);\n  vec3 h = normalize(l + v);\n"
+                                           "  c = vec4(vec3(dot(n, h)), 1.0);\n}\n";
+    const auto to_phong = results(pair(blinn), {}, RepairEdit::swap_variable);
+    bool phong = false;
+    for (const auto& s : to_phong) phong |= s.find("dot(reflect(-l, n), v)") != std::string::npos;
+    EXPECT_TRUE(phong);
+    const std::string ph = kLightHead + "void main() {\n  vec3 n = normalize(vn);\n  vec3 l = normalize(lightPosition - p);\n"
+                                        "  vec3 v = normalize(cameraPosition - p);\n  vec3 r = reflect(-l, n);\n"
+                                        "  c = vec4(vec3(dot(r, v)), 1.0);\n}\n";
+    const auto to_blinn = results(pair(ph), {}, RepairEdit::swap_variable);
+    bool blinned = false;
+    for (const auto& s : to_blinn) blinned |= s.find("dot(n, normalize(l + v))") != std::string::npos;
+    EXPECT_TRUE(blinned);
+    // dot(n, l) of a diffuse term is neither model's specular: nothing swaps it.
+    const std::string diffuse = kLightHead + "void main() {\n  vec3 n = normalize(vn);\n  vec3 l = normalize(lightPosition - p);\n"
+                                             "  c = vec4(vec3(dot(n, l)), 1.0);\n}\n";
+    EXPECT_TRUE(results(pair(diffuse), {}, RepairEdit::swap_variable).empty());
+}
+
+TEST(RepairCandidates, SwapVariableInADotWithItselfAndInTheReflectionFormula) {
+    const std::string f = kLightHead + "void main() {\n  vec3 n = normalize(vn);\n  vec3 l = normalize(lightPosition - p);\n"
+                                       "  vec3 r = 2.0 * dot(n, l) * l - n;\n  c = vec4(vec3(dot(n, n)) + r, 1.0);\n}\n";
+    const auto out = results(pair(f), {}, RepairEdit::swap_variable);
+    bool self = false, formula = false;
+    for (const auto& s : out) {
+        self |= s.find("vec3(dot(n, l)) + r") != std::string::npos;
+        formula |= s.find("2.0 * dot(n, l) * n - l") != std::string::npos;
+    }
+    EXPECT_TRUE(self);
+    EXPECT_TRUE(formula);
+}
+
+TEST(RepairCandidates, SwapVariableInEveryDerivativeAndAFaceNormalForAnInterpolatedOne) {
+    const std::string head = "#version 300 es\nprecision highp float;\nin vec3 vPos;\nin vec3 vNormal;\nout vec4 c;\n";
+    const std::string f = head + "void main() {\n  vec3 dx = dFdx(vNormal);\n  vec3 dy = dFdy(vNormal);\n"
+                                 "  c = vec4(normalize(cross(dx, dy)), 1.0);\n}\n";
+    const auto out = results(pair(f), {}, RepairEdit::swap_variable);
+    EXPECT_TRUE(has(out, head + "void main() {\n  vec3 dx = dFdx(vPos);\n  vec3 dy = dFdy(vPos);\n"
+                                "  c = vec4(normalize(cross(dx, dy)), 1.0);\n}\n"));
+    const std::string g = head + "void main() { c = vec4(normalize(vNormal), 1.0); }\n";
+    const auto face = results(pair(g), {}, RepairEdit::swap_variable);
+    EXPECT_TRUE(has(face, head + "void main() { c = vec4(normalize(cross(dFdx(vPos), dFdy(vPos))), 1.0); }\n"));
+    // A stage that already takes derivatives keeps its interpolated reads.
+    const std::string h = head + "void main() { vec3 d = dFdx(vPos); c = vec4(normalize(vNormal) + d, 1.0); }\n";
+    for (const auto& s : results(pair(h), {}, RepairEdit::swap_variable)) EXPECT_EQ(s.find("cross("), std::string::npos);
+}
+
+const std::string kCoefHead = "#version 300 es\nprecision highp float;\nin float d;\nin float e;\n"
+                              "uniform float kd;\nuniform float ks;\nuniform float shininess;\nuniform vec3 lightColor;\nout vec4 c;\n";
+
+TEST(RepairCandidates, AddFactorOfACoefficientAndOutOfThePow) {
+    const std::string f = kCoefHead + "void main() {\n  float I_d = max(dot(vec3(d), vec3(e)), 0.0);\n"
+                                      "  float I_s = pow(ks * e, shininess);\n  c = vec4(vec3(I_d + I_s) * lightColor, 1.0);\n}\n";
+    const auto out = results(pair(f), {}, RepairEdit::add_factor);
+    EXPECT_TRUE(has(out, kCoefHead + "void main() {\n  float I_d = kd * max(dot(vec3(d), vec3(e)), 0.0);\n"
+                                     "  float I_s = pow(ks * e, shininess);\n  c = vec4(vec3(I_d + I_s) * lightColor, 1.0);\n}\n"));
+    EXPECT_TRUE(has(out, kCoefHead + "void main() {\n  float I_d = max(dot(vec3(d), vec3(e)), 0.0);\n"
+                                     "  float I_s = ks * pow(e, shininess);\n  c = vec4(vec3(I_d + I_s) * lightColor, 1.0);\n}\n"));
+    // I_s reads ks already: no second ks; and lightColor is read, so it is not added to the output.
+    for (const auto& s : out) {
+        EXPECT_EQ(s.find("ks * pow(ks"), std::string::npos);
+        EXPECT_EQ(s.find(") * lightColor * lightColor"), std::string::npos);
+    }
+}
+
+TEST(RepairCandidates, AddFactorLightColourOnTheOutputOnlyWhereItIsNeverRead) {
+    const std::string f = kCoefHead + "void main() { c = vec4(vec3(kd * d) + vec3(ks * e), 1.0); }\n";
+    EXPECT_TRUE(has(results(pair(f), {}, RepairEdit::add_factor),
+                    kCoefHead + "void main() { c = vec4((vec3(kd * d) + vec3(ks * e)) * lightColor, 1.0); }\n"));
+}
+
+TEST(RepairCandidates, SwapCoefficientsAtOnce) {
+    const std::string f = kCoefHead + "void main() { c = vec4(vec3(ks * d + kd * e) * lightColor, 1.0); }\n";
+    EXPECT_TRUE(has(results(pair(f), {}, RepairEdit::swap_uniform),
+                    kCoefHead + "void main() { c = vec4(vec3(kd * d + ks * e) * lightColor, 1.0); }\n"));
+}
+
+TEST(RepairCandidates, UntintHalfLambertAlphaOfASum) {
+    const std::string f = kCoefHead + "void main() { c = vec4(vec3(d) * vec3(1.0, 0.8, 0.6) * vec3(1.0), 1.0); }\n";
+    const auto untinted = results(pair(f), {}, RepairEdit::remove_factor);
+    EXPECT_TRUE(has(untinted, kCoefHead + "void main() { c = vec4(vec3(d) * vec3(1.0) * vec3(1.0), 1.0); }\n"));
+    const std::string g = kLightHead + "void main() { vec3 n = normalize(vn); float i = dot(n, p) * 0.5 + 0.5; c = vec4(vec3(i), 1.0); }\n";
+    EXPECT_TRUE(has(results(pair(g), {}, RepairEdit::clamp_dot),
+                    kLightHead + "void main() { vec3 n = normalize(vn); float i = max(dot(n, p), 0.0); c = vec4(vec3(i), 1.0); }\n"));
+    const std::string h = kCoefHead + "void main() { c = d * vec4(lightColor, 1.0) + e * vec4(lightColor, 1.0); }\n";
+    const auto alpha = results(pair(h), {}, RepairEdit::alpha_one);
+    EXPECT_TRUE(has(alpha, kCoefHead + "void main() { c = vec4((d * vec4(lightColor, 1.0) + e * vec4(lightColor, 1.0)).rgb, 1.0); }\n"));
+    // An output built by vec4(rgb, 1.0) already has its alpha.
+    const std::string k = kCoefHead + "void main() { c = vec4(lightColor * d, 1.0); }\n";
+    EXPECT_TRUE(results(pair(k), {}, RepairEdit::alpha_one).empty());
+}
+
+TEST(RepairCandidates, RemoveAnAmbientLocalWhereNoCoefficientIsDeclared) {
+    const std::string head = "#version 300 es\nprecision highp float;\nin float d;\nuniform vec3 objectColor;\nout vec4 c;\n";
+    const std::string f = head + "void main() {\n  vec3 ambient = 0.1 * objectColor;\n  c = vec4(ambient + d * objectColor, 1.0);\n}\n";
+    EXPECT_TRUE(has(results(pair(f), {}, RepairEdit::remove_ambient),
+                    head + "void main() {\n  vec3 ambient = 0.1 * objectColor;\n  c = vec4(d * objectColor, 1.0);\n}\n"));
+    const std::string g = head + "void main() {\n  vec3 glow = 0.1 * objectColor;\n  c = vec4(glow + d * objectColor, 1.0);\n}\n";
+    EXPECT_TRUE(results(pair(g), {}, RepairEdit::remove_ambient).empty());
+}
+
+TEST(RepairCandidates, LiteralToAUniformTheShaderDeclaresButNeverReads) {
+    const std::string f = kCoefHead + "void main() { c = vec4(vec3(kd * d + ks * pow(e, 16.0)) * lightColor, 1.0); }\n";
+    // Reflection lists only active uniforms: shininess, never read, is not among them.
+    const auto r = uniforms({{"kd", GlslType::float_}, {"ks", GlslType::float_}, {"lightColor", GlslType::vec3}});
+    EXPECT_TRUE(has(results(pair(f), r, RepairEdit::literal_to_uniform),
+                    kCoefHead + "void main() { c = vec4(vec3(kd * d + ks * pow(e, shininess)) * lightColor, 1.0); }\n"));
+}
+
+}  // namespace
+}  // namespace glint
