@@ -1064,4 +1064,20 @@ EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const Shad
     return p;
 }
 
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): as place_of, the student's pair then the repaired one
+std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired) {
+    const std::string& before = student[e.stage].text;
+    const std::string& after = repaired[e.stage].text;
+    const TokenizedSource src = tokenize_glsl(before);
+    const LineIndex before_lines(before), after_lines(after);
+    std::vector<EditPlace> out;
+    for (const TokenOp& op : e.ops) {
+        const Token& first = src.tokens.at(op.first);
+        if (std::any_of(out.begin(), out.end(), [&](const EditPlace& p) { return p.line == first.line; })) continue;
+        out.push_back({first.line, first.column, trimmed(before_lines.line(first.line)), trimmed(after_lines.line(first.line))});
+    }
+    std::sort(out.begin(), out.end(), [](const EditPlace& a, const EditPlace& b) { return a.line < b.line; });
+    return out;
+}
+
 }  // namespace glint

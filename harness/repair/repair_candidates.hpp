@@ -43,5 +43,8 @@ struct EditPlace {
     std::string before, after;
 };
 EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
+// Every line the edit changes, in order: an edit of several ops (a light
+// vector's two branches on two lines) shows each line it changes.
+std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
 
 }  // namespace glint

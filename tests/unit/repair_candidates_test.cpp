@@ -220,6 +220,22 @@ TEST(RepairCandidates, NegateVectorTakesEveryAssignmentOfTheLightVector) {
                                    "  else l = lightPosition - p;\n  c = vec4(l, 1.0);\n}\n");
 }
 
+TEST(RepairCandidates, AnEditOfTwoLinesShowsBoth) {
+    const std::string body = "void main() {\n  vec3 l = directionalLight ? -normalize(lightDirection)\n"
+                             "                        : normalize(p - lightPosition);\n  c = vec4(l, 1.0);\n}\n";
+    const ShaderPair p = pair(kLightHead + body);
+    for (const CandidateEdit& e : repair_candidates(p, {})) {
+        if (e.kind != RepairEdit::negate_vector) continue;
+        const auto places = places_of(e, p, apply_edits(p, {&e}));
+        ASSERT_EQ(places.size(), 2u);
+        EXPECT_EQ(places[0].after, "vec3 l = directionalLight ? normalize(lightDirection)");
+        EXPECT_EQ(places[1].after, ": normalize(lightPosition - p);");
+        EXPECT_EQ(places[1].line, places[0].line + 1);
+        return;
+    }
+    FAIL() << "no negate_vector candidate";
+}
+
 TEST(RepairCandidates, NegateVectorSwapsACrossProductButNotInCommentsOrDirectives) {
     const std::string f = "#version 300 es\nprecision highp float;\nin vec3 p;\nout vec4 c;\n"
                           "#define N cross(dFdx(p), dFdy(p))\n// vec3 m = cross(dFdy(p), dFdx(p));\n"
