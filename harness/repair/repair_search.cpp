@@ -39,11 +39,14 @@ std::vector<RepairEdit> kind_order(const std::optional<Diagnosis>& diagnosis, co
         for (const auto& f : c.sanitizer)
             if (f.decided > 0 && (f.operation == "pow" || f.operation == "sqrt" || f.operation == "log"))
                 add(RepairEdit::clamp_dot);
+    // A reversed light vector or face normal: one or two places in a shader.
+    add(RepairEdit::negate_vector);
     // Then the rest, the families with few places and most fixes in the
     // corpus first; those that multiply (every uniform by every other) last.
     for (RepairEdit e : {RepairEdit::normalize_read, RepairEdit::reverse_difference, RepairEdit::swap_reflect_arguments,
                          RepairEdit::negate_reflect_incident, RepairEdit::inverse_transpose_normal, RepairEdit::clamp_dot,
-                         RepairEdit::drop_gamma_pow, RepairEdit::alpha_one, RepairEdit::remove_factor,
+                         RepairEdit::drop_gamma_pow, RepairEdit::alpha_one, RepairEdit::swap_variable,
+                         RepairEdit::remove_factor,
                          RepairEdit::literal_to_uniform, RepairEdit::add_ambient, RepairEdit::remove_ambient,
                          RepairEdit::add_factor, RepairEdit::swap_uniform})
         add(e);
@@ -276,9 +279,9 @@ public:
     RepairCandidate describe(const std::vector<const CandidateEdit*>& edits, const Trial& t) const {
         RepairCandidate c;
         for (const CandidateEdit* e : edits) {
-            const EditPlace p = place_of(*e, run_.group.shaders, t.pair);
-            c.changes.push_back({std::string(repair_edit_name(e->kind)), run_.group.shaders[e->stage].name, p.line,
-                                 p.column, p.before, p.after});
+            for (const EditPlace& p : places_of(*e, run_.group.shaders, t.pair))
+                c.changes.push_back({std::string(repair_edit_name(e->kind)), run_.group.shaders[e->stage].name, p.line,
+                                     p.column, p.before, p.after});
         }
         std::sort(c.changes.begin(), c.changes.end(), [](const RepairChange& a, const RepairChange& b) {
             return std::tie(a.file, a.line, a.column) < std::tie(b.file, b.line, b.column);
