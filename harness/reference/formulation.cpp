@@ -200,12 +200,12 @@ std::vector<Formulation> mistake_catalogue(Task task) {
     add("light-position-as-direction",
         {"the light's position is used as a direction, as if the light were infinitely far away",
          "for a point light, take the light vector as normalize(lightPosition - position)",
-         {E::add_factor, E::reverse_difference}},
+         {E::change_space, E::add_factor, E::reverse_difference}},
         [](Formulation& f) { f.geometry.light_vector = LightAsWritten::position_as_direction; });
     add("light-direction-as-position",
         {"a directional light's direction is used as a position, so the light vector changes across the surface",
          "for a directional light, take the light vector as normalize(lightDirection), without subtracting the surface position",
-         {E::remove_factor, E::swap_variable}},
+         {E::change_space, E::remove_factor, E::swap_variable}},
         [](Formulation& f) { f.geometry.light_vector = LightAsWritten::direction_as_position; });
     add("gamma-applied",
         {"a gamma correction, pow(colour, 1.0 / 2.2), is applied to the output colour",
@@ -226,7 +226,7 @@ std::vector<Formulation> mistake_catalogue(Task task) {
         add("view-from-origin",
             {"the view vector assumes the camera is at the world origin: it is normalize(-position)",
              "use the camera position: v = normalize(cameraPosition - position)",
-             {E::add_factor, E::swap_uniform}},
+             {E::change_space, E::add_factor, E::swap_uniform}},
             [](Formulation& f) { f.geometry.camera = CameraAsWritten::world_origin; });
         // Written two ways: only the position moved to view space, or all the
         // lighting in view space but the camera.
@@ -303,7 +303,7 @@ std::vector<Formulation> mistake_catalogue(Task task) {
         }
         const Words translation{"the camera position is taken from the view matrix's translation column, which is not where the camera is",
                                 "use the camera position uniform (or the inverse view matrix's translation)",
-                                {E::swap_uniform, E::negate_vector}};
+                                {E::change_space, E::swap_uniform, E::negate_vector}};
         add("camera-from-view-translation", translation,
             [](Formulation& f) { f.geometry.camera = CameraAsWritten::view_translation; });
         add("camera-from-view-translation", translation,

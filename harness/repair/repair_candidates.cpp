@@ -6,6 +6,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "shader/glsl_tokens.hpp"
 #include "shader/source_rewriter.hpp"
 
@@ -539,6 +541,473 @@ void add_ambient(const Stream& s, const AmbientNames& a, Builder& b) {
     }
 }
 
+// ---- Space and stage edits (issue 20, edits2): change_space and the
+// inverse-transpose of an `inverse(...)`. Each generator is tied to the role
+// of what it touches (a normal attribute, a position, a light or camera
+// uniform, a matrix product) so that the search's renders go to edits a
+// student would make; names only decide the role, never the result (every
+// candidate is verified by rendering).
+
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): reads as 'name is one of', like a set lookup
+bool lower_is(std::string_view name, std::initializer_list<std::string_view> names) {
+    std::string low(name);
+    std::transform(low.begin(), low.end(), low.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    return std::find(names.begin(), names.end(), low) != names.end();
+}
+
+// A token sequence from `from`: "?" stands for any identifier or number.
+bool seq(const Stream& s, size_t from, std::initializer_list<std::string_view> tokens) {
+    size_t k = from;
+    for (std::string_view t : tokens) {
+        if (k >= s.size()) return false;
+        if (t == "?" ? !(s.ident(k) || s.at(k).kind == TokenKind::number) : !s.is(k, t)) return false;
+        ++k;
+    }
+    return true;
+}
+
+// What a stage declares: every `TYPE name` (uniforms, inputs, outputs,
+// locals; scopes are not told apart, as a student's main() rarely shadows),
+// and which of them are uniforms and inputs.
+struct SpaceNames {
+    std::map<std::string, std::string> type;  // name -> "vec3", "mat4", ...
+    std::vector<std::string> uniforms, inputs;
+    std::string directional;  // the bool uniform that selects the light type, "" where none
+    bool has(const std::string& name, std::string_view t) const {
+        const auto it = type.find(name);
+        return it != type.end() && it->second == t;
+    }
+};
+
+SpaceNames space_names(const Stream& s) {
+    SpaceNames n;
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.ident(i + 1) || (i > 0 && s.is(i - 1, "."))) continue;
+        const std::string_view t = s.at(i).spelling;
+        if (!(t == "float" || t == "bool" || t == "vec3" || t == "vec4" || t == "mat3" || t == "mat4")) continue;
+        if (s.is(i + 2, "(")) continue;  // a function
+        const std::string name(s.at(i + 1).spelling);
+        n.type.emplace(name, std::string(t));
+        size_t q = i;
+        if (q > 0 && (s.is(q - 1, "highp") || s.is(q - 1, "mediump") || s.is(q - 1, "lowp"))) --q;
+        if (q > 0 && (s.is(q - 1, "uniform"))) {
+            n.uniforms.push_back(name);
+            if (t == "bool" && n.directional.empty()) n.directional = name;
+        }
+        if (q > 0 && (s.is(q - 1, "in") || s.is(q - 1, "attribute") || s.is(q - 1, "varying")))
+            n.inputs.push_back(name);
+    }
+    return n;
+}
+
+bool is_uniform(const SpaceNames& n, const std::string& name) {
+    return std::find(n.uniforms.begin(), n.uniforms.end(), name) != n.uniforms.end();
+}
+
+// Matrix roles by name: the projection is never a candidate factor.
+bool is_projection(std::string_view name) {
+    return lower_has(name, "proj") || lower_has(name, "mvp") || lower_is(name, {"p", "pmatrix", "up", "u_p"});
+}
+bool is_view_matrix(std::string_view name) {
+    return lower_is(name, {"v", "vmatrix", "uv", "u_v", "view"}) ||
+           (lower_has(name, "view") && !lower_has(name, "model") && !is_projection(name) && !lower_has(name, "normal"));
+}
+bool is_light_position(std::string_view name) { return lower_has(name, "light") && lower_has(name, "pos"); }
+bool is_light_direction(std::string_view name) { return lower_has(name, "light") && lower_has(name, "dir"); }
+bool is_camera(std::string_view name) { return lower_has(name, "camera") || lower_has(name, "eye"); }
+
+bool is_model_matrix(std::string_view name) {
+    return lower_is(name, {"m", "mmatrix", "um", "u_m", "model", "modelmatrix", "umodel", "u_model", "umodelmatrix"});
+}
+
+// The mat4s a normal or position may be carried by: the stage's own, not the projection.
+std::vector<std::string> space_matrices(const SpaceNames& n, std::string_view type) {
+    std::vector<std::string> out;
+    for (const auto& [name, t] : n.type)
+        if (t == type && !is_projection(name)) out.push_back(name);
+    // The model matrix first: a world-space lighting is the handout's.
+    std::stable_partition(out.begin(), out.end(), [](const std::string& m) { return is_model_matrix(m); });
+    return out;
+}
+
+// The read at i may take a factor on its left: not already the right operand
+// of a product or a quotient.
+bool free_on_left(const Stream& s, size_t i) { return !(i > 0 && (s.is(i - 1, "*") || s.is(i - 1, "/"))); }
+
+// A normal attribute read untransformed -> its normal matrix times it; a
+// normal carried by a matrix local that is not an inverse-transpose (the
+// cofactor matrix) -> the inverse-transpose of the model matrix.
+void normal_to_world(const Stream& s, const SpaceNames& n, Builder& b) {
+    if (s.stage != Stage::vertex) return;
+    std::vector<std::string> by;  // the normal matrices, as they are written in front of the normal
+    for (const auto& m : space_matrices(n, "mat3")) by.push_back(m);
+    for (const auto& m : space_matrices(n, "mat4")) by.push_back("transpose(inverse(mat3(" + m + ")))");
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const std::string name(s.at(i).spelling);
+        if (!n.has(name, "vec3") || !lower_has(name, "norm") ||
+            std::find(n.inputs.begin(), n.inputs.end(), name) == n.inputs.end())
+            continue;
+        if (free_on_left(s, i)) {
+            for (const auto& m : by) b.add(s, RepairEdit::change_space, {Builder::wrap(i, i, m + " * ", "")});
+            continue;
+        }
+        // `cofactor * vertexNormal`: a mat3 local in front of the normal.
+        if (i >= 2 && s.is(i - 1, "*") && s.ident(i - 2) && n.has(std::string(s.at(i - 2).spelling), "mat3") &&
+            !is_uniform(n, std::string(s.at(i - 2).spelling)) && primary_start(s, i - 2) == i - 2)
+            for (const auto& m : space_matrices(n, "mat4"))
+                b.add(s, RepairEdit::change_space,
+                      {Builder::replace(i - 2, i - 2, "transpose(inverse(mat3(" + m + ")))")});
+    }
+}
+
+// A position attribute read as it is -> the local that already holds its
+// world position (`world.xyz`), or the model matrix times it.
+void position_to_world(const Stream& s, const SpaceNames& n, Builder& b) {
+    if (s.stage != Stage::vertex) return;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(") || !free_on_left(s, i)) continue;
+        const std::string name(s.at(i).spelling);
+        if (!n.has(name, "vec3") || !lower_has(name, "pos") ||
+            std::find(n.inputs.begin(), n.inputs.end(), name) == n.inputs.end())
+            continue;
+        if (i >= 2 && s.is(i - 1, "(") && s.is(i - 2, "vec4")) continue;  // already made homogeneous
+        if (s.is(i + 1, ".") || s.is(i + 1, "[")) continue;
+        // `vec4 world = M * vec4(P, 1.0);` declared before this read.
+        for (size_t k = 0; k + 3 < i; ++k) {
+            if (!s.is(k, "vec4") || !s.ident(k + 1) || !s.is(k + 2, "=")) continue;
+            bool reads = false, product = false;
+            for (size_t e = k + 3; e < s.size() && !s.is(e, ";"); ++e) {
+                if (s.is(e, name)) reads = true;
+                if (s.is(e, "*")) product = true;
+            }
+            if (reads && product)
+                b.add(s, RepairEdit::change_space,
+                      {Builder::replace(i, i, fmt::format("{}.xyz", s.at(k + 1).spelling))});
+        }
+        for (const auto& m : space_matrices(n, "mat4"))
+            b.add(s, RepairEdit::change_space,
+                  {Builder::replace(i, i, fmt::format("({} * vec4({}, 1.0)).xyz", m, name))});
+    }
+}
+
+// The factors of the product `F1 * F2 * ... * Fk` that spans [a, b] at its top level; empty where it is not one.
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): a token range [a, b], first then last
+std::vector<std::pair<size_t, size_t>> product_factors(const Stream& s, size_t a, size_t b) {
+    std::vector<std::pair<size_t, size_t>> out;
+    size_t start = a;
+    for (size_t k = a; k <= b; ++k) {
+        if ((s.is(k, "(") || s.is(k, "[")) && s.partner(k) != npos && s.partner(k) <= b) {
+            k = s.partner(k);
+            continue;
+        }
+        if (s.is(k, "*")) {
+            if (k == start) return {};
+            out.push_back({start, k - 1});
+            start = k + 1;
+        } else if (term_stop(s, k) || s.is(k, "/")) {
+            return {};
+        }
+    }
+    if (start > b) return {};
+    out.push_back({start, b});
+    return out.size() >= 2 ? out : std::vector<std::pair<size_t, size_t>>{};
+}
+
+// `(inner)tail`, built by appends (GCC 12's -Wrestrict misfires on "(" + std::string).
+std::string in_parens(std::string_view inner, std::string_view tail) {
+    std::string out = "(";
+    out += inner;
+    out += ')';
+    out += tail;
+    return out;
+}
+
+// A projected position read as a surface position: `V.xyz` or `V.xyz / V.w`
+// where V (gl_Position or a vec4 local) was assigned `P * V * M * x` -> the
+// product without its leading factors, `(M * x).xyz`, or its last factor.
+void position_unprojected(const Stream& s, const SpaceNames& n, Builder& b) {
+    if (s.stage != Stage::vertex) return;
+    // V -> the factors of the product it was last assigned before each read.
+    for (size_t i = 0; i + 2 < s.size(); ++i) {
+        if (!s.ident(i) || !s.is(i + 1, ".") || !s.is(i + 2, "xyz") || !is_read(s, i)) continue;
+        const std::string name(s.at(i).spelling);
+        if (!(name == "gl_Position" || (n.has(name, "vec4") && !is_uniform(n, name)))) continue;
+        std::vector<std::pair<size_t, size_t>> factors;
+        for (size_t k = 0; k + 1 < i; ++k) {
+            if (!s.is(k, name) || !s.is(k + 1, "=")) continue;
+            size_t e = k + 2;
+            while (e < s.size() && !s.is(e, ";")) ++e;
+            if (e < s.size() && e > k + 2) factors = product_factors(s, k + 2, e - 1);
+        }
+        if (factors.empty()) continue;
+        size_t last = i + 2;
+        constexpr size_t kDivided = 6;  // `V . xyz / V . w`: the tokens after the first V
+        if (seq(s, i + 3, {"/", name, ".", "w"})) last = i + kDivided;
+        for (size_t f = 1; f < factors.size(); ++f) {
+            const auto [a, z] = factors[f];
+            std::string with;
+            if (f + 1 < factors.size()) {
+                with = in_parens(s.text(a, factors.back().second), ".xyz");
+            } else if (s.is(a, "vec4") && s.is(a + 1, "(") && s.partner(a + 1) == z) {
+                const auto args = arguments(s, a + 1);
+                if (args.size() != 2) continue;
+                with = s.text(args[0].first, args[0].second);
+                if (args[0].first != args[0].second) with = in_parens(with, "");
+            } else if (a == z && s.ident(a)) {
+                with = s.text(a, z) + ".xyz";
+            } else {
+                with = in_parens(s.text(a, z), ".xyz");
+            }
+            b.add(s, RepairEdit::change_space, {Builder::replace(i, last, with)});
+        }
+    }
+}
+
+// The view matrix a stage declares as a uniform, "" where none.
+std::string view_uniform(const SpaceNames& n) {
+    for (const auto& u : n.uniforms)
+        if (n.has(u, "mat4") && is_view_matrix(u)) return u;
+    return "";
+}
+
+// The declaration `uniform TYPE name;` put after the stage's first uniform
+// declaration, on its line (no line moves); empty where the stage has none.
+std::vector<TokenOp> declaration(const Stream& s, const std::string& type, const std::string& name) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "uniform") || !s.span_editable(i, i)) continue;
+        size_t e = i;
+        while (e < s.size() && !s.is(e, ";")) ++e;
+        if (e < s.size()) return {Builder::wrap(e, e, "", fmt::format(" uniform {} {};", type, name))};
+    }
+    return {};
+}
+
+// Moves the light uniforms to view space where the lighting is there
+// (light-not-in-view-space), and undoes such a move where the rest is in
+// world space (light-only-in-view-space): `(V * vec4(L, 1.0)).xyz` -> `L`,
+// `mat3(V) * L` -> `L`. A light has a position and a direction, so each
+// way is offered as one edit of all the light's reads (what a student does)
+// and as an edit of each. `other_view`: the view matrix the other stage
+// declares; a stage that lacks it gets its declaration on the line of its
+// first uniform, so no line moves.
+void light_space(const Stream& s, const SpaceNames& n, const std::string& other_view, Builder& b) {
+    std::string view = view_uniform(n);
+    std::vector<TokenOp> declare;
+    if (view.empty() && !other_view.empty()) {
+        declare = declaration(s, "mat4", other_view);
+        if (!declare.empty()) view = other_view;
+    }
+    std::vector<TokenOp> to_view, from_view;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const std::string name(s.at(i).spelling);
+        if (!is_uniform(n, name) || !n.has(name, "vec3")) continue;
+        const bool position = is_light_position(name), direction = is_light_direction(name);
+        if (!position && !direction) continue;
+        // `( V * vec4 ( L , w ) ) . xyz` around the read: drop the product.
+        constexpr size_t kLead = 5, kTail = 6;  // the tokens of `( V * vec4 (` before L and of `, w ) ) . xyz` after it
+        if (i >= kLead && seq(s, i - kLead, {"(", "?", "*", "vec4", "(", name, ",", "?", ")", ")", ".", "xyz"})) {
+            if (s.span_editable(i - kLead, i + kTail))
+                from_view.push_back(Builder::replace(i - kLead, i + kTail, name));
+            continue;
+        }
+        // `mat3(V) * L` or `V3 * L`.
+        if (i >= 2 && s.is(i - 1, "*")) {
+            const size_t m = primary_start(s, i - 2);
+            if (m != npos && binary_left_context(s, m) &&
+                ((s.is(m, "mat3") && s.is(m + 1, "(") && s.ident(m + 2) && s.partner(m + 1) == i - 2) ||
+                 (m == i - 2 && n.has(std::string(s.at(m).spelling), "mat3"))) &&
+                s.span_editable(m, i - 1))
+                from_view.push_back(Builder::replace(m, i, name));
+            continue;
+        }
+        if (view.empty() || !free_on_left(s, i) || s.is(i + 1, ".") || s.is(i + 1, "[") || !s.span_editable(i, i))
+            continue;
+        if (position) to_view.push_back(Builder::replace(i, i, fmt::format("({} * vec4({}, 1.0)).xyz", view, name)));
+        else to_view.push_back(Builder::wrap(i, i, "mat3(" + view + ") * ", ""));
+    }
+    const auto offer = [&](const std::vector<TokenOp>& ops, const std::vector<TokenOp>& also) {
+        const auto with = [&](std::vector<TokenOp> v) {
+            v.insert(v.end(), also.begin(), also.end());  // after the reads: the fix's line is the first op's
+            return v;
+        };
+        if (ops.size() > 1) b.add(s, RepairEdit::change_space, with(ops));
+        for (const TokenOp& op : ops) b.add(s, RepairEdit::change_space, with({op}));
+    };
+    offer(to_view, declare);
+    offer(from_view, {});
+}
+
+// The surface positions of a stage: what a uniform has subtracted from it
+// (`cameraPosition - p`), and the vec3 inputs named as positions.
+std::vector<std::string> surface_positions(const Stream& s, const SpaceNames& n) {
+    std::vector<std::string> out;
+    const auto add = [&](const std::string& p) {
+        if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    };
+    for (size_t i = 0; i + 2 < s.size(); ++i)
+        if (s.ident(i) && is_uniform(n, std::string(s.at(i).spelling)) && s.is(i + 1, "-") && s.ident(i + 2) &&
+            !s.is(i + 3, "(") && !s.is(i + 3, ".") && !s.is(i + 3, "[") &&
+            n.has(std::string(s.at(i + 2).spelling), "vec3") && !is_uniform(n, std::string(s.at(i + 2).spelling)))
+            add(std::string(s.at(i + 2).spelling));
+    for (const auto& in : n.inputs)
+        if (n.has(in, "vec3") && lower_has(in, "pos")) add(in);
+    return out;
+}
+
+bool alone_in_expression(const Stream& s, size_t a, size_t z) {
+    const auto left_ok = [&](size_t k) {
+        return s.is(k, "(") || s.is(k, ",") || s.is(k, "=") || s.is(k, "?") || s.is(k, ":") || s.is(k, "return");
+    };
+    const auto right_ok = [&](size_t k) { return s.is(k, ")") || s.is(k, ",") || s.is(k, ";") || s.is(k, ":"); };
+    return a > 0 && left_ok(a - 1) && right_ok(z + 1);
+}
+
+struct LightNames {
+    std::vector<std::string> positions, cameras, directions;
+};
+
+LightNames light_names(const Stream& s, const SpaceNames& n) {
+    LightNames l;
+    l.positions = surface_positions(s, n);
+    for (const auto& u : n.uniforms) {
+        if (!n.has(u, "vec3")) continue;
+        if (is_camera(u)) l.cameras.push_back(u);
+        if (is_light_direction(u)) l.directions.push_back(u);
+    }
+    return l;
+}
+
+// The light's position and direction used as each other:
+// `normalize(lightPosition)` -> `normalize(lightPosition - p)`;
+// `lp - p` where lp holds the direction -> `c ? lightDirection : lp - p`;
+// `(c ? lightDirection : lightPosition) - p` -> `(c ? lightDirection : lightPosition - p)`.
+void light_points_and_directions(const Stream& s, const SpaceNames& n, Builder& b) {
+    const LightNames names = light_names(s, n);
+    const auto& positions = names.positions;
+    const auto& directions = names.directions;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const std::string name(s.at(i).spelling);
+        // A light position alone where a light vector belongs.
+        if (is_uniform(n, name) && n.has(name, "vec3") && is_light_position(name) && !s.is(i + 1, "-") &&
+            !(i > 0 && (s.is(i - 1, "-") || s.is(i - 1, "*") || s.is(i - 1, "."))) && !s.is(i + 1, ".") &&
+            !s.is(i + 1, "*") && i >= 2 && s.is(i - 1, "(") && s.is(i - 2, "normalize"))
+            for (const auto& p : positions) b.add(s, RepairEdit::change_space, {Builder::wrap(i, i, "", " - " + p)});
+        // A direction taken as a point: `A - p` where A holds the light direction.
+        const size_t re = s.is(i + 1, "-") && s.ident(i + 2) ? primary_end(s, i + 2) : npos;
+        const std::string right = re == npos ? "" : std::string(s.at(i + 2).spelling);
+        const bool surface = re != npos && !s.is(i + 3, "(") && !is_uniform(n, right) &&
+                             (n.has(right, "vec3") || n.has(right, "vec4")) && !s.is(re + 1, "*") &&
+                             !s.is(re + 1, "/") && !s.is(re + 1, ".");
+        if (!n.directional.empty() && !directions.empty() && surface && n.has(name, "vec3") && !is_uniform(n, name)) {
+            bool holds_direction = false;  // `A = ... lightDirection ...;` somewhere in the stage
+            for (size_t k = 0; k + 1 < s.size(); ++k) {
+                if (!s.is(k, name) || !s.is(k + 1, "=")) continue;
+                for (size_t e = k + 2; e < s.size() && !s.is(e, ";"); ++e)
+                    if (s.ident(e) && std::find(directions.begin(), directions.end(), std::string(s.at(e).spelling)) !=
+                                          directions.end())
+                        holds_direction = true;
+            }
+            const std::string choice = n.directional + " ? " + directions.front() + " : " + s.text(i, re);
+            if (holds_direction)
+                b.add(s, RepairEdit::change_space,
+                      {Builder::replace(i, re, alone_in_expression(s, i, re) ? choice : in_parens(choice, ""))});
+        }
+        // `(c ? lightDirection : lightPosition) - p` -> `(c ? lightDirection : lightPosition - p)`.
+        if (s.is(i, n.directional) && i > 0 && s.is(i - 1, "(") && s.is(i + 1, "?") && s.partner(i - 1) != npos &&
+            !directions.empty()) {
+            const size_t close = s.partner(i - 1);
+            const size_t pe = s.is(close + 1, "-") && s.ident(close + 2) ? primary_end(s, close + 2) : npos;
+            const std::string p = pe == npos ? "" : std::string(s.at(close + 2).spelling);
+            if (pe != npos && !is_uniform(n, p) && (n.has(p, "vec3") || n.has(p, "vec4")) && !s.is(pe + 1, "*") &&
+                !s.is(pe + 1, "/") && !s.is(pe + 1, ".") && reads_any(s, i, close, directions))
+                b.add(s, RepairEdit::change_space,
+                      {Builder::replace(i - 1, pe,
+                                        in_parens(s.text(i, close - 1) + " - " + s.text(close + 2, pe), ""))});
+        }
+    }
+}
+
+// The camera: at the origin (`normalize(-p)` -> `normalize(cameraPosition - p)`),
+// and back for a view-space lighting; the view matrix's translation taken for it.
+void camera_edits(const Stream& s, const SpaceNames& n, const std::string& other_camera, Builder& b) {
+    const std::vector<std::string> cameras = light_names(s, n).cameras;
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const std::string name(s.at(i).spelling);
+        // A camera position minus a surface position -> the surface position negated (view space), and back.
+        if (is_uniform(n, name) && std::find(cameras.begin(), cameras.end(), name) != cameras.end() &&
+            s.is(i + 1, "-") && s.ident(i + 2) && !s.is(i + 3, "(") && !s.is(i + 3, ".") && !s.is(i + 3, "[") &&
+            alone_in_expression(s, i, i + 2)) {
+            std::string negated = "-";  // appended: GCC 12's -Wrestrict misfires on "-" + std::string
+            negated += s.at(i + 2).spelling;
+            b.add(s, RepairEdit::change_space, {Builder::replace(i, i + 2, negated)});
+        }
+        if (i > 0 && s.is(i - 1, "-") && (i < 2 || primary_start(s, i - 2) == npos) && n.has(name, "vec3") &&
+            !is_uniform(n, name) && !s.is(i + 1, ".") && !s.is(i + 1, "[") && alone_in_expression(s, i - 1, i))
+            for (const auto& c : cameras)
+                b.add(s, RepairEdit::change_space, {Builder::replace(i - 1, i - 1, c + " - ")});
+        // The view matrix's translation taken for the camera; a stage that
+        // declares no camera position gets its declaration.
+        constexpr size_t kColumn = 5;  // `M [ 3 ] . xyz`: the tokens after M
+        if (n.has(name, "mat4") && seq(s, i + 1, {"[", "?", "]", ".", "xyz"})) {
+            const size_t first = i > 0 && s.is(i - 1, "-") && (i < 2 || primary_start(s, i - 2) == npos) ? i - 1 : i;
+            for (const auto& c : cameras) b.add(s, RepairEdit::change_space, {Builder::replace(first, i + kColumn, c)});
+            if (cameras.empty()) {
+                std::vector<TokenOp> ops{Builder::replace(first, i + kColumn, other_camera)};
+                const std::vector<TokenOp> declare = declaration(s, "vec3", other_camera);
+                ops.insert(ops.end(), declare.begin(), declare.end());
+                if (declare.size() == 1) b.add(s, RepairEdit::change_space, ops);
+            }
+        }
+    }
+}
+
+void matrix_locals_to_model(const Stream& s, const SpaceNames& n, Builder& b) {
+    for (size_t i = 0; i < s.size(); ++i) {
+        if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
+        const std::string name(s.at(i).spelling);
+        // The normal matrix of a matrix local (`modelView`) where the model matrix belongs.
+        if (n.has(name, "mat4") && !is_uniform(n, name) && i >= 2 && s.is(i - 1, "(") &&
+            (s.is(i - 2, "inverse") || s.is(i - 2, "mat3")))
+            for (const auto& m : space_matrices(n, "mat4"))
+                if (is_uniform(n, m) && m != name && is_model_matrix(m))
+                    b.add(s, RepairEdit::change_space, {Builder::replace(i, i, m)});
+    }
+}
+
+// `inverse(M) * n` without the transpose -> `transpose(inverse(M)) * n`.
+void inverses_transposed(const Stream& s, Builder& b) {
+    for (size_t i = 0; i + 1 < s.size(); ++i) {
+        if (!s.is(i, "inverse") || !s.is(i + 1, "(") || s.partner(i + 1) == npos) continue;
+        if (i >= 2 && s.is(i - 1, "(") && s.is(i - 2, "transpose")) continue;
+        b.add(s, RepairEdit::inverse_transpose_normal, {Builder::wrap(i, s.partner(i + 1), "transpose(", ")")});
+    }
+}
+
+void space_edits(const Stream& s, const ShaderPair& student, Builder& b) {
+    const SpaceNames n = space_names(s);
+    const Stage other = s.stage == Stage::vertex ? Stage::fragment : Stage::vertex;
+    const TokenizedSource other_src = tokenize_glsl(student[other].text);
+    const std::string other_view = view_uniform(space_names(make_stream(other, other_src)));
+    inverses_transposed(s, b);
+    normal_to_world(s, n, b);
+    position_to_world(s, n, b);
+    position_unprojected(s, n, b);
+    light_space(s, n, other_view, b);
+    // The camera uniform's name: the other stage's, else the one the task binds by default (scene/semantics.cpp).
+    std::string other_camera = "cameraPosition";
+    const SpaceNames other_names = space_names(make_stream(other, other_src));
+    for (const auto& u : other_names.uniforms)
+        if (other_names.has(u, "vec3") && is_camera(u)) other_camera = u;
+    light_points_and_directions(s, n, b);
+    camera_edits(s, n, other_camera, b);
+    matrix_locals_to_model(s, n, b);
+}
+// ---- end of the space and stage edits
+
 }  // namespace
 
 std::vector<CandidateEdit> repair_candidates(const ShaderPair& student, const Reflection& reflection) {
@@ -566,6 +1035,7 @@ std::vector<CandidateEdit> repair_candidates(const ShaderPair& student, const Re
         factors(s, reflection, b);
         inverse_transposes(s, reflection, b);
         alpha_and_gamma(s, b);
+        space_edits(s, student, b);  // edits2's block
     }
     return std::move(b.out);
 }
@@ -613,16 +1083,27 @@ std::string trimmed(std::string_view line) {
 }  // namespace
 
 EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired) {
+    return places_of(e, student, repaired).front();
+}
+
+// NOLINTNEXTLINE(bugprone-easily-swappable-parameters): the student's pair, then the repaired one, as place_of
+std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired) {
     const std::string& before = student[e.stage].text;
     const std::string& after = repaired[e.stage].text;
     const TokenizedSource src = tokenize_glsl(before);
-    const Token& first = src.tokens.at(e.ops.front().first);
-    EditPlace p;
-    p.line = first.line;
-    p.column = first.column;
-    p.before = trimmed(LineIndex(before).line(p.line));
-    p.after = trimmed(LineIndex(after).line(p.line));
-    return p;
+    const LineIndex before_lines(before), after_lines(after);
+    std::vector<EditPlace> out;
+    for (const TokenOp& op : e.ops) {
+        const Token& first = src.tokens.at(op.first);
+        if (std::any_of(out.begin(), out.end(), [&](const EditPlace& p) { return p.line == first.line; })) continue;
+        EditPlace p;
+        p.line = first.line;
+        p.column = first.column;
+        p.before = trimmed(before_lines.line(p.line));
+        p.after = trimmed(after_lines.line(p.line));
+        out.push_back(std::move(p));
+    }
+    return out;
 }
 
 }  // namespace glint

@@ -43,5 +43,8 @@ struct EditPlace {
     std::string before, after;
 };
 EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
+// Every line the edit changes, its first op's first: an edit that also
+// declares a uniform (a view matrix the stage lacked) shows that line too.
+std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
 
 }  // namespace glint

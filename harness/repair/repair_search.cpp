@@ -178,9 +178,9 @@ public:
     RepairCandidate describe(const std::vector<const CandidateEdit*>& edits, const Trial& t) const {
         RepairCandidate c;
         for (const CandidateEdit* e : edits) {
-            const EditPlace p = place_of(*e, run_.group.shaders, t.pair);
-            c.changes.push_back({std::string(repair_edit_name(e->kind)), run_.group.shaders[e->stage].name, p.line,
-                                 p.column, p.before, p.after});
+            for (const EditPlace& p : places_of(*e, run_.group.shaders, t.pair))
+                c.changes.push_back({std::string(repair_edit_name(e->kind)), run_.group.shaders[e->stage].name, p.line,
+                                     p.column, p.before, p.after});
         }
         std::sort(c.changes.begin(), c.changes.end(), [](const RepairChange& a, const RepairChange& b) {
             return std::tie(a.file, a.line, a.column) < std::tie(b.file, b.line, b.column);

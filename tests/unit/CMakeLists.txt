@@ -26,6 +26,7 @@ add_executable(glint_unit_tests
   compile_hints_test.cpp
   fact_diagnosis_test.cpp
   repair_candidates_test.cpp
+  repair_space_edits_test.cpp
   zero_init_test.cpp
   sanitizer_instrument_test.cpp
 )
