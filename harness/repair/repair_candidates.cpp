@@ -791,7 +791,7 @@ std::vector<TokenOp> declaration(const Stream& s, const std::string& type, const
 // and as an edit of each. `other_view`: the view matrix the other stage
 // declares; a stage that lacks it gets its declaration on the line of its
 // first uniform, so no line moves.
-void light_space(const Stream& s, const SpaceNames& n, const std::string& other_view, Builder& b) {
+void light_space(const Stream& s, const SpaceNames& n, const std::string& other_view, bool view_lit, Builder& b) {
     std::string view = view_uniform(n);
     std::vector<TokenOp> declare;
     if (view.empty() && !other_view.empty()) {
@@ -822,7 +822,7 @@ void light_space(const Stream& s, const SpaceNames& n, const std::string& other_
                 from_view.push_back(Builder::replace(m, i, name));
             continue;
         }
-        if (view.empty() || !free_on_left(s, i) || s.is(i + 1, ".") || s.is(i + 1, "[") || !s.span_editable(i, i))
+        if (!view_lit || view.empty() || !free_on_left(s, i) || s.is(i + 1, ".") || s.is(i + 1, "[") || !s.span_editable(i, i))
             continue;
         if (position) to_view.push_back(Builder::replace(i, i, fmt::format("({} * vec4({}, 1.0)).xyz", view, name)));
         else to_view.push_back(Builder::wrap(i, i, "mat3(" + view + ") * ", ""));
@@ -932,13 +932,13 @@ void light_points_and_directions(const Stream& s, const SpaceNames& n, Builder& 
 
 // The camera: at the origin (`normalize(-p)` -> `normalize(cameraPosition - p)`),
 // and back for a view-space lighting; the view matrix's translation taken for it.
-void camera_edits(const Stream& s, const SpaceNames& n, const std::string& other_camera, Builder& b) {
+void camera_edits(const Stream& s, const SpaceNames& n, const std::string& other_camera, bool view_lit, Builder& b) {
     const std::vector<std::string> cameras = light_names(s, n).cameras;
     for (size_t i = 0; i < s.size(); ++i) {
         if (!s.ident(i) || !is_read(s, i) || s.is(i + 1, "(")) continue;
         const std::string name(s.at(i).spelling);
         // A camera position minus a surface position -> the surface position negated (view space), and back.
-        if (is_uniform(n, name) && std::find(cameras.begin(), cameras.end(), name) != cameras.end() &&
+        if (view_lit && is_uniform(n, name) && std::find(cameras.begin(), cameras.end(), name) != cameras.end() &&
             s.is(i + 1, "-") && s.ident(i + 2) && !s.is(i + 3, "(") && !s.is(i + 3, ".") && !s.is(i + 3, "[") &&
             alone_in_expression(s, i, i + 2)) {
             std::string negated = "-";  // appended: GCC 12's -Wrestrict misfires on "-" + std::string
@@ -987,6 +987,39 @@ void inverses_transposed(const Stream& s, Builder& b) {
     }
 }
 
+// Whether some of the pair's lighting may be in view space: a value other
+// than gl_Position is computed from the view matrix (or a model-view matrix,
+// or a local made from one), or the fragment stage declares the view matrix
+// without reading it. Only then are a light moved to view space and a camera taken
+// at the origin offered: a world-space pair would pay their renders for nothing.
+bool view_space_in_pair(const ShaderPair& student) {
+    for (const Stage stage : {Stage::vertex, Stage::fragment}) {
+        const TokenizedSource src = tokenize_glsl(student[stage].text);
+        const Stream s = make_stream(stage, src);
+        const SpaceNames n = space_names(s);
+        std::vector<std::string> view;
+        for (const auto& [name, t] : n.type)
+            if (t == "mat4" && (is_view_matrix(name) || lower_has(name, "view")) && !is_projection(name)) view.push_back(name);
+        // three.js declares viewMatrix for the fragment stage: declared there and unread, it says the student meant to use it.
+        if (stage == Stage::fragment && !view_uniform(n).empty() && !reads_any(s, 0, s.size() - 1, {view_uniform(n)}))
+            return true;
+        for (size_t k = 0; k + 1 < s.size(); ++k) {
+            if (!s.ident(k) || !s.is(k + 1, "=") || s.is(k, "gl_Position")) continue;
+            size_t e = k + 2;
+            while (e < s.size() && !s.is(e, ";")) ++e;
+            bool transforms = false;  // by a view matrix, not a read of its column (`vMatrix[3]`)
+            for (size_t r = k + 2; r < e; ++r)
+                if (s.ident(r) && !s.is(r + 1, "[") && std::find(view.begin(), view.end(), s.at(r).spelling) != view.end())
+                    transforms = true;
+            if (stage != Stage::vertex || !transforms) continue;
+            const std::string name(s.at(k).spelling);
+            if (n.has(name, "mat4") && !is_projection(name)) view.push_back(name);  // `mat4 modelView = vMatrix * mMatrix;`
+            else if (n.has(name, "vec3") || n.has(name, "vec4")) return true;
+        }
+    }
+    return false;
+}
+
 void space_edits(const Stream& s, const ShaderPair& student, Builder& b) {
     const SpaceNames n = space_names(s);
     const Stage other = s.stage == Stage::vertex ? Stage::fragment : Stage::vertex;
@@ -996,14 +1029,15 @@ void space_edits(const Stream& s, const ShaderPair& student, Builder& b) {
     normal_to_world(s, n, b);
     position_to_world(s, n, b);
     position_unprojected(s, n, b);
-    light_space(s, n, other_view, b);
+    const bool view_lit = view_space_in_pair(student);
+    light_space(s, n, view_lit ? other_view : "", view_lit, b);
     // The camera uniform's name: the other stage's, else the one the task binds by default (scene/semantics.cpp).
     std::string other_camera = "cameraPosition";
     const SpaceNames other_names = space_names(make_stream(other, other_src));
     for (const auto& u : other_names.uniforms)
         if (other_names.has(u, "vec3") && is_camera(u)) other_camera = u;
     light_points_and_directions(s, n, b);
-    camera_edits(s, n, other_camera, b);
+    camera_edits(s, n, other_camera, view_lit, b);
     matrix_locals_to_model(s, n, b);
 }
 // ---- end of the space and stage edits

@@ -88,12 +88,14 @@ TEST(RepairSpaceEdits, ProjectedPositionLosesItsLeadingFactors) {
     for (const auto& t : out) EXPECT_NE(t.find("gl_Position = pMatrix * vMatrix * mMatrix"), std::string::npos);
 }
 
-ShaderPair fragment_pair(const std::string& uniforms, const std::string& body) {
-    const std::string v = "#version 300 es\nin vec3 vertexPosition;\n" + kUniforms +
-                          "out vec3 p;\nvoid main() {\n    p = (mMatrix * vec4(vertexPosition, 1.0)).xyz;\n"
-                          "    gl_Position = pMatrix * vMatrix * vec4(p, 1.0);\n}\n";
-    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 p;\n" + uniforms +
-                          "out vec4 c;\nvoid main() {\n" + body + "}\n";
+// `world`: the vertex stage passes a world-space position; else a view-space one.
+ShaderPair fragment_pair(const std::string& uniforms, const std::string& body, bool world = true) {
+    const std::string v = "#version 300 es\nin vec3 vertexPosition;\n" + kUniforms + "out vec3 p;\nvoid main() {\n" +
+                          (world ? "    p = (mMatrix * vec4(vertexPosition, 1.0)).xyz;\n"
+                                 : "    p = (vMatrix * mMatrix * vec4(vertexPosition, 1.0)).xyz;\n") +
+                          "    gl_Position = pMatrix * vec4(p, 1.0);\n}\n";
+    const std::string f = "#version 300 es\nprecision highp float;\nin vec3 p;\n" + uniforms + "out vec4 c;\nvoid main() {\n" +
+                          body + "}\n";
     return {{"s.vert", v, 0}, {"s.frag", f, 0}};
 }
 
@@ -101,9 +103,12 @@ const std::string kLight =
     "uniform vec3 lightPosition;\nuniform vec3 lightDirection;\nuniform bool directionalLight;\n";
 
 TEST(RepairSpaceEdits, LightMovedToViewSpaceAsOneEditWithTheDeclarationItLacks) {
-    const ShaderPair p = fragment_pair(kLight, "    vec3 l = directionalLight ? normalize(lightDirection)\n"
-                                               "                              : normalize(lightPosition - p);\n"
-                                               "    c = vec4(l, 1.0);\n");
+    const std::string body = "    vec3 l = directionalLight ? normalize(lightDirection)\n"
+                             "                              : normalize(lightPosition - p);\n"
+                             "    c = vec4(l, 1.0);\n";
+    // A pair lit in world space is not offered the move (its renders would be wasted).
+    EXPECT_FALSE(any_has(made(fragment_pair(kLight, body), RepairEdit::change_space, Stage::fragment), "vMatrix"));
+    const ShaderPair p = fragment_pair(kLight, body, false);
     const auto out = made(p, RepairEdit::change_space, Stage::fragment);
     // Both reads in one edit, and vMatrix (declared only by the vertex stage) declared on the first uniform's line.
     EXPECT_TRUE(any_has(out, "uniform vec3 lightPosition; uniform mat4 vMatrix;\n"));
@@ -153,13 +158,16 @@ TEST(RepairSpaceEdits, PointsAndDirections) {
                RepairEdit::change_space, Stage::fragment);
     EXPECT_TRUE(any_has(out, "vec3 l = (directionalLight ? lightDirection : lightPosition - p);"));
     // The camera at the origin, the camera from the view matrix, and back to view space.
-    out = made(fragment_pair(u + "uniform mat4 vMatrix;\n",
-                             "    vec3 a = normalize(-p);\n    vec3 b = normalize(vMatrix[3].xyz - p);\n"
-                             "    vec3 d = normalize(cameraPosition - p);\n    c = vec4(a + b + d, 1.0);\n"),
-               RepairEdit::change_space, Stage::fragment);
+    const std::string cameras = "    vec3 a = normalize(-p);\n    vec3 b = normalize(vMatrix[3].xyz - p);\n"
+                                "    vec3 d = normalize(cameraPosition - p);\n    c = vec4(a + b + d, 1.0);\n";
+    out = made(fragment_pair(u + "uniform mat4 vMatrix;\n", cameras), RepairEdit::change_space, Stage::fragment);
     EXPECT_TRUE(any_has(out, "vec3 a = normalize(cameraPosition - p);"));
     EXPECT_TRUE(any_has(out, "vec3 b = normalize(cameraPosition - p);"));
-    EXPECT_TRUE(any_has(out, "vec3 d = normalize(-p);"));
+    // The camera at the origin only where some of the lighting is in view space.
+    EXPECT_FALSE(any_has(out, "vec3 d = normalize(-p);"));
+    EXPECT_TRUE(any_has(made(fragment_pair(u + "uniform mat4 vMatrix;\n", cameras, false), RepairEdit::change_space,
+                             Stage::fragment),
+                        "vec3 d = normalize(-p);"));
     // A light position already in a difference is left alone; a direction is never given a position.
     EXPECT_FALSE(any_has(out, "lightPosition - p - p"));
     EXPECT_FALSE(any_has(out, "lightDirection - p"));
