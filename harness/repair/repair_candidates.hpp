@@ -43,8 +43,8 @@ struct EditPlace {
     std::string before, after;
 };
 EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
-// Every line the edit changes, in order: an edit of several ops (a light
-// vector's two branches on two lines) shows each line it changes.
+// Every line the edit changes, in line order: an edit of several ops (a light
+// vector's two branches on two lines, a uniform the stage lacked declared) shows each line.
 std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
 
 }  // namespace glint
