@@ -56,6 +56,7 @@ add_library(glint_core STATIC
   reference/reference_renderer.cpp
   diagnose/material_parameter.cpp
   diagnose/parameter_fit.cpp
+  diagnose/bounded_screen.cpp
   diagnose/compact_sample.cpp
   diagnose/judge.cpp
   diagnose/sanitizer_verdict.cpp

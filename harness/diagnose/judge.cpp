@@ -10,6 +10,7 @@
 #include <glm/common.hpp>
 #include <glm/vector_relational.hpp>
 
+#include "diagnose/bounded_screen.hpp"
 #include "diagnose/compact_sample.hpp"
 #include "reference/undefined_ops.hpp"
 #include "util/stopwatch.hpp"
@@ -49,17 +50,6 @@ std::vector<uint8_t> failing_candidates(const CompareResult& cmp, const RasterRe
         std::fill(mask.begin() + r.first[p], mask.begin() + r.first[p + 1], uint8_t(1));
     }
     return mask;
-}
-
-// A mistake's image is judged where the reference's is: the reference
-// decides where GLSL leaves a result undefined. The mistake keeps only its own
-// kRoundingDecides, where fp32 rounding, not the shader's formula, decides
-// its value (reference/undefined_ops.hpp): there it predicts nothing.
-void take_reference_undefined(ReferenceImage& shaded, const std::vector<uint8_t>& reference_undefined) {
-    std::vector<uint8_t> own = std::move(shaded.candidate_undefined);
-    shaded.candidate_undefined = reference_undefined;
-    const size_t n = std::min(own.size(), shaded.candidate_undefined.size());
-    for (size_t c = 0; c < n; ++c) shaded.candidate_undefined[c] |= uint8_t(own[c] & kRoundingDecides);
 }
 
 // A mistake that predicts only part of the image explains nothing: what it
@@ -208,11 +198,6 @@ bool stiff_where_failing(const RasterResult& r, const Sample& sample,
     return 10 * stiff >= failing.size();
 }
 
-// A first, loose look on the sample: only mistakes that come close there are
-// shaded in full and held to explains().
-bool worth_a_full_look(const CompareMetrics& m, const CompareMetrics& closest) {
-    return m.rmse <= 0.5 * closest.rmse || m.failing_fraction <= 0.5 * closest.failing_fraction;
-}
 
 // The memo's full reference of each accepted formulation in `which` that it
 // lacks, shaded together (formulations sharing a geometry share its evaluation).
@@ -431,12 +416,23 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
             .metrics;
     std::vector<Formulation> mistakes = mistake_catalogue(scene.task);
     std::erase_if(mistakes, [&](const Formulation& f) { return light_moved_inside_object(scene, f); });
-    const std::vector<Screened> screened = screen(scene, *raster, mistakes, sample, student, tolerance,
+    // Most mistakes are ruled out on part of the sample (diagnose/bounded_screen.hpp);
+    // the few it leaves undecided are screened on the whole of it.
+    const ScreenContext context{scene, *raster, student, tolerance, reference_spread, ref0.candidate_undefined, vertices};
+    const ScreenBars bars = ScreenBars::half_of(closest_on_sample);
+    const std::vector<ScreenVerdict> verdicts = bounded_screen(context, mistakes, sample.all, sample.failing, bars);
+    std::vector<Formulation> undecided;
+    for (size_t i = 0; i < mistakes.size(); ++i)
+        if (verdicts[i] == ScreenVerdict::undecided) undecided.push_back(mistakes[i]);
+    const std::vector<Screened> screened = screen(scene, *raster, undecided, sample, student, tolerance,
                                                   reference_spread, NanOutput::matches_nan, false, vertices,
                                                   &ref0.candidate_undefined);
     std::vector<Formulation> promising;
-    for (size_t i = 0; i < mistakes.size(); ++i)
-        if (worth_a_full_look(screened[i].all, closest_on_sample)) promising.push_back(mistakes[i]);
+    for (size_t i = 0, k = 0; i < mistakes.size(); ++i) {
+        const bool worth = verdicts[i] == ScreenVerdict::undecided ? bars.passed_by(screened[k++].all)
+                                                                   : verdicts[i] == ScreenVerdict::worth_a_full_look;
+        if (worth) promising.push_back(mistakes[i]);
+    }
     std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
     for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
         take_reference_undefined(shaded, ref0.candidate_undefined);

@@ -15,6 +15,7 @@ add_executable(glint_unit_tests
   reference_properties_test.cpp
   explains_test.cpp
   compact_sample_test.cpp
+  bounded_screen_test.cpp
   combined_diagnosis_test.cpp
   normal_derivative_test.cpp
   catalogue_words_test.cpp
