@@ -5,6 +5,7 @@
 #include <functional>
 #include <limits>
 #include <map>
+#include <numeric>
 #include <span>
 
 #include <glm/common.hpp>
@@ -434,10 +435,15 @@ Judgement judge(const Scene& scene, const StudentImage& student, const Tolerance
         if (worth) promising.push_back(mistakes[i]);
     }
     std::map<std::string, MistakeMatch> best;  // one entry per name (a mistake may be written with max or clamp)
+    // Every pixel in the full comparison's order, as a list: a mistake needs the
+    // figures, not the error map and status images (fresh pages per mistake) nor the p99.
+    std::vector<uint32_t> every_pixel(size_t(raster->width) * size_t(raster->height));
+    std::iota(every_pixel.begin(), every_pixel.end(), 0u);
     for_each_shaded(scene, raster, promising, nullptr, [&](size_t i, ReferenceImage&& shaded) {
         take_reference_undefined(shaded, ref0.candidate_undefined);
         // A mistake such as pow of a negative base predicts NaN: there the student's NaN is a match.
-        const CompareResult mc = compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan);
+        const CompareResult mc =
+            compare_images(student, shaded, tolerance, reference_spread, NanOutput::matches_nan, &every_pixel);
         if (!predicts_enough(mc.metrics, cmp[0].metrics.undefined)) {
             if (std::find(j.unpredicting.begin(), j.unpredicting.end(), promising[i].name) == j.unpredicting.end())
                 j.unpredicting.push_back(promising[i].name);
