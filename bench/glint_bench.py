@@ -11,7 +11,7 @@ BEFORE = {
     "ref/gl 128": "1.61x in a check (median); 2.36x bench",
     "ref/gl 256": "1.90x bench",
     "ref/gl 512": "1.69x bench",
-    "fail/pass": "1.7-1.9x",
+    "fail/pass": "1.7-1.9x; 1.96x CPU --no-fix at stop 27",
     "cross/plain": "20x (8.0 s / 0.4 s), 5 of 27 phong cases flagged",
     "ctest/check": "612x (245 s idle)",
     "grade": "2.8x",
@@ -19,7 +19,8 @@ BEFORE = {
 
 
 def run(cmd, env=None, cwd=None, ok=(0,)):
-    """Runs cmd; returns (wall seconds, peak RSS in MiB of it or any child it waited for)."""
+    """Runs cmd; returns (wall seconds, peak RSS in MiB of it or any child it waited for,
+    user + system CPU seconds of it and the children it waited for: glint's GL child included)."""
     t = time.perf_counter()
     p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env, cwd=cwd)
     _, status, usage = os.wait4(p.pid, 0)
@@ -29,7 +30,7 @@ def run(cmd, env=None, cwd=None, ok=(0,)):
     p.stderr.close()
     if code not in ok:
         sys.exit(f"bench: {' '.join(cmd)} exited {code}\n{err[-2000:]}")
-    return wall, usage.ru_maxrss / 1024.0
+    return wall, usage.ru_maxrss / 1024.0, usage.ru_utime + usage.ru_stime
 
 
 def median_wall(cmd, repeats, **kw):
@@ -173,23 +174,30 @@ def main():
         print(f"(no {gbench}: libbenchmark-dev missing, stage timings skipped)")
 
     # 4. Failing vs passing check: alternated, so both see the same load; with
-    #    --baseline, the before binary's pair in the same rounds.
-    fail_cmd = lambda g: [g, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag"] + common
-    pass_cmd = lambda g: [g, "check", "--task", task, ref_v, ref_f] + common
+    #    --baseline, the before binary's pair in the same rounds. --no-fix: the
+    #    repair search is timed on its own (4b below); the ratio is user + system
+    #    CPU (glint and its GL child), which the machine's load moves less than wall.
+    fail_cmd = lambda g: [g, "check", "--task", task, f"{bug}/shader.vert", f"{bug}/shader.frag", "--no-fix"] + common
+    pass_cmd = lambda g: [g, "check", "--task", task, ref_v, ref_f, "--no-fix"] + common
     binaries = [("now", glint)] + ([("before", a.baseline)] if a.baseline else [])
     walls = {(n, k): [] for n, _ in binaries for k in ("fail", "pass")}
+    cpus = {(n, k): [] for n, _ in binaries for k in ("fail", "pass")}
     for _ in range(R):
         for n, g in binaries:
-            walls[(n, "fail")].append(run(fail_cmd(g), ok=(1,))[0])
-            walls[(n, "pass")].append(run(pass_cmd(g))[0])
+            for k, cmd, ok in (("fail", fail_cmd(g), (1,)), ("pass", pass_cmd(g), (0,))):
+                wall, _, cpu_s = run(cmd, ok=ok)
+                walls[(n, k)].append(wall)
+                cpus[(n, k)].append(cpu_s)
     for n, _ in binaries:
         t_fail, t_pass = statistics.median(walls[(n, "fail")]), statistics.median(walls[(n, "pass")])
-        say(f"glint check, buggy {a.buggy}, wall ({n})", t_fail, "s")
-        say(f"glint check, solution, wall ({n})", t_pass, "s")
-        say(f"failing check / passing check ({n})", t_fail / t_pass, "x", f"before {BEFORE['fail/pass']} (issue)")
+        c_fail, c_pass = statistics.median(cpus[(n, "fail")]), statistics.median(cpus[(n, "pass")])
+        say(f"glint check --no-fix, buggy {a.buggy}, wall ({n})", t_fail, "s", f"CPU {c_fail:.3f} s")
+        say(f"glint check --no-fix, solution, wall ({n})", t_pass, "s", f"CPU {c_pass:.3f} s")
+        say(f"failing check / passing check, CPU ({n})", c_fail / c_pass, "x", f"before {BEFORE['fail/pass']} (issue)")
+        say(f"failing check / passing check, wall ({n})", t_fail / t_pass, "x")
     if a.baseline:
-        say("failing check, before / now", statistics.median(walls[("before", "fail")]) /
-            statistics.median(walls[("now", "fail")]), "x")
+        say("failing check CPU, before / now", statistics.median(cpus[("before", "fail")]) /
+            statistics.median(cpus[("now", "fail")]), "x")
 
     # 4b. The cross-check against a plain check, alternated; and how many cases it flags.
     if a.cross_check:

@@ -103,11 +103,6 @@ public:
         for (size_t i = 0; i < pixels_.size(); i += stride) {
             const FitPixel& p = pixels_[i];
             const Vec basis{1.0, p.diffuse, terms_ == 3 ? specular_at(p, exponent) : 0.0};
-            // The basis products once for the three channels, and A'A's upper
-            // triangle only (mirrored below): the same sums, added in the same order.
-            Mat products{};
-            for (int r = 0; r < terms_; ++r)
-                for (int k = r; k < terms_; ++k) products[size_t(r)][size_t(k)] = basis[size_t(r)] * basis[size_t(k)];
             for (int c = 0; c < 3; ++c) {
                 const double y = p.shown[c];
                 if (y <= 0.0 || y >= 1.0) continue;  // clamped on screen: the model is not linear there
@@ -115,13 +110,10 @@ public:
                 yy[size_t(c)] += y * y;
                 for (int r = 0; r < terms_; ++r) {
                     aty[size_t(c)][size_t(r)] += basis[size_t(r)] * y;
-                    for (int k = r; k < terms_; ++k) ata[size_t(c)][size_t(r)][size_t(k)] += products[size_t(r)][size_t(k)];
+                    for (int k = 0; k < terms_; ++k) ata[size_t(c)][size_t(r)][size_t(k)] += basis[size_t(r)] * basis[size_t(k)];
                 }
             }
         }
-        for (Mat& a : ata)
-            for (int r = 0; r < terms_; ++r)
-                for (int k = 0; k < r; ++k) a[size_t(r)][size_t(k)] = a[size_t(k)][size_t(r)];
         for (int c = 0; c < 3; ++c) {
             if (n[size_t(c)] < kMinPixels / 2) continue;
             const Vec x = solve(ata[size_t(c)], aty[size_t(c)], terms_);
