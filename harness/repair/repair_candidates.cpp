@@ -1568,7 +1568,6 @@ std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& stude
         if (std::any_of(out.begin(), out.end(), [&](const EditPlace& p) { return p.line == first.line; })) continue;
         out.push_back({first.line, first.column, trimmed(before_lines.line(first.line)), trimmed(after_lines.line(first.line))});
     }
-    std::sort(out.begin(), out.end(), [](const EditPlace& a, const EditPlace& b) { return a.line < b.line; });
     return out;
 }
 

@@ -43,8 +43,9 @@ struct EditPlace {
     std::string before, after;
 };
 EditPlace place_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
-// Every line the edit changes, in line order: an edit of several ops (a light
-// vector's two branches on two lines, a uniform the stage lacked declared) shows each line.
+// Every line the edit changes, in the order of its ops: an edit of several ops
+// (a light vector's two branches on two lines, a uniform declared where the
+// stage lacked it) shows each line it changes, once.
 std::vector<EditPlace> places_of(const CandidateEdit& e, const ShaderPair& student, const ShaderPair& repaired);
 
 }  // namespace glint

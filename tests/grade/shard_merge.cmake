@@ -65,7 +65,7 @@ function(normalised file dir out_var)
   file(READ "${file}" text)
   string(REPLACE "${dir}" "OUT" text "${text}")
   string(REGEX REPLACE "\"timings_ms\": *{[^}]*}" "\"timings_ms\": {}" text "${text}")
-  string(REGEX REPLACE "\"(wall_s|wall_ms|ms|[a-z_]*_ms)\": *[-0-9.e+]+" "\"\\1\": 0" text "${text}")
+  string(REGEX REPLACE "\"(wall_s|wall_ms|ms|[a-z_]*_ms|cpu|wall)\": *[-0-9.e+]+" "\"\\1\": 0" text "${text}")
   # The cost table (check.json's "accounting", the text report's closing table) lists cases slowest first.
   string(REGEX REPLACE "\"accounting\": *\\[[^]]*\\]" "\"accounting\": []" text "${text}")
   string(REGEX REPLACE "[0-9]+(\\.[0-9]+)? ?(ms|s)([^a-z])" "T\\2\\3" text "${text}")
