@@ -37,6 +37,28 @@ def median_wall(cmd, repeats, **kw):
     return statistics.median(run(cmd, **kw)[0] for _ in range(repeats))
 
 
+def sized_case_tree(root, work, task, size):
+    """A copy of the task's cases under WORK/size<SIZE> with every case's image SIZE x SIZE (the
+    [image] table dropped and written anew), beside the shaders and meshes they read."""
+    tmp = os.path.join(work, f"size{size}")
+    os.makedirs(f"{tmp}/cases/{task}", exist_ok=True)
+    shutil.copytree(f"{root}/shaders", f"{tmp}/shaders", dirs_exist_ok=True)
+    if os.path.isdir(f"{root}/cases/meshes"):
+        shutil.copytree(f"{root}/cases/meshes", f"{tmp}/cases/meshes", dirs_exist_ok=True)
+    for f in os.listdir(f"{root}/cases/{task}"):
+        if not f.endswith(".toml"):
+            continue
+        kept, in_image = [], False
+        for line in open(f"{root}/cases/{task}/{f}").read().splitlines():
+            if line.strip().startswith("["):
+                in_image = line.strip() == "[image]"
+            if not in_image:
+                kept.append(line)
+        kept += ["", "[image]", f"width = {size}", f"height = {size}"]
+        open(f"{tmp}/cases/{task}/{f}", "w").write("\n".join(kept) + "\n")
+    return tmp
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--root", required=True)
@@ -152,23 +174,7 @@ def main():
 
     # 3. CPU reference vs GL render by size (glint's own per-case accounting).
     for size in (128, 256, 512):
-        tmp = os.path.join(work, f"size{size}")
-        os.makedirs(f"{tmp}/cases/{task}", exist_ok=True)
-        shutil.copytree(f"{root}/shaders", f"{tmp}/shaders", dirs_exist_ok=True)
-        if os.path.isdir(f"{root}/cases/meshes"):
-            shutil.copytree(f"{root}/cases/meshes", f"{tmp}/cases/meshes", dirs_exist_ok=True)
-        for f in os.listdir(f"{root}/cases/{task}"):
-            if not f.endswith(".toml"):
-                continue
-            # Drop the [image] table (if any) and give every case this size.
-            kept, in_image = [], False
-            for line in open(f"{root}/cases/{task}/{f}").read().splitlines():
-                if line.strip().startswith("["):
-                    in_image = line.strip() == "[image]"
-                if not in_image:
-                    kept.append(line)
-            kept += ["", "[image]", f"width = {size}", f"height = {size}"]
-            open(f"{tmp}/cases/{task}/{f}", "w").write("\n".join(kept) + "\n")
+        tmp = sized_case_tree(root, work, task, size)
         # The sizes differ from references/, which check does not read.
         # --repeat 3: the render's time is a median of three, and the cases are
         # judged one at a time, so neither half is timed beside the other.

@@ -2,7 +2,10 @@
 # glint binaries, alternated ROUNDS times, so both see the same load; per size the median over
 # rounds of each round's median over the phong cases. docs/performance.md (ref32) used it.
 #   python3 bench/incheck_ab.py BEFORE_GLINT AFTER_GLINT ROUNDS [MESHES]
-import json, os, shutil, statistics, subprocess, sys, tempfile
+import json, os, statistics, subprocess, sys, tempfile
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from glint_bench import sized_case_tree  # noqa: E402  (the tree bench/run.sh section 3 times)
 root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 meshes = sys.argv[4] if len(sys.argv) > 4 else os.path.join(root, "../shared/meshes")
 task = "phong"
@@ -10,24 +13,9 @@ bins = {"before": sys.argv[1], "after": sys.argv[2]}
 rounds = int(sys.argv[3])
 work = tempfile.mkdtemp(prefix="ref32-incheck-")
 ref_v, ref_f = f"{root}/shaders/{task}.vert", f"{root}/shaders/{task}.frag"
-def tree(size):
-    tmp = os.path.join(work, f"size{size}")
-    os.makedirs(f"{tmp}/cases/{task}", exist_ok=True)
-    shutil.copytree(f"{root}/shaders", f"{tmp}/shaders", dirs_exist_ok=True)
-    if os.path.isdir(f"{root}/cases/meshes"):
-        shutil.copytree(f"{root}/cases/meshes", f"{tmp}/cases/meshes", dirs_exist_ok=True)
-    for f in os.listdir(f"{root}/cases/{task}"):
-        if not f.endswith(".toml"): continue
-        kept, in_image = [], False
-        for line in open(f"{root}/cases/{task}/{f}").read().splitlines():
-            if line.strip().startswith("["): in_image = line.strip() == "[image]"
-            if not in_image: kept.append(line)
-        kept += ["", "[image]", f"width = {size}", f"height = {size}"]
-        open(f"{tmp}/cases/{task}/{f}", "w").write("\n".join(kept) + "\n")
-    return tmp
 res = {}
 for size in (128, 256, 512):
-    tmp = tree(size)
+    tmp = sized_case_tree(root, work, task, size)
     for r in range(rounds):
         for name, b in bins.items():
             js = os.path.join(tmp, f"{name}.json")
