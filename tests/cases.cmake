@@ -342,6 +342,21 @@ add_test(NAME "corpus-contract/no-fix-on-a-searched-check"
                  -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_entry.cmake")
 set_tests_properties("corpus-contract/no-fix-on-a-searched-check" PROPERTIES FIXTURES_REQUIRED "corpus-lambert"
                      WILL_FAIL TRUE)
+# One `glint batch` test NAME over corpus-lists/STEM.json (the entries in the
+# list ENTRIES_VAR names) whose results the batch fixture judges against
+# corpus-lists/STEM.entries.cmake (the verdict lines VERDICTS_VAR names), writing under OUT.
+function(glint_corpus_batch_test name stem entries_var verdicts_var out)
+  string(JOIN ",\n " entries ${${entries_var}})
+  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${stem}.json")
+  glint_write_if_changed("${list_file}" "[${entries}]\n")
+  string(JOIN "\n" verdicts ${${verdicts_var}})
+  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${stem}.entries.cmake")
+  glint_write_if_changed("${entries_file}" "${verdicts}\n")
+  add_test(NAME "${name}"
+           COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
+                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
+                   $<TARGET_FILE:glint> batch "${list_file}" --out "${out}")
+endfunction()
 list(REMOVE_DUPLICATES corpus_tasks)
 foreach(task IN LISTS corpus_tasks)
   string(REPLACE "-" "_" var "${task}")
@@ -350,16 +365,8 @@ foreach(task IN LISTS corpus_tasks)
   string(JOIN ",\n " entries ${corpus_entries_${var}})
   glint_write_if_changed("${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}.json" "[${entries}]\n")
   foreach(shard RANGE 1 ${shards_${var}})
-    string(JOIN ",\n " entries ${corpus_entries_${var}_${shard}})
-    set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}.json")
-    glint_write_if_changed("${list_file}" "[${entries}]\n")
-    string(JOIN "\n" verdicts ${corpus_verdicts_${var}_${shard}})
-    set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}.entries.cmake")
-    glint_write_if_changed("${entries_file}" "${verdicts}\n")
-    add_test(NAME "corpus-batch/${task}/${shard}"
-             COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
-                     -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
-                     $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}")
+    glint_corpus_batch_test("corpus-batch/${task}/${shard}" "${task}-${shard}" corpus_entries_${var}_${shard}
+                            corpus_verdicts_${var}_${shard} "${corpus_results}")
     # corpus-<task> is the whole task (every shard), corpus-<task>-<k> one shard.
     # COST: without ctest's cost data (a fresh clone, CI) the longest tests start first.
     # TIMEOUT: diagnoses and repair searches of ~30 shaders in one process, past the preset's per-test limit.
@@ -377,16 +384,8 @@ foreach(task_shard IN LISTS corpus_fix_tasks)
   list(GET parts 0 task)
   list(GET parts 1 shard)
   string(REPLACE "-" "_" var "${task}_${shard}")
-  string(JOIN ",\n " entries ${corpus_fix_entries_${var}})
-  set(list_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}-fixed.json")
-  glint_write_if_changed("${list_file}" "[${entries}]\n")
-  string(JOIN "\n" verdicts ${corpus_fix_verdicts_${var}})
-  set(entries_file "${CMAKE_CURRENT_BINARY_DIR}/corpus-lists/${task}-${shard}-fixed.entries.cmake")
-  glint_write_if_changed("${entries_file}" "${verdicts}\n")
-  add_test(NAME "corpus-fix-batch/${task}/${shard}"
-           COMMAND ${CMAKE_COMMAND} -DEXPECT_RUN=0 -DENTRIES=${entries_file}
-                   -P "${CMAKE_CURRENT_SOURCE_DIR}/batch_fixture.cmake" --
-                   $<TARGET_FILE:glint> batch "${list_file}" --out "${corpus_results}-fixed")
+  glint_corpus_batch_test("corpus-fix-batch/${task}/${shard}" "${task}-${shard}-fixed" corpus_fix_entries_${var}
+                          corpus_fix_verdicts_${var} "${corpus_results}-fixed")
   set_tests_properties("corpus-fix-batch/${task}/${shard}" PROPERTIES FIXTURES_SETUP "corpus-fix-${task}-${shard}"
                        FIXTURES_REQUIRED "corpus-${task}-${shard}" COST 5 TIMEOUT 1800)
 endforeach()
